@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+project(myospace VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# Debian's Simbody is built without NDEBUG; code that includes Simbody headers with
+# -DNDEBUG sees a different header layout and crashes in realizeTopology() on large
+# trees (DESIGN.md). So no NDEBUG anywhere: optimise, but keep assertions' layout.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+set(CMAKE_C_FLAGS_RELEASE "-O2")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+
+find_package(Simbody 3.7 CONFIG REQUIRED)
+find_package(SUNDIALS 6 CONFIG REQUIRED COMPONENTS cvode)
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# warnings for our own code only
+add_library(myospace_warnings INTERFACE)
+target_compile_options(myospace_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# The repository root, so tests can find ../shared/ and data/.
+set(MYOSPACE_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# myospace_module(NAME SOURCES... DEPS ...): one static library per architectural part.
+function(myospace_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(myospace_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(myospace_${name} PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+  target_link_libraries(myospace_${name} PUBLIC ${ARG_DEPS} PRIVATE myospace_warnings)
+endfunction()
+
+add_subdirectory(lib)
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(Catch2 2 CONFIG REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+myospace_module(common SOURCES error.cpp DEPS Eigen3::Eigen)

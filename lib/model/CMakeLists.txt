@@ -1,0 +1,1 @@
+myospace_module(model SOURCES function.cpp model.cpp DEPS myospace_muscle)

@@ -1,0 +1,221 @@
+#pragma once
+/// @file model.h
+/// The musculoskeletal model description: bodies, joints with their coordinates,
+/// constraints, stations, gravity and muscles with their paths. Plain, validated,
+/// immutable data: no Simbody, no XML.
+///
+/// Conventions (see docs/model-format.md):
+/// - SI units, radians. Vectors are expressed in the frame named by the field.
+/// - A frame on a body is given by a position (m) and a body-fixed X-Y-Z Euler rotation
+///   (rad), as OpenSim's location/orientation: R = Rx(o.x) Ry(o.y) Rz(o.z).
+/// - The body named "ground" is implicit and fixed (mass 0).
+/// - Joint kinds (the joint frames F on the parent and M on the child):
+///     weld 0 coordinates; pin 1 (rotation about F's z); slider 1 (translation along F's x);
+///     universal 2 (rotation about x, then the new y); ball 3 (quaternion q, angular
+///     velocity u; see docs); planar 3 (rotation about z, translation along x, y);
+///     free 6 (ball + translation x, y, z); custom 1-6 (six spatial axes).
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "common/math.h"
+#include "model/function.h"
+#include "muscle/muscle_parameters.h"
+
+namespace myospace {
+
+/// A frame fixed on a body: origin position and body-fixed X-Y-Z Euler angles.
+struct FrameOffset {
+  Vec3 position = Vec3::Zero();     ///< m, in the body frame.
+  Vec3 orientation = Vec3::Zero();  ///< rad, body-fixed X-Y-Z rotation sequence.
+};
+
+/// A rigid body. Inertia is about the centre of mass, in the body frame.
+struct Body {
+  std::string name;
+  double mass = 0;                 ///< kg, > 0.
+  Vec3 mass_center = Vec3::Zero(); ///< m, in the body frame.
+  /// kg m^2 about the COM: (Ixx, Iyy, Izz) and products (Ixy, Ixz, Iyz).
+  Vec3 inertia_moments = Vec3::Zero();
+  Vec3 inertia_products = Vec3::Zero();
+  SourceLocation source;
+};
+
+enum class MotionType { Rotational, Translational, Coupled };
+
+/// A generalized coordinate of a joint.
+struct Coordinate {
+  std::string name;
+  MotionType motion = MotionType::Rotational;
+  double default_value = 0;  ///< rad or m.
+  double default_speed = 0;  ///< rad/s or m/s.
+  double range_min = -kPi;   ///< rad or m.
+  double range_max = kPi;    ///< rad or m.
+  bool clamped = false;      ///< keep the value inside [range_min, range_max].
+  bool locked = false;       ///< hold at default_value (speed zero).
+  SourceLocation source;
+};
+
+enum class JointKind { Weld, Pin, Slider, Universal, Ball, Planar, Free, Custom };
+const char* jointKindName(JointKind kind);
+/// Number of coordinates a joint kind has (custom: -1, depends on its axes).
+int jointKindCoordinateCount(JointKind kind);
+
+/// One axis of a custom joint's spatial transform: a rotation about or translation along
+/// `axis` (unit vector in the parent joint frame F; rotation axes of later rotations turn
+/// with the earlier ones, as in OpenSim's SpatialTransform). The amount is
+/// `function(coordinate)` or the constant `function(0)` when `coordinate` is empty.
+struct SpatialAxis {
+  Vec3 axis = Vec3::UnitX();
+  std::string coordinate;  ///< empty: constant
+  Function function = Function::linear(1.0, 0.0);
+};
+
+struct Joint {
+  std::string name;
+  JointKind kind = JointKind::Pin;
+  std::string parent_body;
+  std::string child_body;
+  FrameOffset frame_in_parent;  ///< F, fixed on the parent.
+  FrameOffset frame_in_child;   ///< M, fixed on the child.
+  std::vector<Coordinate> coordinates;
+  /// Custom joints only: rotation1..3 then translation1..3.
+  std::array<SpatialAxis, 6> spatial;
+  SourceLocation source;
+};
+
+/// coordinate `dependent` = function(coordinate `independent`).
+struct CoordinateCouplerConstraint {
+  std::string name;
+  std::string dependent;
+  std::string independent;
+  Function function = Function::linear(1.0, 0.0);
+  SourceLocation source;
+};
+
+/// Frame1 on body1 coincides with frame2 on body2.
+struct WeldConstraint {
+  std::string name;
+  std::string body1, body2;
+  FrameOffset frame1, frame2;
+  SourceLocation source;
+};
+
+/// Point1 on body1 coincides with point2 on body2 (ball-in-socket closure).
+struct PointConstraint {
+  std::string name;
+  std::string body1, body2;
+  Vec3 point1 = Vec3::Zero(), point2 = Vec3::Zero();  ///< m, in each body frame.
+  SourceLocation source;
+};
+
+/// A named point on a body, for tasks and outputs.
+struct Station {
+  std::string name;
+  std::string body;
+  Vec3 location = Vec3::Zero();  ///< m, in the body frame.
+  SourceLocation source;
+};
+
+enum class PathPointKind {
+  Fixed,   ///< always on the path, fixed in its body
+  Via,     ///< on the path while `coordinate` is in [range_min, range_max] (conditional)
+  Moving,  ///< location components are functions of coordinates
+};
+
+struct PathPoint {
+  std::string name;
+  std::string body;
+  PathPointKind kind = PathPointKind::Fixed;
+  Vec3 location = Vec3::Zero();  ///< m, body frame (Moving: used for axes without a function).
+  // via points
+  std::string coordinate;
+  double range_min = 0, range_max = 0;  ///< rad or m, inclusive.
+  // moving points: per axis, a coordinate name (empty: use `location`) and function.
+  std::array<std::string, 3> moving_coordinate;
+  std::array<Function, 3> moving_function;
+  SourceLocation source;
+};
+
+enum class PathInterpolation {
+  Straight,    ///< straight segments between consecutive active points
+  CatmullRom,  ///< centripetal-free uniform Catmull-Rom spline through the points (paper Fig 11)
+};
+
+struct MusclePath {
+  PathInterpolation interpolation = PathInterpolation::Straight;
+  std::vector<PathPoint> points;  ///< origin first, insertion last; >= 2 fixed ends.
+};
+
+struct Muscle {
+  std::string name;
+  MuscleParameters parameters;
+  MusclePath path;
+  SourceLocation source;
+};
+
+/// Everything a model file says, mutable: what readers fill and ModelBuilder validates.
+struct ModelData {
+  std::string name;
+  Vec3 gravity = Vec3(0, -9.80665, 0);  ///< m/s^2, in ground.
+  std::vector<Body> bodies;             ///< not including ground
+  std::vector<Joint> joints;
+  std::vector<CoordinateCouplerConstraint> couplers;
+  std::vector<WeldConstraint> welds;
+  std::vector<PointConstraint> points;
+  std::vector<Station> stations;
+  std::vector<Muscle> muscles;
+  SourceLocation source;  ///< the file (line of the root element)
+};
+
+/// Where a coordinate lives: joint index and index within that joint.
+struct CoordinateRef {
+  int joint = -1;
+  int index = -1;
+};
+
+/// A validated, immutable model. Copying is cheap (shared data).
+class Model {
+ public:
+  /// Validates `data` (names unique and resolved, tree topology, ranges, finite and
+  /// in-range parameters) and builds the lookup tables.
+  /// @throws InputError naming file:line, element and bad value.
+  explicit Model(ModelData data);
+
+  const ModelData& data() const { return *m_data; }
+  const std::string& name() const { return m_data->name; }
+  const std::vector<Body>& bodies() const { return m_data->bodies; }
+  const std::vector<Joint>& joints() const { return m_data->joints; }
+  const std::vector<Muscle>& muscles() const { return m_data->muscles; }
+  const std::vector<Station>& stations() const { return m_data->stations; }
+
+  /// All coordinates in model order (joint by joint, then within the joint).
+  const std::vector<std::string>& coordinateNames() const { return m_coordinate_names; }
+  int numCoordinates() const { return static_cast<int>(m_coordinate_names.size()); }
+  const Coordinate& coordinate(int index) const;
+  /// -1 when absent.
+  int findCoordinateIndex(const std::string& name) const;
+  int findBodyIndex(const std::string& name) const;  ///< 0 = ground, i+1 = bodies()[i]
+  int findJointIndex(const std::string& name) const;
+  int findMuscleIndex(const std::string& name) const;
+  int findStationIndex(const std::string& name) const;
+  /// Joint that moves `body` (its child), -1 for ground.
+  int findJointOfBody(const std::string& body) const;
+  /// Joints ordered parent before child (Simbody's build order).
+  const std::vector<int>& jointTopologicalOrder() const { return m_joint_order; }
+
+ private:
+  std::shared_ptr<const ModelData> m_data;
+  std::vector<std::string> m_coordinate_names;
+  std::vector<CoordinateRef> m_coordinate_refs;
+  std::map<std::string, int> m_coordinate_index, m_body_index, m_joint_index, m_muscle_index,
+      m_station_index, m_joint_of_body;
+  std::vector<int> m_joint_order;
+};
+
+}  // namespace myospace

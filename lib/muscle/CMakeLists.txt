@@ -1,0 +1,1 @@
+myospace_module(muscle SOURCES muscle_parameters.cpp DEPS myospace_common)

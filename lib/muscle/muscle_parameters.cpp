@@ -1,0 +1,1 @@
+#include "muscle/muscle_parameters.h"

@@ -1,0 +1,2 @@
+# Simbody appears only in this module (and in what sim/ needs of its state).
+myospace_module(skeleton SOURCES skeleton.cpp DEPS myospace_model SimTKsimbody SimTKmath SimTKcommon)

@@ -1,0 +1,135 @@
+#pragma once
+/// @file skeleton.h
+/// The rigid multibody skeleton of a Model, built in Simbody, and the quantities that
+/// operational-space control and muscle paths need. Simbody types stay behind the pimpl:
+/// this header exposes only Eigen and myospace types.
+///
+/// Generalized coordinates. Simbody's q (positions) and u (speeds) can differ in size:
+/// a ball joint has 4 q (a unit quaternion, scalar first, of the child joint frame M in
+/// the parent joint frame F) and 3 u (angular velocity of M in F, expressed in F); a free
+/// joint has 7 q (quaternion, then the translation of M's origin in F) and 6 u (angular
+/// velocity as for ball, then the linear velocity of M's origin in F, expressed in F).
+/// Every other joint's coordinates are scalar and have q_dot = u. Everything here that is
+/// "per generalized coordinate" (A, b, g, Jacobians, torques) is in u space (size nu).
+/// The map from model coordinate names to q and u indices is explicit:
+/// coordinateQIndex(), coordinateUIndex().
+///
+/// Signs: generalized forces tau are applied forces (positive tau accelerates the
+/// coordinate positively). The equations of motion are A(q) u_dot + b(q,u) + g(q) = tau
+/// (+ constraint forces), Eq 1 of the paper, with g the generalized gravity *load*
+/// (so that g = -J^T m*gravity).
+///
+/// One Skeleton holds one working Simbody state: a Skeleton is per-simulation and not
+/// thread-safe; two Skeletons never affect each other.
+
+#include <memory>
+#include <vector>
+
+#include "common/math.h"
+#include "model/model.h"
+
+namespace myospace {
+
+/// Position and orientation of a body frame B in ground G.
+struct BodyPose {
+  Eigen::Matrix3d R_GB = Eigen::Matrix3d::Identity();  ///< rotation, B's axes in G.
+  Vec3 p_GB = Vec3::Zero();                            ///< m, B's origin in G.
+};
+
+/// A point force for calcGeneralizedForces(): force (N, in ground) at a point (m, in the
+/// body frame) of a body (model body index: 0 = ground, i+1 = Model::bodies()[i]).
+struct PointForce {
+  int body = 0;
+  Vec3 point_in_body = Vec3::Zero();
+  Vec3 force_in_ground = Vec3::Zero();
+};
+
+class Skeleton {
+ public:
+  /// Builds the Simbody system: bodies, mobilizers (custom joints as function-based
+  /// mobilizers), constraints (couplers, welds, points), coordinate locks and gravity.
+  /// @throws InputError for what Simbody cannot represent (naming the element).
+  explicit Skeleton(const Model& model);
+  ~Skeleton();
+  Skeleton(const Skeleton&) = delete;
+  Skeleton& operator=(const Skeleton&) = delete;
+
+  const Model& model() const;
+  int nq() const;
+  int nu() const;
+  /// Index in q / u of a model coordinate (Model::coordinateNames() order). For ball and
+  /// free joints' rotational coordinates the q index is -1 (quaternion); the u index is
+  /// the angular velocity component about the F axis x, y or z.
+  int coordinateQIndex(int coordinate) const;
+  int coordinateUIndex(int coordinate) const;
+  /// Number of constraint equations (position level).
+  int numConstraintEquations() const;
+
+  /// q and u from the coordinates' default values and speeds (ball/free: the X-Y-Z
+  /// body-fixed angles of the defaults turned into a quaternion).
+  VectorX defaultQ() const;
+  VectorX defaultU() const;
+
+  /// Sets the working state. Invalidates everything computed at the previous state.
+  /// @pre q.size() == nq(), u.size() == nu().
+  void setState(const VectorX& q, const VectorX& u);
+  /// Sets only u (positions kept; position-level results stay valid).
+  void setSpeeds(const VectorX& u);
+  const VectorX& q() const;
+  const VectorX& u() const;
+  /// Value of a scalar model coordinate at the working state (rad or m) and its speed.
+  double coordinateValue(int coordinate) const;
+  double coordinateSpeed(int coordinate) const;
+
+  // ---- dynamics at the working state (all in u space) ----
+  /// A(q), nu x nu, symmetric positive definite.
+  void calcMassMatrix(MatrixX& A) const;
+  /// b(q, u): Coriolis and centrifugal generalized forces.
+  void calcCoriolis(VectorX& b) const;
+  /// g(q): generalized gravity load.
+  void calcGravity(VectorX& g) const;
+  /// x = A^-1 v by Simbody's O(n) operator (no explicit matrix).
+  void multiplyByMassMatrixInverse(const VectorX& v, VectorX& x) const;
+  /// Forward dynamics: u_dot under applied generalized forces tau (size nu) and point
+  /// forces, with gravity, Coriolis, and constraint forces (couplers, welds, points).
+  void calcAccelerations(const VectorX& tau, const std::vector<PointForce>& forces,
+                         VectorX& udot) const;
+  /// q_dot from u at the working state (size nq).
+  void calcQDot(VectorX& qdot) const;
+  /// Generalized forces (size nu) equivalent to point forces: sum J_i^T F_i.
+  void calcGeneralizedForces(const std::vector<PointForce>& forces, VectorX& tau) const;
+  /// Kinetic plus gravitational potential energy, J.
+  double calcEnergy() const;
+
+  // ---- kinematics ----
+  BodyPose bodyPose(int body) const;
+  /// Station position (m, in G), velocity (m/s, in G).
+  Vec3 calcStationPosition(int body, const Vec3& point_in_body) const;
+  Vec3 calcStationVelocity(int body, const Vec3& point_in_body) const;
+  /// 3 x nu station Jacobian: v = J u.
+  void calcStationJacobian(int body, const Vec3& point_in_body, MatrixX& J) const;
+  /// Jdot * u for a station (m/s^2, in G): the acceleration at u_dot = 0.
+  Vec3 calcStationBiasAcceleration(int body, const Vec3& point_in_body) const;
+  /// Angular velocity of a body in G, and its 3 x nu Jacobian and bias (Jdot u).
+  Vec3 calcBodyAngularVelocity(int body) const;
+  void calcBodyAngularJacobian(int body, MatrixX& J) const;
+  Vec3 calcBodyAngularBiasAcceleration(int body) const;
+  /// Whole-body centre of mass (m, in G), its 3 x nu Jacobian and bias acceleration.
+  Vec3 calcCenterOfMass() const;
+  void calcCenterOfMassJacobian(MatrixX& J) const;
+  Vec3 calcCenterOfMassBiasAcceleration() const;
+  double totalMass() const;
+
+  // ---- constraints ----
+  /// Position constraint errors (size numConstraintEquations()).
+  VectorX calcConstraintErrors() const;
+  /// Projects the working q, then u, onto the constraint manifold (also normalises
+  /// quaternions). Returns true if anything changed. @throws SimulationError on failure.
+  bool project(double tolerance);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace myospace

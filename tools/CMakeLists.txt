@@ -1,0 +1,3 @@
+add_executable(myospace_cli myospace_main.cpp)
+set_target_properties(myospace_cli PROPERTIES OUTPUT_NAME myospace)
+target_link_libraries(myospace_cli PRIVATE myospace_io myospace_skeleton CLI11::CLI11 myospace_warnings)

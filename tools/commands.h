@@ -1,0 +1,15 @@
+#pragma once
+// Registration of the myospace subcommands. Each sets `action` to the function that
+// runs it when its subcommand is chosen; the function returns the exit status.
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace myospace::tools {
+
+void registerInspectCommand(CLI::App& app, std::function<int()>& action);
+
+}  // namespace myospace::tools

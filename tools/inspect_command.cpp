@@ -1,0 +1,144 @@
+// myospace inspect MODEL: the model's summary (bodies, joints, coordinates with ranges,
+// constraints, muscles, stations), and with --moment-arms COORD a CSV of every crossing
+// muscle's length and moment arm over COORD's range.
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "model/model.h"
+#include "tools/commands.h"
+#include "tools/model_loading.h"
+
+namespace myospace::tools {
+namespace {
+
+struct InspectOptions {
+  std::string model_path;
+  std::string moment_arm_coordinate;
+  std::vector<std::string> at;
+  std::string output;
+  int points = 0;
+};
+
+const char* motionName(MotionType motion) {
+  switch (motion) {
+    case MotionType::Rotational: return "rotational";
+    case MotionType::Translational: return "translational";
+    case MotionType::Coupled: return "coupled";
+  }
+  return "?";
+}
+
+const char* familyName(MuscleFamily family) {
+  switch (family) {
+    case MuscleFamily::Thelen2003: return "thelen2003";
+    case MuscleFamily::Millard2012: return "millard2012";
+    case MuscleFamily::DeGrooteFregly2016: return "degroote_fregly2016";
+  }
+  return "?";
+}
+
+std::string formatRange(const Coordinate& c) {
+  std::ostringstream s;
+  s << "[" << detail::formatNumber(c.range_min) << ", " << detail::formatNumber(c.range_max) << "]";
+  if (c.motion == MotionType::Rotational) {
+    char deg[64];
+    std::snprintf(deg, sizeof deg, " rad (%.1f..%.1f deg)", c.range_min * 180 / kPi,
+                  c.range_max * 180 / kPi);
+    s << deg;
+  } else if (c.motion == MotionType::Translational) {
+    s << " m";
+  }
+  return s.str();
+}
+
+void printSummary(const Model& model, std::ostream& out) {
+  const ModelData& d = model.data();
+  out << "model " << (d.name.empty() ? "(unnamed)" : d.name) << "  (" << d.source.file << ")\n";
+  out << "gravity " << d.gravity.transpose() << " m/s^2\n";
+  double total_mass = 0;
+  for (const Body& b : d.bodies) total_mass += b.mass;
+  out << "\nbodies: " << d.bodies.size() << " (total mass " << detail::formatNumber(total_mass)
+      << " kg)\n";
+  for (const Body& b : d.bodies)
+    out << "  " << b.name << "  mass " << detail::formatNumber(b.mass) << " kg, com ["
+        << b.mass_center.transpose() << "] m\n";
+  out << "\njoints: " << d.joints.size() << "\n";
+  for (const Joint& j : d.joints) {
+    out << "  " << j.name << "  " << jointKindName(j.kind) << "  " << j.parent_body << " -> "
+        << j.child_body << "\n";
+    for (const Coordinate& c : j.coordinates) {
+      out << "    coordinate " << c.name << "  " << motionName(c.motion) << "  range "
+          << formatRange(c) << "  default " << detail::formatNumber(c.default_value);
+      if (c.clamped) out << "  clamped";
+      if (c.locked) out << "  locked";
+      out << "\n";
+    }
+  }
+  out << "\ncoordinates: " << model.numCoordinates() << "\n";
+  const size_t n_constraints = d.couplers.size() + d.welds.size() + d.points.size();
+  out << "\nconstraints: " << n_constraints << "\n";
+  for (const auto& c : d.couplers)
+    out << "  " << c.name << "  coordinate_coupler  " << c.dependent << " = "
+        << functionKindName(c.function.kind()) << "(" << c.independent << ")\n";
+  for (const auto& c : d.welds)
+    out << "  " << c.name << "  weld  " << c.body1 << " ~ " << c.body2 << "\n";
+  for (const auto& c : d.points)
+    out << "  " << c.name << "  point  " << c.body1 << " ~ " << c.body2 << "\n";
+  out << "\nmuscles: " << d.muscles.size() << "\n";
+  for (const Muscle& m : d.muscles) {
+    const MuscleParameters& p = m.parameters;
+    out << "  " << m.name << "  " << familyName(p.family) << "  "
+        << (p.tendon == TendonModel::Elastic ? "elastic" : "stiff") << " tendon  F_iso "
+        << detail::formatNumber(p.max_isometric_force) << " N  l_opt "
+        << detail::formatNumber(p.optimal_fiber_length) << " m  l_ts "
+        << detail::formatNumber(p.tendon_slack_length) << " m  alpha_o "
+        << detail::formatNumber(p.pennation_angle_at_optimal) << " rad  path "
+        << m.path.points.size() << " points ("
+        << (m.path.interpolation == PathInterpolation::Straight ? "straight" : "catmull_rom")
+        << ")\n";
+  }
+  out << "\nstations: " << d.stations.size() << "\n";
+  for (const Station& s : d.stations)
+    out << "  " << s.name << "  on " << s.body << " at [" << s.location.transpose() << "] m\n";
+}
+
+int runInspect(const InspectOptions& options) {
+  const Model model = loadModel(options.model_path);
+  if (options.moment_arm_coordinate.empty()) {
+    printSummary(model, std::cout);
+    return 0;
+  }
+  return writeMomentArmTable(model, options.moment_arm_coordinate, options.at, options.points,
+                             options.output);
+}
+
+}  // namespace
+
+void registerInspectCommand(CLI::App& app, std::function<int()>& action) {
+  auto options = std::make_shared<InspectOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "inspect",
+      "Print a model's summary (bodies, joints, coordinates with ranges, constraints, "
+      "muscles, stations), or with --moment-arms a CSV of muscle lengths and moment arms.");
+  cmd->add_option("model", options->model_path, "Model file (native .xml)")->required();
+  cmd->add_option("--moment-arms", options->moment_arm_coordinate,
+                  "Sweep this coordinate over its range and write, for every muscle crossing "
+                  "it, M.length (m) and M.moment_arm (m or N per N), as CSV");
+  cmd->add_option("--at", options->at,
+                  "coord=value: hold another coordinate at value (rad or m) during the sweep "
+                  "(repeatable; others stay at their defaults)");
+  cmd->add_option("--points", options->points,
+                  "Number of sweep points (default: 1 degree or 1 mm steps, at least 11)");
+  cmd->add_option("-o,--output", options->output, "Write the CSV here (default: stdout)");
+  cmd->callback([&action, options] { action = [options] { return runInspect(*options); }; });
+}
+
+}  // namespace myospace::tools

@@ -1,1 +1,623 @@
-// placeholder: being written
+/// @file model.cpp
+/// Model validation (everything a user can get wrong in a model file) and lookup tables.
+
+#include "model/model.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace myospace {
+namespace {
+
+// An axis of a custom joint must be a unit vector to this relative accuracy (readers of
+// other formats normalise; a typo such as "0 0 2" is caught).
+constexpr double kUnitAxisTolerance = 1e-6;
+// Rotation (translation) axes that carry coordinates must span their number of
+// dimensions: the smallest singular value of the stacked unit axes must exceed this.
+constexpr double kAxisIndependenceTolerance = 1e-6;
+// Inertia checks allow round-off relative to the trace (values written with 17 digits
+// and inertias transformed from other frames stay valid).
+constexpr double kInertiaRelativeTolerance = 1e-9;
+
+std::string quote(const std::string& s) { return "\"" + s + "\""; }
+std::string num(double v) { return detail::formatNumber(v); }
+std::string vec(const Vec3& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
+
+std::string element(const std::string& tag, const std::string& name) {
+  return "<" + tag + " name=" + quote(name) + ">";
+}
+
+[[noreturn]] void fail(const SourceLocation& where, const std::string& elem, const std::string& message) {
+  throw InputError(where, elem, message);
+}
+
+void requireFinite(const SourceLocation& w, const std::string& e, const char* field, double v,
+                   const char* unit = "") {
+  if (!std::isfinite(v))
+    fail(w, e, std::string(field) + " = " + num(v) + unit + ": must be finite");
+}
+
+void requireFinite(const SourceLocation& w, const std::string& e, const char* field, const Vec3& v) {
+  if (!v.allFinite()) fail(w, e, std::string(field) + " = " + quote(vec(v)) + ": must be finite");
+}
+
+void requirePositive(const SourceLocation& w, const std::string& e, const char* field, double v,
+                     const char* unit) {
+  requireFinite(w, e, field, v, unit);
+  if (!(v > 0)) fail(w, e, std::string(field) + " = " + num(v) + unit + "; must be > 0");
+}
+
+void requireNonNegative(const SourceLocation& w, const std::string& e, const char* field, double v,
+                        const char* unit) {
+  requireFinite(w, e, field, v, unit);
+  if (!(v >= 0)) fail(w, e, std::string(field) + " = " + num(v) + unit + "; must be >= 0");
+}
+
+// lo <= v < hi, or lo <= v <= hi when hi_inclusive
+void requireInRange(const SourceLocation& w, const std::string& e, const char* field, double v,
+                    double lo, double hi, bool hi_inclusive, const char* unit,
+                    const std::string& range_text) {
+  requireFinite(w, e, field, v, unit);
+  const bool ok = v >= lo && (hi_inclusive ? v <= hi : v < hi);
+  if (!ok) fail(w, e, std::string(field) + " = " + num(v) + unit + "; must be in " + range_text);
+}
+
+void requireGreater(const SourceLocation& w, const std::string& e, const char* field, double v,
+                    double bound, const std::string& bound_text) {
+  requireFinite(w, e, field, v);
+  if (!(v > bound))
+    fail(w, e, std::string(field) + " = " + num(v) + "; must be > " + bound_text + " = " + num(bound));
+}
+
+void checkFunction(const SourceLocation& w, const std::string& e, const std::string& role,
+                   const Function& f) {
+  for (double c : f.coefficients())
+    if (!std::isfinite(c))
+      fail(w, e, role + ": <" + functionKindName(f.kind()) + "> coefficient " + num(c) +
+                     ": must be finite");
+  if (f.kind() == FunctionKind::Polynomial && f.coefficients().empty())
+    fail(w, e, role + ": <polynomial> has no coefficients");
+  // knot functions were checked when built (Function::piecewiseLinear etc.)
+}
+
+void checkFrame(const SourceLocation& w, const std::string& e, const std::string& which,
+                const FrameOffset& frame) {
+  if (!frame.position.allFinite())
+    fail(w, e, which + " position = " + quote(vec(frame.position)) + ": must be finite");
+  if (!frame.orientation.allFinite())
+    fail(w, e, which + " orientation = " + quote(vec(frame.orientation)) + ": must be finite");
+}
+
+void checkBody(const Body& b) {
+  const std::string e = element("body", b.name);
+  requirePositive(b.source, e, "mass", b.mass, " kg");
+  requireFinite(b.source, e, "mass_center", b.mass_center);
+  requireFinite(b.source, e, "inertia moments", b.inertia_moments);
+  requireFinite(b.source, e, "inertia products", b.inertia_products);
+  const Vec3& m = b.inertia_moments;
+  const Vec3& p = b.inertia_products;
+  for (int i = 0; i < 3; ++i)
+    if (m[i] < 0)
+      fail(b.source, e, "inertia moments = " + quote(vec(m)) + " kg m^2: moments must be >= 0");
+  const double tolerance = kInertiaRelativeTolerance * std::max(m.sum(), 1e-300);
+  // triangle inequality on the moments about the given axes
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    if (m[j] + m[k] < m[i] - tolerance)
+      fail(b.source, e,
+           "inertia moments = " + quote(vec(m)) +
+               " kg m^2 violate the triangle inequality (each moment must be <= the sum of "
+               "the other two)");
+  }
+  // the full matrix (products are its off-diagonal entries) must be a physical inertia:
+  // principal moments >= 0 and satisfying the triangle inequality
+  Eigen::Matrix3d inertia;
+  inertia << m[0], p[0], p[1], p[0], m[1], p[2], p[1], p[2], m[2];
+  const Eigen::Vector3d principal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
+  const bool triangle = principal[0] + principal[1] >= principal[2] - tolerance;
+  if (principal[0] < -tolerance || !triangle)
+    fail(b.source, e,
+         "inertia moments = " + quote(vec(m)) + ", products = " + quote(vec(p)) +
+             " kg m^2 are not a physical inertia (principal moments " + quote(vec(principal)) +
+             " must be >= 0 and satisfy the triangle inequality)");
+}
+
+// expected motion of each coordinate of a built-in joint kind
+std::vector<MotionType> expectedMotions(JointKind kind) {
+  using M = MotionType;
+  switch (kind) {
+    case JointKind::Weld: return {};
+    case JointKind::Pin: return {M::Rotational};
+    case JointKind::Slider: return {M::Translational};
+    case JointKind::Universal: return {M::Rotational, M::Rotational};
+    case JointKind::Ball: return {M::Rotational, M::Rotational, M::Rotational};
+    case JointKind::Planar: return {M::Rotational, M::Translational, M::Translational};
+    case JointKind::Free:
+      return {M::Rotational, M::Rotational, M::Rotational, M::Translational, M::Translational,
+              M::Translational};
+    case JointKind::Custom: return {};
+  }
+  return {};
+}
+
+const char* motionName(MotionType m) {
+  switch (m) {
+    case MotionType::Rotational: return "rotational";
+    case MotionType::Translational: return "translational";
+    case MotionType::Coupled: return "coupled";
+  }
+  return "unknown";
+}
+
+// a ball/free joint's rotational coordinates are a quaternion in Simbody, not scalars
+bool isQuaternionCoordinate(const Joint& joint, int index) {
+  return (joint.kind == JointKind::Ball || joint.kind == JointKind::Free) && index < 3;
+}
+
+void checkCoordinate(const Joint& joint, int index) {
+  const Coordinate& c = joint.coordinates[index];
+  const std::string e = element("coordinate", c.name);
+  const char* unit = c.motion == MotionType::Translational ? " m" : (c.motion == MotionType::Rotational ? " rad" : "");
+  requireFinite(c.source, e, "default_value", c.default_value, unit);
+  requireFinite(c.source, e, "default_speed", c.default_speed);
+  requireFinite(c.source, e, "range min", c.range_min, unit);
+  requireFinite(c.source, e, "range max", c.range_max, unit);
+  if (c.range_min > c.range_max)
+    fail(c.source, e,
+         "range = " + quote(num(c.range_min) + " " + num(c.range_max)) +
+             ": min must be <= max");
+  if (c.clamped && (c.default_value < c.range_min || c.default_value > c.range_max))
+    fail(c.source, e,
+         "default_value = " + num(c.default_value) + unit + " is outside the range [" +
+             num(c.range_min) + ", " + num(c.range_max) + "] of a clamped coordinate");
+  const std::vector<MotionType> expected = expectedMotions(joint.kind);
+  if (joint.kind != JointKind::Custom && c.motion != expected[index])
+    fail(c.source, e,
+         std::string("motion = ") + quote(motionName(c.motion)) + ", but coordinate " +
+             std::to_string(index + 1) + " of a " + jointKindName(joint.kind) + " joint is " +
+             motionName(expected[index]));
+  if (isQuaternionCoordinate(joint, index) && c.clamped)
+    fail(c.source, e,
+         std::string("clamped = true: the rotation of a ") + jointKindName(joint.kind) +
+             " joint is a quaternion and cannot be clamped per coordinate");
+}
+
+void checkCustomAxes(const Joint& joint, const std::string& e) {
+  static const char* kAxisNames[6] = {"rotation1", "rotation2", "rotation3",
+                                      "translation1", "translation2", "translation3"};
+  std::set<std::string> own;
+  for (const Coordinate& c : joint.coordinates) own.insert(c.name);
+  std::set<std::string> used;
+  for (int a = 0; a < 6; ++a) {
+    const SpatialAxis& axis = joint.spatial[a];
+    const std::string role = kAxisNames[a];
+    if (!axis.axis.allFinite())
+      fail(joint.source, e, role + " axis = " + quote(vec(axis.axis)) + ": must be finite");
+    if (std::fabs(axis.axis.norm() - 1.0) > kUnitAxisTolerance)
+      fail(joint.source, e,
+           role + " axis = " + quote(vec(axis.axis)) + " has length " + num(axis.axis.norm()) +
+               "; must be a unit vector");
+    checkFunction(joint.source, e, role, axis.function);
+    if (!axis.coordinate.empty()) {
+      if (!own.count(axis.coordinate))
+        fail(joint.source, e,
+             role + " coordinate = " + quote(axis.coordinate) + " is not a coordinate of this joint");
+      used.insert(axis.coordinate);
+    }
+  }
+  for (const Coordinate& c : joint.coordinates)
+    if (!used.count(c.name))
+      fail(c.source, element("coordinate", c.name),
+           "is not used by any spatial axis of custom joint " + quote(joint.name) +
+               "; it would have no effect");
+  // the axes that move must be independent (rotations among themselves, translations too)
+  for (int group = 0; group < 2; ++group) {
+    Eigen::Matrix3d stacked = Eigen::Matrix3d::Zero();
+    int rows = 0;
+    for (int a = 3 * group; a < 3 * group + 3; ++a)
+      if (!joint.spatial[a].coordinate.empty()) stacked.row(rows++) = joint.spatial[a].axis.transpose();
+    if (rows < 2) continue;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(stacked.topRows(rows));
+    if (svd.singularValues()[rows - 1] < kAxisIndependenceTolerance)
+      fail(joint.source, e,
+           std::string(group == 0 ? "rotation" : "translation") +
+               " axes that carry coordinates are linearly dependent; each must add a new direction");
+  }
+}
+
+
+const char* familyName(MuscleFamily f) {
+  switch (f) {
+    case MuscleFamily::Thelen2003: return "thelen2003";
+    case MuscleFamily::Millard2012: return "millard2012";
+    case MuscleFamily::DeGrooteFregly2016: return "degroote_fregly2016";
+  }
+  return "unknown";
+}
+
+void requireUnitInterval(const SourceLocation& w, const std::string& e, const char* field, double v) {
+  requireInRange(w, e, field, v, 0.0, 1.0, true, "", "[0, 1]");
+}
+
+void requireOpenUnitInterval(const SourceLocation& w, const std::string& e, const char* field, double v) {
+  requireFinite(w, e, field, v);
+  if (!(v > 0 && v < 1)) fail(w, e, std::string(field) + " = " + num(v) + "; must be in (0, 1)");
+}
+
+void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, const std::string& e) {
+  requirePositive(w, e, "max_isometric_force", p.max_isometric_force, " N");
+  requirePositive(w, e, "optimal_fiber_length", p.optimal_fiber_length, " m");
+  requirePositive(w, e, "tendon_slack_length", p.tendon_slack_length, " m");
+  requireInRange(w, e, "pennation_angle_at_optimal", p.pennation_angle_at_optimal, 0.0, kPi / 2, false,
+                 " rad", "[0, pi/2)");
+  requirePositive(w, e, "max_contraction_velocity", p.max_contraction_velocity, " optimal fiber lengths/s");
+  requirePositive(w, e, "activation_time_constant", p.activation_time_constant, " s");
+  requirePositive(w, e, "deactivation_time_constant", p.deactivation_time_constant, " s");
+  requireInRange(w, e, "minimum_activation", p.minimum_activation, 0.0, 1.0, false, "", "[0, 1)");
+  requirePositive(w, e, "max_pennation_angle", p.max_pennation_angle, " rad");
+  if (!(p.max_pennation_angle < kPi / 2))
+    fail(w, e, "max_pennation_angle = " + num(p.max_pennation_angle) + " rad; must be < pi/2");
+  if (!(p.max_pennation_angle > p.pennation_angle_at_optimal))
+    fail(w, e, "max_pennation_angle = " + num(p.max_pennation_angle) +
+                   " rad; must be > pennation_angle_at_optimal = " + num(p.pennation_angle_at_optimal) + " rad");
+  if (p.family == MuscleFamily::Millard2012 && p.tendon == TendonModel::Elastic && p.minimum_activation <= 0 &&
+      p.millard.fiber_damping <= 0)
+    fail(w, e, std::string("minimum_activation = 0 with fiber_damping = 0: an elastic-tendon ") +
+                   familyName(p.family) + " muscle is singular at zero activation; give one of them > 0");
+
+  // Thelen (2003) curves (OpenSim Thelen2003Muscle property checks)
+  const ThelenCurveParameters& t = p.thelen;
+  requirePositive(w, e, "thelen tendon_strain_at_max_force", t.tendon_strain_at_max_force, "");
+  requirePositive(w, e, "thelen fiber_strain_at_max_passive", t.fiber_strain_at_max_passive, "");
+  requirePositive(w, e, "thelen active_force_length_width", t.active_force_length_width, "");
+  requirePositive(w, e, "thelen passive_force_length_shape", t.passive_force_length_shape, "");
+  requirePositive(w, e, "thelen force_velocity_shape", t.force_velocity_shape, "");
+  requireGreater(w, e, "thelen max_lengthening_force", t.max_lengthening_force, 1.0, "1");
+  requireFinite(w, e, "thelen fv_linear_extrapolation_threshold", t.fv_linear_extrapolation_threshold);
+  if (!(t.fv_linear_extrapolation_threshold > 0 && t.fv_linear_extrapolation_threshold <= 1))
+    fail(w, e, "thelen fv_linear_extrapolation_threshold = " + num(t.fv_linear_extrapolation_threshold) +
+                   "; must be in (0, 1]");
+
+  // Millard (2012) curves (OpenSim curve classes' property checks)
+  const MillardCurveParameters& m = p.millard;
+  requirePositive(w, e, "millard active_min_norm_fiber_length", m.active_min_norm_fiber_length, "");
+  requireGreater(w, e, "millard active_transition_norm_fiber_length", m.active_transition_norm_fiber_length,
+                 m.active_min_norm_fiber_length, "active_min_norm_fiber_length");
+  if (!(m.active_transition_norm_fiber_length < 1))
+    fail(w, e, "millard active_transition_norm_fiber_length = " + num(m.active_transition_norm_fiber_length) +
+                   "; must be < 1");
+  requireGreater(w, e, "millard active_max_norm_fiber_length", m.active_max_norm_fiber_length, 1.0, "1");
+  requireNonNegative(w, e, "millard active_shallow_ascending_slope", m.active_shallow_ascending_slope, "");
+  requireInRange(w, e, "millard active_minimum_value", m.active_minimum_value, 0.0, 1.0, false, "", "[0, 1)");
+  requireFinite(w, e, "millard passive_strain_at_zero_force", m.passive_strain_at_zero_force);
+  requireGreater(w, e, "millard passive_strain_at_one_norm_force", m.passive_strain_at_one_norm_force,
+                 m.passive_strain_at_zero_force, "passive_strain_at_zero_force");
+  const double passive_span = m.passive_strain_at_one_norm_force - m.passive_strain_at_zero_force;
+  requireGreater(w, e, "millard passive_stiffness_at_one_norm_force", m.passive_stiffness_at_one_norm_force,
+                 1.0 / passive_span, "1 / (strain_at_one_norm_force - strain_at_zero_force)");
+  requireNonNegative(w, e, "millard passive_stiffness_at_low_force", m.passive_stiffness_at_low_force, "");
+  if (!(m.passive_stiffness_at_low_force < m.passive_stiffness_at_one_norm_force))
+    fail(w, e, "millard passive_stiffness_at_low_force = " + num(m.passive_stiffness_at_low_force) +
+                   "; must be < passive_stiffness_at_one_norm_force = " + num(m.passive_stiffness_at_one_norm_force));
+  requireUnitInterval(w, e, "millard passive_curviness", m.passive_curviness);
+  requireNonNegative(w, e, "millard fv_concentric_slope_at_vmax", m.fv_concentric_slope_at_vmax, "");
+  requireGreater(w, e, "millard fv_concentric_slope_near_vmax", m.fv_concentric_slope_near_vmax,
+                 m.fv_concentric_slope_at_vmax, "fv_concentric_slope_at_vmax");
+  if (!(m.fv_concentric_slope_near_vmax < 1))
+    fail(w, e, "millard fv_concentric_slope_near_vmax = " + num(m.fv_concentric_slope_near_vmax) + "; must be < 1");
+  requireGreater(w, e, "millard fv_isometric_slope", m.fv_isometric_slope, 1.0, "1");
+  requireGreater(w, e, "millard fv_max_eccentric_force", m.fv_max_eccentric_force, 1.0, "1");
+  requireNonNegative(w, e, "millard fv_eccentric_slope_at_vmax", m.fv_eccentric_slope_at_vmax, "");
+  requireGreater(w, e, "millard fv_eccentric_slope_near_vmax", m.fv_eccentric_slope_near_vmax,
+                 m.fv_eccentric_slope_at_vmax, "fv_eccentric_slope_at_vmax");
+  if (!(m.fv_eccentric_slope_near_vmax < m.fv_max_eccentric_force - 1))
+    fail(w, e, "millard fv_eccentric_slope_near_vmax = " + num(m.fv_eccentric_slope_near_vmax) +
+                   "; must be < fv_max_eccentric_force - 1 = " + num(m.fv_max_eccentric_force - 1));
+  requireUnitInterval(w, e, "millard fv_concentric_curviness", m.fv_concentric_curviness);
+  requireUnitInterval(w, e, "millard fv_eccentric_curviness", m.fv_eccentric_curviness);
+  requirePositive(w, e, "millard tendon_strain_at_one_norm_force", m.tendon_strain_at_one_norm_force, "");
+  requireGreater(w, e, "millard tendon_stiffness_at_one_norm_force", m.tendon_stiffness_at_one_norm_force,
+                 1.0 / m.tendon_strain_at_one_norm_force, "1 / tendon_strain_at_one_norm_force");
+  requireOpenUnitInterval(w, e, "millard tendon_norm_force_at_toe_end", m.tendon_norm_force_at_toe_end);
+  requireUnitInterval(w, e, "millard tendon_curviness", m.tendon_curviness);
+  requireNonNegative(w, e, "millard fiber_damping", m.fiber_damping, "");
+}
+
+}  // namespace
+
+const char* jointKindName(JointKind kind) {
+  switch (kind) {
+    case JointKind::Weld: return "weld";
+    case JointKind::Pin: return "pin";
+    case JointKind::Slider: return "slider";
+    case JointKind::Universal: return "universal";
+    case JointKind::Ball: return "ball";
+    case JointKind::Planar: return "planar";
+    case JointKind::Free: return "free";
+    case JointKind::Custom: return "custom";
+  }
+  return "unknown";
+}
+
+int jointKindCoordinateCount(JointKind kind) {
+  switch (kind) {
+    case JointKind::Weld: return 0;
+    case JointKind::Pin: return 1;
+    case JointKind::Slider: return 1;
+    case JointKind::Universal: return 2;
+    case JointKind::Ball: return 3;
+    case JointKind::Planar: return 3;
+    case JointKind::Free: return 6;
+    case JointKind::Custom: return -1;
+  }
+  return -1;
+}
+
+Model::Model(ModelData data) {
+  const ModelData& d = data;
+  const std::string model_element = element("myospace_model", d.name);
+  requireFinite(d.source, model_element, "gravity", d.gravity);
+
+  // ---- bodies: names unique, physical mass properties ----
+  m_body_index["ground"] = 0;
+  for (size_t i = 0; i < d.bodies.size(); ++i) {
+    const Body& b = d.bodies[i];
+    if (b.name.empty()) fail(b.source, "<body>", "name is empty");
+    if (b.name == "ground")
+      fail(b.source, element("body", b.name), "\"ground\" is implicit and cannot be defined");
+    if (!m_body_index.emplace(b.name, static_cast<int>(i) + 1).second)
+      fail(b.source, element("body", b.name), "a body with this name is already defined");
+    checkBody(b);
+  }
+  auto bodyExists = [&](const std::string& name) { return m_body_index.count(name) > 0; };
+
+  // ---- joints: names, bodies, coordinates ----
+  std::map<std::string, const Coordinate*> coordinate_by_name;
+  std::map<std::string, std::pair<const Joint*, int>> coordinate_owner;
+  for (size_t ji = 0; ji < d.joints.size(); ++ji) {
+    const Joint& j = d.joints[ji];
+    const std::string e = element("joint", j.name);
+    if (j.name.empty()) fail(j.source, "<joint>", "name is empty");
+    if (!m_joint_index.emplace(j.name, static_cast<int>(ji)).second)
+      fail(j.source, e, "a joint with this name is already defined");
+    if (!bodyExists(j.parent_body))
+      fail(j.source, e, "parent_body = " + quote(j.parent_body) + " is not a body");
+    if (!bodyExists(j.child_body))
+      fail(j.source, e, "child_body = " + quote(j.child_body) + " is not a body");
+    if (j.child_body == "ground")
+      fail(j.source, e, "child_body = \"ground\": ground is fixed and cannot be moved by a joint");
+    if (j.parent_body == j.child_body)
+      fail(j.source, e, "parent_body = child_body = " + quote(j.child_body) + ": a body cannot be jointed to itself");
+    checkFrame(j.source, e, "frame_in_parent", j.frame_in_parent);
+    checkFrame(j.source, e, "frame_in_child", j.frame_in_child);
+    const int count = static_cast<int>(j.coordinates.size());
+    const int expected = jointKindCoordinateCount(j.kind);
+    if (expected >= 0 && count != expected)
+      fail(j.source, e,
+           std::string("a ") + jointKindName(j.kind) + " joint has " + std::to_string(expected) +
+               " coordinate(s), but " + std::to_string(count) + " are given");
+    if (j.kind == JointKind::Custom && (count < 1 || count > 6))
+      fail(j.source, e, "a custom joint has 1 to 6 coordinates, but " + std::to_string(count) + " are given");
+    for (int ci = 0; ci < count; ++ci) {
+      const Coordinate& c = j.coordinates[ci];
+      if (c.name.empty()) fail(c.source, "<coordinate>", "name is empty (in joint " + quote(j.name) + ")");
+      if (!coordinate_by_name.emplace(c.name, &c).second)
+        fail(c.source, element("coordinate", c.name), "a coordinate with this name is already defined");
+      coordinate_owner[c.name] = {&j, ci};
+      checkCoordinate(j, ci);
+      m_coordinate_index[c.name] = static_cast<int>(m_coordinate_names.size());
+      m_coordinate_names.push_back(c.name);
+      m_coordinate_refs.push_back({static_cast<int>(ji), ci});
+    }
+    if (j.kind == JointKind::Ball || j.kind == JointKind::Free) {
+      const bool first = j.coordinates[0].locked;
+      for (int ci = 1; ci < 3; ++ci)
+        if (j.coordinates[ci].locked != first)
+          fail(j.coordinates[ci].source, element("coordinate", j.coordinates[ci].name),
+               std::string("locked = ") + (j.coordinates[ci].locked ? "true" : "false") +
+                   ", but the joint's first rotational coordinate has locked = " +
+                   (first ? "true" : "false") + ": a " + jointKindName(j.kind) +
+                   " joint's rotation is locked as a whole");
+    }
+    if (j.kind == JointKind::Custom) checkCustomAxes(j, e);
+  }
+
+  // ---- topology: every body moved by exactly one joint, a tree rooted at ground ----
+  for (size_t ji = 0; ji < d.joints.size(); ++ji) {
+    const Joint& j = d.joints[ji];
+    const auto inserted = m_joint_of_body.emplace(j.child_body, static_cast<int>(ji));
+    if (!inserted.second) {
+      const Joint& first = d.joints[inserted.first->second];
+      fail(j.source, element("joint", j.name),
+           "child_body = " + quote(j.child_body) + " is already moved by joint " + quote(first.name) +
+               " (" + first.source.prefix() +
+               "...); every body has exactly one joint to its parent. To close a kinematic "
+               "loop use a <weld> or <point> constraint instead of a second joint");
+    }
+  }
+  for (const Body& b : d.bodies)
+    if (!m_joint_of_body.count(b.name))
+      fail(b.source, element("body", b.name),
+           "is not moved by any joint; every body needs exactly one joint to its parent (use a "
+           "weld joint to fix it)");
+  for (const Body& b : d.bodies) {
+    // follow parents toward ground; more steps than bodies means a loop
+    std::string current = b.name;
+    for (size_t steps = 0; current != "ground"; ++steps) {
+      const Joint& j = d.joints[m_joint_of_body.at(current)];
+      if (steps > d.bodies.size())
+        fail(j.source, element("joint", j.name),
+             "joints form a loop that does not reach ground (through body " + quote(current) +
+                 "); the joints must form a tree rooted at ground. To close a kinematic loop "
+                 "use a <weld> or <point> constraint instead of a joint");
+      current = j.parent_body;
+    }
+  }
+  // parent before child: breadth-first from ground
+  {
+    std::vector<std::string> frontier{"ground"};
+    while (!frontier.empty()) {
+      std::vector<std::string> next;
+      for (const std::string& parent : frontier)
+        for (size_t ji = 0; ji < d.joints.size(); ++ji)
+          if (d.joints[ji].parent_body == parent) {
+            m_joint_order.push_back(static_cast<int>(ji));
+            next.push_back(d.joints[ji].child_body);
+          }
+      frontier.swap(next);
+    }
+    MYO_DEMAND(m_joint_order.size() == d.joints.size(), "tree check missed a joint");
+  }
+
+  // ---- constraints ----
+  std::set<std::string> constraint_names;
+  auto addConstraintName = [&](const std::string& tag, const std::string& name, const SourceLocation& w) {
+    if (name.empty()) fail(w, "<" + tag + ">", "name is empty");
+    if (!constraint_names.insert(name).second)
+      fail(w, element(tag, name), "a constraint with this name is already defined");
+  };
+  std::map<std::string, std::string> coupled_by;  // dependent -> coupler name
+  for (const CoordinateCouplerConstraint& k : d.couplers) {
+    const std::string e = element("coupler", k.name);
+    addConstraintName("coupler", k.name, k.source);
+    for (const auto& [field, coordinate] :
+         {std::pair<const char*, const std::string&>{"dependent", k.dependent},
+          std::pair<const char*, const std::string&>{"independent", k.independent}}) {
+      if (!coordinate_by_name.count(coordinate))
+        fail(k.source, e, std::string(field) + " = " + quote(coordinate) + " is not a coordinate");
+      const auto& owner = coordinate_owner.at(coordinate);
+      if (isQuaternionCoordinate(*owner.first, owner.second))
+        fail(k.source, e,
+             std::string(field) + " = " + quote(coordinate) + " is a rotational coordinate of " +
+                 jointKindName(owner.first->kind) + " joint " + quote(owner.first->name) +
+                 " (a quaternion), which cannot be coupled");
+    }
+    if (k.dependent == k.independent)
+      fail(k.source, e, "dependent = independent = " + quote(k.dependent) + ": a coordinate cannot be coupled to itself");
+    if (coordinate_by_name.at(k.dependent)->locked)
+      fail(k.source, e, "dependent = " + quote(k.dependent) + " is locked; a locked coordinate cannot also be coupled");
+    if (!coupled_by.emplace(k.dependent, k.name).second)
+      fail(k.source, e,
+           "dependent = " + quote(k.dependent) + " is already the dependent of coupler " +
+               quote(coupled_by.at(k.dependent)) + "; a coordinate can be driven by one coupler only");
+    checkFunction(k.source, e, "function", k.function);
+  }
+  for (const CoordinateCouplerConstraint& k : d.couplers) {
+    // follow independent -> its own coupler; returning to the start is a cycle
+    std::string current = k.independent;
+    for (size_t steps = 0; coupled_by.count(current); ++steps) {
+      if (current == k.dependent || steps > d.couplers.size())
+        fail(k.source, element("coupler", k.name),
+             "dependent = " + quote(k.dependent) +
+                 " is part of a cycle of couplers (it depends on itself through " + quote(current) + ")");
+      const std::string& via = coupled_by.at(current);
+      for (const CoordinateCouplerConstraint& other : d.couplers)
+        if (other.name == via) current = other.independent;
+    }
+  }
+  for (const WeldConstraint& w : d.welds) {
+    const std::string e = element("weld", w.name);
+    addConstraintName("weld", w.name, w.source);
+    if (!bodyExists(w.body1)) fail(w.source, e, "body1 = " + quote(w.body1) + " is not a body");
+    if (!bodyExists(w.body2)) fail(w.source, e, "body2 = " + quote(w.body2) + " is not a body");
+    if (w.body1 == w.body2) fail(w.source, e, "body1 = body2 = " + quote(w.body1) + ": a body cannot be welded to itself");
+    checkFrame(w.source, e, "frame1", w.frame1);
+    checkFrame(w.source, e, "frame2", w.frame2);
+  }
+  for (const PointConstraint& p : d.points) {
+    const std::string e = element("point", p.name);
+    addConstraintName("point", p.name, p.source);
+    if (!bodyExists(p.body1)) fail(p.source, e, "body1 = " + quote(p.body1) + " is not a body");
+    if (!bodyExists(p.body2)) fail(p.source, e, "body2 = " + quote(p.body2) + " is not a body");
+    if (p.body1 == p.body2) fail(p.source, e, "body1 = body2 = " + quote(p.body1) + ": a body cannot be constrained to itself");
+    requireFinite(p.source, e, "point1", p.point1);
+    requireFinite(p.source, e, "point2", p.point2);
+  }
+
+  // ---- stations ----
+  for (size_t i = 0; i < d.stations.size(); ++i) {
+    const Station& s = d.stations[i];
+    const std::string e = element("station", s.name);
+    if (s.name.empty()) fail(s.source, "<station>", "name is empty");
+    if (!m_station_index.emplace(s.name, static_cast<int>(i)).second)
+      fail(s.source, e, "a station with this name is already defined");
+    if (!bodyExists(s.body)) fail(s.source, e, "body = " + quote(s.body) + " is not a body");
+    requireFinite(s.source, e, "location", s.location);
+  }
+
+  // ---- muscles ----
+  auto scalarCoordinate = [&](const SourceLocation& w, const std::string& e, const std::string& field,
+                              const std::string& name) {
+    if (!coordinate_by_name.count(name)) fail(w, e, field + " = " + quote(name) + " is not a coordinate");
+    const auto& owner = coordinate_owner.at(name);
+    if (isQuaternionCoordinate(*owner.first, owner.second))
+      fail(w, e,
+           field + " = " + quote(name) + " is a rotational coordinate of " +
+               jointKindName(owner.first->kind) + " joint " + quote(owner.first->name) +
+               " (a quaternion), which has no scalar value to depend on");
+  };
+  for (size_t i = 0; i < d.muscles.size(); ++i) {
+    const Muscle& m = d.muscles[i];
+    const std::string e = element("muscle", m.name);
+    if (m.name.empty()) fail(m.source, "<muscle>", "name is empty");
+    if (!m_muscle_index.emplace(m.name, static_cast<int>(i)).second)
+      fail(m.source, e, "a muscle with this name is already defined");
+    checkMuscleParameters(m.parameters, m.source, e);
+    const std::vector<PathPoint>& points = m.path.points;
+    if (points.size() < 2)
+      fail(m.source, e, "path has " + std::to_string(points.size()) + " point(s); needs at least 2 (origin and insertion)");
+    for (size_t pi = 0; pi < points.size(); ++pi) {
+      const PathPoint& p = points[pi];
+      const char* tag = p.kind == PathPointKind::Fixed ? "fixed_point"
+                        : p.kind == PathPointKind::Via ? "via_point" : "moving_point";
+      const std::string pe = p.name.empty() ? std::string("<") + tag + ">" : element(tag, p.name);
+      const SourceLocation& w = p.source.line > 0 || !p.source.file.empty() ? p.source : m.source;
+      if (!bodyExists(p.body)) fail(w, pe, "body = " + quote(p.body) + " is not a body");
+      requireFinite(w, pe, "location", p.location);
+      if (p.kind == PathPointKind::Via) {
+        if (pi == 0 || pi + 1 == points.size())
+          fail(w, pe, std::string("a via point cannot be the ") + (pi == 0 ? "origin" : "insertion") +
+                          " of muscle " + quote(m.name) + "; the path ends must always be active");
+        scalarCoordinate(w, pe, "coordinate", p.coordinate);
+        requireFinite(w, pe, "range min", p.range_min);
+        requireFinite(w, pe, "range max", p.range_max);
+        if (p.range_min > p.range_max)
+          fail(w, pe, "range = " + quote(num(p.range_min) + " " + num(p.range_max)) + ": min must be <= max");
+      }
+      if (p.kind == PathPointKind::Moving) {
+        static const char* kAxis[3] = {"x", "y", "z"};
+        for (int a = 0; a < 3; ++a) {
+          if (p.moving_coordinate[a].empty()) continue;
+          scalarCoordinate(w, pe, std::string(kAxis[a]) + " coordinate", p.moving_coordinate[a]);
+          checkFunction(w, pe, std::string(kAxis[a]), p.moving_function[a]);
+        }
+      }
+    }
+  }
+
+  m_data = std::make_shared<const ModelData>(std::move(data));
+}
+
+const Coordinate& Model::coordinate(int index) const {
+  MYO_DEMAND(index >= 0 && index < numCoordinates(), "coordinate index out of range");
+  const CoordinateRef& ref = m_coordinate_refs[index];
+  return m_data->joints[ref.joint].coordinates[ref.index];
+}
+
+namespace {
+int findIn(const std::map<std::string, int>& map, const std::string& name) {
+  const auto it = map.find(name);
+  return it == map.end() ? -1 : it->second;
+}
+}  // namespace
+
+int Model::findCoordinateIndex(const std::string& name) const { return findIn(m_coordinate_index, name); }
+int Model::findBodyIndex(const std::string& name) const { return findIn(m_body_index, name); }
+int Model::findJointIndex(const std::string& name) const { return findIn(m_joint_index, name); }
+int Model::findMuscleIndex(const std::string& name) const { return findIn(m_muscle_index, name); }
+int Model::findStationIndex(const std::string& name) const { return findIn(m_station_index, name); }
+int Model::findJointOfBody(const std::string& body) const { return findIn(m_joint_of_body, body); }
+
+}  // namespace myospace

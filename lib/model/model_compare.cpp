@@ -1,0 +1,245 @@
+/// @file model_compare.cpp
+/// Field-by-field comparison of ModelData; reports the first difference.
+
+#include "model/model_compare.h"
+
+#include <sstream>
+
+namespace myospace {
+namespace {
+
+// Collects the path of the field being compared and stops at the first difference.
+class Comparer {
+ public:
+  bool different() const { return !m_difference.empty(); }
+  const std::string& difference() const { return m_difference; }
+
+  void field(const std::string& where, double a, double b) {
+    // exact: a written-then-read number is bit-identical (formatNumber round-trips)
+    if (!different() && !(a == b) && !(a != a && b != b))
+      m_difference = where + ": " + detail::formatNumber(a) + " vs " + detail::formatNumber(b);
+  }
+  void field(const std::string& where, const Vec3& a, const Vec3& b) {
+    for (int i = 0; i < 3; ++i) field(where + "[" + std::to_string(i) + "]", a[i], b[i]);
+  }
+  void field(const std::string& where, const std::string& a, const std::string& b) {
+    if (!different() && a != b) m_difference = where + ": \"" + a + "\" vs \"" + b + "\"";
+  }
+  void field(const std::string& where, bool a, bool b) {
+    if (!different() && a != b)
+      m_difference = where + ": " + (a ? "true" : "false") + " vs " + (b ? "true" : "false");
+  }
+  template <typename Enum>
+  void enumField(const std::string& where, Enum a, Enum b) {
+    if (!different() && a != b)
+      m_difference = where + ": " + std::to_string(static_cast<int>(a)) + " vs " +
+                     std::to_string(static_cast<int>(b)) + " (enum values)";
+  }
+  void count(const std::string& where, size_t a, size_t b) {
+    if (!different() && a != b)
+      m_difference = where + ": " + std::to_string(a) + " vs " + std::to_string(b) + " entries";
+  }
+  void function(const std::string& where, const Function& a, const Function& b) {
+    if (different()) return;
+    if (a.kind() != b.kind()) {
+      m_difference = where + ": <" + std::string(functionKindName(a.kind())) + "> vs <" +
+                     functionKindName(b.kind()) + ">";
+      return;
+    }
+    numbers(where + ".x", a.x(), b.x());
+    numbers(where + ".y", a.y(), b.y());
+    numbers(where + ".coefficients", a.coefficients(), b.coefficients());
+  }
+  void numbers(const std::string& where, const std::vector<double>& a, const std::vector<double>& b) {
+    count(where, a.size(), b.size());
+    for (size_t i = 0; i < a.size() && !different(); ++i) field(where + "[" + std::to_string(i) + "]", a[i], b[i]);
+  }
+  void frame(const std::string& where, const FrameOffset& a, const FrameOffset& b) {
+    field(where + ".position", a.position, b.position);
+    field(where + ".orientation", a.orientation, b.orientation);
+  }
+
+ private:
+  std::string m_difference;
+};
+
+std::string item(const char* list, size_t i, const std::string& name) {
+  return std::string(list) + "[" + std::to_string(i) + "] \"" + name + "\"";
+}
+
+void compareParameters(Comparer& c, const std::string& w, const MuscleParameters& a, const MuscleParameters& b) {
+  c.enumField(w + ".family", a.family, b.family);
+  c.enumField(w + ".activation_law", a.activation_law, b.activation_law);
+  c.enumField(w + ".tendon", a.tendon, b.tendon);
+  c.field(w + ".max_isometric_force", a.max_isometric_force, b.max_isometric_force);
+  c.field(w + ".optimal_fiber_length", a.optimal_fiber_length, b.optimal_fiber_length);
+  c.field(w + ".tendon_slack_length", a.tendon_slack_length, b.tendon_slack_length);
+  c.field(w + ".pennation_angle_at_optimal", a.pennation_angle_at_optimal, b.pennation_angle_at_optimal);
+  c.field(w + ".max_contraction_velocity", a.max_contraction_velocity, b.max_contraction_velocity);
+  c.field(w + ".activation_time_constant", a.activation_time_constant, b.activation_time_constant);
+  c.field(w + ".deactivation_time_constant", a.deactivation_time_constant, b.deactivation_time_constant);
+  c.field(w + ".minimum_activation", a.minimum_activation, b.minimum_activation);
+  c.field(w + ".max_pennation_angle", a.max_pennation_angle, b.max_pennation_angle);
+  const ThelenCurveParameters &ta = a.thelen, &tb = b.thelen;
+  const std::string t = w + ".thelen.";
+  c.field(t + "tendon_strain_at_max_force", ta.tendon_strain_at_max_force, tb.tendon_strain_at_max_force);
+  c.field(t + "fiber_strain_at_max_passive", ta.fiber_strain_at_max_passive, tb.fiber_strain_at_max_passive);
+  c.field(t + "active_force_length_width", ta.active_force_length_width, tb.active_force_length_width);
+  c.field(t + "passive_force_length_shape", ta.passive_force_length_shape, tb.passive_force_length_shape);
+  c.field(t + "force_velocity_shape", ta.force_velocity_shape, tb.force_velocity_shape);
+  c.field(t + "max_lengthening_force", ta.max_lengthening_force, tb.max_lengthening_force);
+  c.field(t + "fv_linear_extrapolation_threshold", ta.fv_linear_extrapolation_threshold,
+          tb.fv_linear_extrapolation_threshold);
+  const MillardCurveParameters &ma = a.millard, &mb = b.millard;
+  const std::string m = w + ".millard.";
+#define MYO_COMPARE_MILLARD(f) c.field(m + #f, ma.f, mb.f)
+  MYO_COMPARE_MILLARD(active_min_norm_fiber_length);
+  MYO_COMPARE_MILLARD(active_transition_norm_fiber_length);
+  MYO_COMPARE_MILLARD(active_max_norm_fiber_length);
+  MYO_COMPARE_MILLARD(active_shallow_ascending_slope);
+  MYO_COMPARE_MILLARD(active_minimum_value);
+  MYO_COMPARE_MILLARD(passive_strain_at_zero_force);
+  MYO_COMPARE_MILLARD(passive_strain_at_one_norm_force);
+  MYO_COMPARE_MILLARD(passive_stiffness_at_low_force);
+  MYO_COMPARE_MILLARD(passive_stiffness_at_one_norm_force);
+  MYO_COMPARE_MILLARD(passive_curviness);
+  MYO_COMPARE_MILLARD(fv_concentric_slope_at_vmax);
+  MYO_COMPARE_MILLARD(fv_concentric_slope_near_vmax);
+  MYO_COMPARE_MILLARD(fv_isometric_slope);
+  MYO_COMPARE_MILLARD(fv_eccentric_slope_at_vmax);
+  MYO_COMPARE_MILLARD(fv_eccentric_slope_near_vmax);
+  MYO_COMPARE_MILLARD(fv_max_eccentric_force);
+  MYO_COMPARE_MILLARD(fv_concentric_curviness);
+  MYO_COMPARE_MILLARD(fv_eccentric_curviness);
+  MYO_COMPARE_MILLARD(tendon_strain_at_one_norm_force);
+  MYO_COMPARE_MILLARD(tendon_stiffness_at_one_norm_force);
+  MYO_COMPARE_MILLARD(tendon_norm_force_at_toe_end);
+  MYO_COMPARE_MILLARD(tendon_curviness);
+  MYO_COMPARE_MILLARD(fiber_damping);
+#undef MYO_COMPARE_MILLARD
+}
+
+}  // namespace
+
+bool sameModel(const ModelData& a, const ModelData& b, std::string* first_difference) {
+  Comparer c;
+  c.field("name", a.name, b.name);
+  c.field("gravity", a.gravity, b.gravity);
+
+  c.count("bodies", a.bodies.size(), b.bodies.size());
+  for (size_t i = 0; i < a.bodies.size() && !c.different(); ++i) {
+    const Body &x = a.bodies[i], &y = b.bodies[i];
+    const std::string w = item("bodies", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".mass", x.mass, y.mass);
+    c.field(w + ".mass_center", x.mass_center, y.mass_center);
+    c.field(w + ".inertia_moments", x.inertia_moments, y.inertia_moments);
+    c.field(w + ".inertia_products", x.inertia_products, y.inertia_products);
+  }
+
+  c.count("joints", a.joints.size(), b.joints.size());
+  for (size_t i = 0; i < a.joints.size() && !c.different(); ++i) {
+    const Joint &x = a.joints[i], &y = b.joints[i];
+    const std::string w = item("joints", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.enumField(w + ".kind", x.kind, y.kind);
+    c.field(w + ".parent_body", x.parent_body, y.parent_body);
+    c.field(w + ".child_body", x.child_body, y.child_body);
+    c.frame(w + ".frame_in_parent", x.frame_in_parent, y.frame_in_parent);
+    c.frame(w + ".frame_in_child", x.frame_in_child, y.frame_in_child);
+    c.count(w + ".coordinates", x.coordinates.size(), y.coordinates.size());
+    for (size_t k = 0; k < x.coordinates.size() && !c.different(); ++k) {
+      const Coordinate &p = x.coordinates[k], &q = y.coordinates[k];
+      const std::string v = w + "." + item("coordinates", k, p.name);
+      c.field(v + ".name", p.name, q.name);
+      c.enumField(v + ".motion", p.motion, q.motion);
+      c.field(v + ".default_value", p.default_value, q.default_value);
+      c.field(v + ".default_speed", p.default_speed, q.default_speed);
+      c.field(v + ".range_min", p.range_min, q.range_min);
+      c.field(v + ".range_max", p.range_max, q.range_max);
+      c.field(v + ".clamped", p.clamped, q.clamped);
+      c.field(v + ".locked", p.locked, q.locked);
+    }
+    // spatial axes mean something for custom joints only
+    if (x.kind == JointKind::Custom && y.kind == JointKind::Custom)
+      for (int k = 0; k < 6 && !c.different(); ++k) {
+        const std::string v = w + ".spatial[" + std::to_string(k) + "]";
+        c.field(v + ".axis", x.spatial[k].axis, y.spatial[k].axis);
+        c.field(v + ".coordinate", x.spatial[k].coordinate, y.spatial[k].coordinate);
+        c.function(v + ".function", x.spatial[k].function, y.spatial[k].function);
+      }
+  }
+
+  c.count("couplers", a.couplers.size(), b.couplers.size());
+  for (size_t i = 0; i < a.couplers.size() && !c.different(); ++i) {
+    const CoordinateCouplerConstraint &x = a.couplers[i], &y = b.couplers[i];
+    const std::string w = item("couplers", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".dependent", x.dependent, y.dependent);
+    c.field(w + ".independent", x.independent, y.independent);
+    c.function(w + ".function", x.function, y.function);
+  }
+  c.count("welds", a.welds.size(), b.welds.size());
+  for (size_t i = 0; i < a.welds.size() && !c.different(); ++i) {
+    const WeldConstraint &x = a.welds[i], &y = b.welds[i];
+    const std::string w = item("welds", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".body1", x.body1, y.body1);
+    c.field(w + ".body2", x.body2, y.body2);
+    c.frame(w + ".frame1", x.frame1, y.frame1);
+    c.frame(w + ".frame2", x.frame2, y.frame2);
+  }
+  c.count("points", a.points.size(), b.points.size());
+  for (size_t i = 0; i < a.points.size() && !c.different(); ++i) {
+    const PointConstraint &x = a.points[i], &y = b.points[i];
+    const std::string w = item("points", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".body1", x.body1, y.body1);
+    c.field(w + ".body2", x.body2, y.body2);
+    c.field(w + ".point1", x.point1, y.point1);
+    c.field(w + ".point2", x.point2, y.point2);
+  }
+  c.count("stations", a.stations.size(), b.stations.size());
+  for (size_t i = 0; i < a.stations.size() && !c.different(); ++i) {
+    const Station &x = a.stations[i], &y = b.stations[i];
+    const std::string w = item("stations", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".body", x.body, y.body);
+    c.field(w + ".location", x.location, y.location);
+  }
+
+  c.count("muscles", a.muscles.size(), b.muscles.size());
+  for (size_t i = 0; i < a.muscles.size() && !c.different(); ++i) {
+    const Muscle &x = a.muscles[i], &y = b.muscles[i];
+    const std::string w = item("muscles", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    compareParameters(c, w, x.parameters, y.parameters);
+    c.enumField(w + ".path.interpolation", x.path.interpolation, y.path.interpolation);
+    c.count(w + ".path.points", x.path.points.size(), y.path.points.size());
+    for (size_t k = 0; k < x.path.points.size() && !c.different(); ++k) {
+      const PathPoint &p = x.path.points[k], &q = y.path.points[k];
+      const std::string v = w + ".path." + item("points", k, p.name);
+      c.field(v + ".name", p.name, q.name);
+      c.field(v + ".body", p.body, q.body);
+      c.enumField(v + ".kind", p.kind, q.kind);
+      c.field(v + ".location", p.location, q.location);
+      if (p.kind == PathPointKind::Via) {
+        c.field(v + ".coordinate", p.coordinate, q.coordinate);
+        c.field(v + ".range_min", p.range_min, q.range_min);
+        c.field(v + ".range_max", p.range_max, q.range_max);
+      }
+      if (p.kind == PathPointKind::Moving)
+        for (int axis = 0; axis < 3; ++axis) {
+          const std::string u = v + ".moving[" + std::to_string(axis) + "]";
+          c.field(u + ".coordinate", p.moving_coordinate[axis], q.moving_coordinate[axis]);
+          if (!p.moving_coordinate[axis].empty())
+            c.function(u + ".function", p.moving_function[axis], q.moving_function[axis]);
+        }
+    }
+  }
+
+  if (c.different() && first_difference) *first_difference = c.difference();
+  return !c.different();
+}
+
+}  // namespace myospace

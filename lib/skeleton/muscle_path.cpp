@@ -1,0 +1,498 @@
+/// @file muscle_path.cpp
+/// Muscle path geometry and the analytic muscle Jacobian (see muscle_path.h).
+///
+/// References:
+/// - De Sapio V, Warren J, Khatib O, Delp S (2005) Simulating the task-level control of
+///   human motion: a methodology and framework for implementation. The Visual Computer
+///   21(5):289-302. doi:10.1007/s00371-005-0284-4 (Eq 2, Fig 11).
+/// - Catmull E, Rom R (1974) A class of local interpolating splines. In: Computer Aided
+///   Geometric Design, Academic Press, pp 317-326 (uniform spline, tension 1/2).
+/// Deviations: the paper leaves the spline's end conditions and length quadrature open;
+/// we use reflected ghost end points and a fixed composite Gauss-Legendre rule.
+
+#include "skeleton/muscle_path.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "common/error.h"
+
+namespace myospace {
+namespace {
+
+// 16-point Gauss-Legendre rule on [-1, 1]: the non-negative nodes and their weights
+// (Abramowitz & Stegun Table 25.4); the rule is symmetric.
+constexpr int kGaussHalf = 8;
+constexpr double kGaussNodes[kGaussHalf] = {
+    0.0950125098376374402, 0.2816035507792589132, 0.4580167776572273863,
+    0.6178762444026437484, 0.7554044083550030339, 0.8656312023878317439,
+    0.9445750230732325761, 0.9894009349916499326};
+constexpr double kGaussWeights[kGaussHalf] = {
+    0.1894506104550684963, 0.1826034150449235889, 0.1691565193950025382,
+    0.1495959888165767321, 0.1246289712555338721, 0.0951585116824927848,
+    0.0622535239386478929, 0.0271524594117540949};
+static_assert(kCatmullRomNodesPerPanel == 2 * kGaussHalf, "rule table is the 16-point rule");
+
+// Catmull-Rom segment from its four control points: C'(t) = a + b t + c t^2.
+struct SegmentTangent {
+  Vec3 a, b, c;
+};
+
+SegmentTangent tangentCoefficients(const Vec3& q0, const Vec3& q1, const Vec3& q2, const Vec3& q3) {
+  return {0.5 * (q2 - q0), 2.0 * q0 - 5.0 * q1 + 4.0 * q2 - q3,
+          1.5 * (-q0 + 3.0 * q1 - 3.0 * q2 + q3)};
+}
+
+// Control points of segment k with reflected ghost ends (Q_{-1} = 2P_0 - P_1,
+// Q_n = 2P_{n-1} - P_{n-2}).
+void segmentControlPoints(const Vec3* p, int n, int k, Vec3& q0, Vec3& q1, Vec3& q2, Vec3& q3) {
+  q1 = p[k];
+  q2 = p[k + 1];
+  q0 = k == 0 ? Vec3(2.0 * p[0] - p[1]) : p[k - 1];
+  q3 = k + 2 < n ? p[k + 2] : Vec3(2.0 * p[n - 1] - p[n - 2]);
+}
+
+// Sum of (w / |C'|) t^m over the quadrature nodes, m = 0..4, and the length.
+struct SegmentSums {
+  double length = 0;
+  double s[5] = {0, 0, 0, 0, 0};
+};
+
+SegmentSums integrateSegment(const SegmentTangent& tan) {
+  SegmentSums out;
+  const double panel_width = 1.0 / kCatmullRomPanels;
+  for (int panel = 0; panel < kCatmullRomPanels; ++panel) {
+    const double mid = (panel + 0.5) * panel_width;
+    for (int node = 0; node < kCatmullRomNodesPerPanel; ++node) {
+      const int h = node < kGaussHalf ? kGaussHalf - 1 - node : node - kGaussHalf;
+      const double x = node < kGaussHalf ? -kGaussNodes[h] : kGaussNodes[h];
+      const double t = mid + 0.5 * panel_width * x;
+      const double w = 0.5 * panel_width * kGaussWeights[h];
+      const Vec3 v = tan.a + t * (tan.b + t * tan.c);
+      const double speed = v.norm();
+      out.length += w * speed;
+      // a node exactly at a cusp (C' = 0) has no direction: it contributes no gradient
+      if (speed > 0) {
+        const double f = w / speed;
+        out.s[0] += f;
+        out.s[1] += f * t;
+        out.s[2] += f * t * t;
+        out.s[3] += f * t * t * t;
+        out.s[4] += f * t * t * t * t;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double calcCatmullRomLength(const Vec3* points, int count, Vec3* gradient) {
+  MYO_DEMAND(count >= 2, "a path needs at least two points");
+  for (int j = 0; j < count; ++j) gradient[j].setZero();
+  double length = 0;
+  for (int k = 0; k + 1 < count; ++k) {
+    Vec3 q0, q1, q2, q3;
+    segmentControlPoints(points, count, k, q0, q1, q2, q3);
+    const SegmentTangent tan = tangentCoefficients(q0, q1, q2, q3);
+    const SegmentSums sums = integrateSegment(tan);
+    length += sums.length;
+    // dl/da = sum w C'/|C'|, dl/db = sum w t C'/|C'|, dl/dc = sum w t^2 C'/|C'|
+    const double* s = sums.s;
+    const Vec3 dl_da = s[0] * tan.a + s[1] * tan.b + s[2] * tan.c;
+    const Vec3 dl_db = s[1] * tan.a + s[2] * tan.b + s[3] * tan.c;
+    const Vec3 dl_dc = s[2] * tan.a + s[3] * tan.b + s[4] * tan.c;
+    // chain rule through a, b, c to the control points
+    const Vec3 dq0 = -0.5 * dl_da + 2.0 * dl_db - 1.5 * dl_dc;
+    const Vec3 dq1 = -5.0 * dl_db + 4.5 * dl_dc;
+    const Vec3 dq2 = 0.5 * dl_da + 4.0 * dl_db - 4.5 * dl_dc;
+    const Vec3 dq3 = -dl_db + 1.5 * dl_dc;
+    gradient[k] += dq1;
+    gradient[k + 1] += dq2;
+    // ghost points are reflections of the end points
+    if (k == 0) {
+      gradient[0] += 2.0 * dq0;
+      gradient[1] -= dq0;
+    } else {
+      gradient[k - 1] += dq0;
+    }
+    if (k + 2 < count) {
+      gradient[k + 2] += dq3;
+    } else {
+      gradient[count - 1] += 2.0 * dq3;
+      gradient[count - 2] -= dq3;
+    }
+  }
+  return length;
+}
+
+double calcCatmullRomLength(const std::vector<Vec3>& points, std::vector<Vec3>& gradient) {
+  MYO_DEMAND(gradient.size() == points.size(), "gradient must be sized like points");
+  return calcCatmullRomLength(points.data(), static_cast<int>(points.size()), gradient.data());
+}
+
+Vec3 calcCatmullRomPoint(const Vec3* points, int count, int segment, double t) {
+  MYO_DEMAND(count >= 2 && segment >= 0 && segment + 1 < count, "segment out of range");
+  Vec3 q0, q1, q2, q3;
+  segmentControlPoints(points, count, segment, q0, q1, q2, q3);
+  return 0.5 * (2.0 * q1 + t * ((q2 - q0) + t * ((2.0 * q0 - 5.0 * q1 + 4.0 * q2 - q3) +
+                                                 t * (-q0 + 3.0 * q1 - 3.0 * q2 + q3))));
+}
+
+double calcPolylineLength(const Vec3* points, int count, Vec3* gradient) {
+  MYO_DEMAND(count >= 2, "a path needs at least two points");
+  for (int j = 0; j < count; ++j) gradient[j].setZero();
+  double length = 0;
+  for (int k = 0; k + 1 < count; ++k) {
+    const Vec3 d = points[k + 1] - points[k];
+    const double segment = d.norm();
+    length += segment;
+    if (segment < kCoincidentPointDistance) continue;
+    const Vec3 e = d / segment;
+    gradient[k] -= e;
+    gradient[k + 1] += e;
+  }
+  return length;
+}
+
+// ---------------------------------------------------------------------------------------
+
+MusclePaths::MusclePaths(const Skeleton& skeleton) : m_skeleton(&skeleton), m_nu(skeleton.nu()) {
+  buildTopology();
+}
+
+void MusclePaths::buildTopology() {
+  const Model& model = m_skeleton->model();
+  const int num_bodies = static_cast<int>(model.bodies().size()) + 1;
+
+  // the tree: each body's parent and the u columns of the joint that moves it
+  m_parent_body.assign(num_bodies, -1);
+  m_body_own_columns.assign(num_bodies, {});
+  for (int b = 1; b < num_bodies; ++b) {
+    const int j = model.findJointOfBody(model.bodies()[b - 1].name);
+    MYO_DEMAND(j >= 0, "a validated model moves every body by a joint");
+    const Joint& joint = model.joints()[j];
+    m_parent_body[b] = model.findBodyIndex(joint.parent_body);
+    for (const Coordinate& c : joint.coordinates) {
+      const int u = m_skeleton->coordinateUIndex(model.findCoordinateIndex(c.name));
+      if (u >= 0) m_body_own_columns[b].push_back(u);
+    }
+  }
+  auto isOnChain = [&](int ancestor, int body) {
+    for (int b = body; b >= 0; b = m_parent_body[b])
+      if (b == ancestor) return true;
+    return false;
+  };
+  auto scalarCoordinate = [&](const Muscle& muscle, const PathPoint& point, const std::string& name) {
+    const int c = model.findCoordinateIndex(name);
+    MYO_DEMAND(c >= 0, "a validated model resolves path point coordinates");
+    if (m_skeleton->coordinateQIndex(c) < 0)
+      throw InputError(point.source.line > 0 ? point.source : muscle.source,
+                       "<muscle name=\"" + muscle.name + "\">",
+                       "path point " + point.name + " depends on coordinate = \"" + name +
+                           "\", a ball or free joint rotation; it must be a scalar coordinate");
+    return c;
+  };
+
+  std::vector<char> body_used(num_bodies, 0);
+  std::vector<char> column_needed(m_nu, 0);
+  int offset = 0;
+  size_t max_bodies = 0;
+  m_muscles.resize(model.muscles().size());
+  for (size_t i = 0; i < model.muscles().size(); ++i) {
+    const Muscle& muscle = model.muscles()[i];
+    MuscleDef& def = m_muscles[i];
+    def.interpolation = muscle.path.interpolation;
+    def.offset = offset;
+    offset += static_cast<int>(muscle.path.points.size());
+    std::vector<int> coordinates;
+
+    // point definitions and the distinct bodies they lie on
+    for (size_t k = 0; k < muscle.path.points.size(); ++k) {
+      const PathPoint& p = muscle.path.points[k];
+      PointDef pd;
+      pd.model_index = static_cast<int>(k);
+      pd.body = model.findBodyIndex(p.body);
+      MYO_DEMAND(pd.body >= 0, "a validated model resolves path point bodies");
+      pd.kind = p.kind;
+      pd.location = p.location;
+      if (p.kind == PathPointKind::Via) {
+        pd.via_coordinate = scalarCoordinate(muscle, p, p.coordinate);
+        pd.range_min = p.range_min;
+        pd.range_max = p.range_max;
+        coordinates.push_back(pd.via_coordinate);
+      }
+      if (p.kind == PathPointKind::Moving) {
+        for (int a = 0; a < 3; ++a) {
+          if (p.moving_coordinate[a].empty()) continue;
+          pd.moving_coordinate[a] = scalarCoordinate(muscle, p, p.moving_coordinate[a]);
+          pd.moving_u[a] = m_skeleton->coordinateUIndex(pd.moving_coordinate[a]);
+          pd.moving_function[a] = p.moving_function[a];
+          coordinates.push_back(pd.moving_coordinate[a]);
+        }
+      }
+      auto it = std::find(def.bodies.begin(), def.bodies.end(), pd.body);
+      pd.body_slot = static_cast<int>(it - def.bodies.begin());
+      if (it == def.bodies.end()) def.bodies.push_back(pd.body);
+      body_used[pd.body] = 1;
+      def.points.push_back(std::move(pd));
+    }
+    max_bodies = std::max(max_bodies, def.bodies.size());
+
+    // crossed joints: on the chain of some, but not all, of the path's bodies
+    std::vector<char> crossed(num_bodies, 0);
+    for (int x = 1; x < num_bodies; ++x) {
+      size_t count = 0;
+      for (int b : def.bodies) count += isOnChain(x, b) ? 1 : 0;
+      crossed[x] = count > 0 && count < def.bodies.size();
+    }
+    def.body_columns.assign(def.bodies.size(), {});
+    for (size_t s = 0; s < def.bodies.size(); ++s) {
+      for (int x = def.bodies[s]; x > 0; x = m_parent_body[x]) {
+        if (!crossed[x]) continue;
+        for (int u : m_body_own_columns[x]) {
+          def.body_columns[s].push_back(u);
+          def.columns.push_back(u);
+          column_needed[u] = 1;
+        }
+      }
+    }
+    for (const PointDef& pd : def.points)
+      for (int a = 0; a < 3; ++a)
+        if (pd.moving_u[a] >= 0) def.columns.push_back(pd.moving_u[a]);
+    std::sort(def.columns.begin(), def.columns.end());
+    def.columns.erase(std::unique(def.columns.begin(), def.columns.end()), def.columns.end());
+
+    for (int x = 1; x < num_bodies; ++x) {
+      if (!crossed[x]) continue;
+      const Joint& joint = model.joints()[model.findJointOfBody(model.bodies()[x - 1].name)];
+      for (const Coordinate& c : joint.coordinates) coordinates.push_back(model.findCoordinateIndex(c.name));
+    }
+    std::sort(coordinates.begin(), coordinates.end());
+    coordinates.erase(std::unique(coordinates.begin(), coordinates.end()), coordinates.end());
+    def.crossed_coordinates = std::move(coordinates);
+  }
+
+  // probe bodies: used bodies that are not ancestors of another used body; each needed
+  // column is taken from the first probe whose chain contains it
+  for (int b = 0; b < num_bodies; ++b) {
+    if (!body_used[b] || b == 0) continue;
+    bool is_ancestor = false;
+    for (int d = 0; d < num_bodies && !is_ancestor; ++d)
+      if (d != b && body_used[d] && isOnChain(b, d)) is_ancestor = true;
+    if (!is_ancestor) m_probe_bodies.push_back(b);
+  }
+  std::vector<char> column_assigned(m_nu, 0);
+  m_probe_columns.assign(m_probe_bodies.size(), {});
+  for (size_t p = 0; p < m_probe_bodies.size(); ++p) {
+    for (int x = m_probe_bodies[p]; x > 0; x = m_parent_body[x]) {
+      for (int u : m_body_own_columns[x]) {
+        if (!column_needed[u] || column_assigned[u]) continue;
+        m_probe_columns[p].push_back(u);
+        column_assigned[u] = 1;
+      }
+    }
+  }
+  for (int u = 0; u < m_nu; ++u)
+    MYO_DEMAND(!column_needed[u] || column_assigned[u], "every needed column has a probe");
+  // drop probes that provide nothing
+  for (size_t p = m_probe_bodies.size(); p-- > 0;) {
+    if (!m_probe_columns[p].empty()) continue;
+    m_probe_bodies.erase(m_probe_bodies.begin() + static_cast<long>(p));
+    m_probe_columns.erase(m_probe_columns.begin() + static_cast<long>(p));
+  }
+  for (int b = 0; b < num_bodies; ++b)
+    if (body_used[b]) m_used_bodies.push_back(b);
+
+  // workspace
+  m_poses.assign(num_bodies, BodyPose{});
+  m_angular_columns = MatrixX::Zero(3, m_nu);
+  m_linear_columns = MatrixX::Zero(3, m_nu);
+  m_jacobian_scratch_angular = MatrixX::Zero(3, m_nu);
+  m_jacobian_scratch_linear = MatrixX::Zero(3, m_nu);
+  m_points.assign(offset, Vec3::Zero());
+  m_gradients.assign(offset, Vec3::Zero());
+  m_active_defs.assign(offset, 0);
+  m_moving_terms.assign(3 * static_cast<size_t>(offset), Vec3::Zero());
+  m_num_active.assign(m_muscles.size(), 0);
+  m_body_moments.assign(max_bodies, Vec3::Zero());
+  m_body_forces.assign(max_bodies, Vec3::Zero());
+  m_lengths = VectorX::Zero(numMuscles());
+  m_speeds = VectorX::Zero(numMuscles());
+  m_jacobian = MatrixX::Zero(numMuscles(), m_nu);
+}
+
+void MusclePaths::updateSpatialColumns() {
+  // for each u_c: angular velocity w_c of the subtree it moves, and the velocity v_c of
+  // that subtree's point at the ground origin (v(O_D) = v_c + w_c x p_GD)
+  for (size_t p = 0; p < m_probe_bodies.size(); ++p) {
+    const int body = m_probe_bodies[p];
+    m_skeleton->calcBodyAngularJacobian(body, m_jacobian_scratch_angular);
+    m_skeleton->calcStationJacobian(body, Vec3::Zero(), m_jacobian_scratch_linear);
+    const Vec3& origin = m_poses[body].p_GB;
+    for (int c : m_probe_columns[p]) {
+      const Vec3 w = m_jacobian_scratch_angular.col(c);
+      const Vec3 v_origin = m_jacobian_scratch_linear.col(c);
+      m_angular_columns.col(c) = w;
+      m_linear_columns.col(c) = v_origin - w.cross(origin);
+    }
+  }
+}
+
+void MusclePaths::updatePositions() {
+  for (int b : m_used_bodies) m_poses[b] = m_skeleton->bodyPose(b);
+  updateSpatialColumns();
+  for (int i = 0; i < numMuscles(); ++i) updateMuscle(i);
+}
+
+void MusclePaths::updateMuscle(int i) {
+  const MuscleDef& def = m_muscles[i];
+  const int base = def.offset;
+
+  // active points in ground; moving points also give R_GB e_axis f'(q_c)
+  int n = 0;
+  for (size_t k = 0; k < def.points.size(); ++k) {
+    const PointDef& pd = def.points[k];
+    if (pd.kind == PathPointKind::Via) {
+      const double q = m_skeleton->coordinateValue(pd.via_coordinate);
+      if (q < pd.range_min || q > pd.range_max) continue;
+    }
+    const BodyPose& pose = m_poses[pd.body];
+    Vec3 local = pd.location;
+    if (pd.kind == PathPointKind::Moving) {
+      for (int a = 0; a < 3; ++a) {
+        if (pd.moving_coordinate[a] < 0) continue;
+        const FunctionValue f =
+            pd.moving_function[a].calcDerivatives(m_skeleton->coordinateValue(pd.moving_coordinate[a]));
+        local[a] = f.value;
+        m_moving_terms[3 * static_cast<size_t>(base + n) + a] = pose.R_GB.col(a) * f.d1;
+      }
+    }
+    m_points[base + n] = pose.R_GB * local + pose.p_GB;
+    m_active_defs[base + n] = static_cast<int>(k);
+    ++n;
+  }
+  m_num_active[i] = n;
+  MYO_DEMAND(n >= 2, "a validated path has two always-active ends");
+
+  // length and its gradient with respect to the active points
+  const Vec3* points = &m_points[base];
+  Vec3* gradient = &m_gradients[base];
+  m_lengths[i] = def.interpolation == PathInterpolation::CatmullRom
+                     ? calcCatmullRomLength(points, n, gradient)
+                     : calcPolylineLength(points, n, gradient);
+
+  // L row: per body the wrench of the gradient "forces" about the ground origin
+  // (sum P x g, sum g), then L_ic = w_c . M + v_c . F over the crossed columns (Eq 2)
+  for (int c : def.columns) m_jacobian(i, c) = 0;
+  const size_t num_slots = def.bodies.size();
+  for (size_t s = 0; s < num_slots; ++s) {
+    m_body_moments[s].setZero();
+    m_body_forces[s].setZero();
+  }
+  for (int k = 0; k < n; ++k) {
+    const PointDef& pd = def.points[m_active_defs[base + k]];
+    m_body_moments[pd.body_slot] += points[k].cross(gradient[k]);
+    m_body_forces[pd.body_slot] += gradient[k];
+    if (pd.kind != PathPointKind::Moving) continue;
+    // a moving point also moves in its body: g . R_GB f'(q_c) on u_c
+    for (int a = 0; a < 3; ++a)
+      if (pd.moving_u[a] >= 0)
+        m_jacobian(i, pd.moving_u[a]) += gradient[k].dot(m_moving_terms[3 * static_cast<size_t>(base + k) + a]);
+  }
+  for (size_t s = 0; s < num_slots; ++s) {
+    const Vec3& moment = m_body_moments[s];
+    const Vec3& force = m_body_forces[s];
+    for (int c : def.body_columns[s])
+      m_jacobian(i, c) += m_angular_columns.col(c).dot(moment) + m_linear_columns.col(c).dot(force);
+  }
+}
+
+void MusclePaths::updateSpeeds() {
+  // l_dot = L u over the columns each row can be non-zero in
+  const VectorX& u = m_skeleton->u();
+  for (int i = 0; i < numMuscles(); ++i) {
+    double speed = 0;
+    for (int c : m_muscles[i].columns) speed += m_jacobian(i, c) * u[c];
+    m_speeds[i] = speed;
+  }
+}
+
+double MusclePaths::getMomentArm(int muscle, int coordinate) const {
+  MYO_DEMAND(muscle >= 0 && muscle < numMuscles(), "muscle index out of range");
+  const int u = m_skeleton->coordinateUIndex(coordinate);
+  MYO_DEMAND(u >= 0, "coordinate has no u index");
+  return -m_jacobian(muscle, u);
+}
+
+int MusclePaths::getNumActivePoints(int muscle) const {
+  MYO_DEMAND(muscle >= 0 && muscle < numMuscles(), "muscle index out of range");
+  return m_num_active[muscle];
+}
+
+const Vec3& MusclePaths::getActivePoint(int muscle, int k) const {
+  MYO_DEMAND(k >= 0 && k < getNumActivePoints(muscle), "active point index out of range");
+  return m_points[m_muscles[muscle].offset + k];
+}
+
+int MusclePaths::getActivePointIndex(int muscle, int k) const {
+  MYO_DEMAND(k >= 0 && k < getNumActivePoints(muscle), "active point index out of range");
+  return m_muscles[muscle].points[m_active_defs[m_muscles[muscle].offset + k]].model_index;
+}
+
+bool MusclePaths::crosses(int muscle, int coordinate) const {
+  MYO_DEMAND(muscle >= 0 && muscle < numMuscles(), "muscle index out of range");
+  const std::vector<int>& c = m_muscles[muscle].crossed_coordinates;
+  return std::binary_search(c.begin(), c.end(), coordinate);
+}
+
+std::vector<int> MusclePaths::findMusclesCrossing(int coordinate) const {
+  std::vector<int> out;
+  for (int i = 0; i < numMuscles(); ++i)
+    if (crosses(i, coordinate)) out.push_back(i);
+  return out;
+}
+
+MomentArmSweep calcMomentArmSweep(Skeleton& skeleton, MusclePaths& paths, int coordinate,
+                                  const VectorX& base_q, const std::vector<double>& values) {
+  MYO_DEMAND(&paths.skeleton() == &skeleton, "paths must be bound to this skeleton");
+  MYO_DEMAND(base_q.size() == skeleton.nq(), "base_q must have nq entries");
+  const Model& model = skeleton.model();
+  MYO_DEMAND(coordinate >= 0 && coordinate < model.numCoordinates(), "coordinate out of range");
+  const int qi = skeleton.coordinateQIndex(coordinate);
+  if (qi < 0)
+    throw InputError(model.coordinate(coordinate).source,
+                     "<coordinate name=\"" + model.coordinateNames()[coordinate] + "\">",
+                     "is a ball or free joint rotation; moment arms need a scalar coordinate");
+
+  MomentArmSweep sweep;
+  sweep.coordinate = coordinate;
+  sweep.values = values;
+  sweep.muscles = paths.findMusclesCrossing(coordinate);
+  const int num_values = static_cast<int>(values.size());
+  const int num_muscles = static_cast<int>(sweep.muscles.size());
+  sweep.lengths = MatrixX::Zero(num_values, num_muscles);
+  sweep.moment_arms = MatrixX::Zero(num_values, num_muscles);
+
+  // sweep, then restore the working state
+  const VectorX saved_q = skeleton.q();
+  const VectorX saved_u = skeleton.u();
+  VectorX q = base_q;
+  const VectorX zero_u = VectorX::Zero(skeleton.nu());
+  for (int v = 0; v < num_values; ++v) {
+    q[qi] = values[v];
+    skeleton.setState(q, zero_u);
+    paths.updatePositions();
+    for (int m = 0; m < num_muscles; ++m) {
+      sweep.lengths(v, m) = paths.getLengths()[sweep.muscles[m]];
+      sweep.moment_arms(v, m) = paths.getMomentArm(sweep.muscles[m], coordinate);
+    }
+  }
+  skeleton.setState(saved_q, saved_u);
+  paths.update();
+  return sweep;
+}
+
+}  // namespace myospace

@@ -1,0 +1,202 @@
+#pragma once
+/// @file muscle_path.h
+/// Musculotendon paths on the skeleton: the length l(q) of every muscle, its lengthening
+/// speed l_dot = L(q) u, the muscle Jacobian L(q) = dl/dq (De Sapio et al. 2005, Eq 2)
+/// computed analytically, and moment arms r = -dl/dq.
+///
+/// Paths. A path is the ordered list of its *active* points: fixed points always, via
+/// (conditional) points while their coordinate lies in [range_min, range_max] (inclusive),
+/// moving points always, with each location component that names a coordinate given by
+/// its function of that coordinate (the others from `location`). Between the active
+/// points P_0..P_{n-1} (ground frame) the path is
+/// - Straight: the polyline, l = sum_k |P_{k+1} - P_k|;
+/// - CatmullRom (paper Fig 11): the uniform Catmull-Rom spline through the active points.
+///   Segment k (P_k to P_{k+1}) is C_k(t) = 0.5 [1 t t^2 t^3] M [Q_{k-1} Q_k Q_{k+1} Q_{k+2}],
+///   t in [0, 1], with M the standard Catmull-Rom basis matrix (tension 1/2) and control
+///   points Q_j = P_j, plus two reflected ghost points Q_{-1} = 2 P_0 - P_1 and
+///   Q_n = 2 P_{n-1} - P_{n-2}. The end tangents are therefore the end chords, and a
+///   two-point spline is the straight segment. Its length is the sum over segments of
+///   integral_0^1 |C_k'(t)| dt by composite Gauss-Legendre quadrature with a fixed rule
+///   (kCatmullRomPanels panels of kCatmullRomNodesPerPanel nodes; relative error below
+///   1e-13 for bends up to 115 degrees between consecutive chords with chord-length
+///   ratios up to 5, about 1e-8 at 145 degrees, measured). The derivative of the length is
+///   the exact derivative of that quadrature sum, so L is consistent with l to rounding.
+///
+/// The muscle Jacobian. With g_j = dl/dP_j (straight: g_j = e_{j-1} - e_j, e_k the unit
+/// vector from P_k to P_{k+1}, e_{-1} = e_{n-1} = 0; spline: chain rule through the
+/// ghost points), row i of L is sum_j g_j^T J_j (J_j the 3 x nu station Jacobian of P_j)
+/// plus, for moving points, g_j^T R_GB df/dq_c on the u column of the coordinate c that
+/// drives a location component. Per state the object takes from the Skeleton only body
+/// poses and, for the few "probe" bodies that are deepest in the tree among the bodies
+/// the paths touch, one angular and one origin Jacobian; from those it forms, for each
+/// generalized speed u_c, the spatial velocity (w_c, v_c) of the subtree that u_c moves
+/// (v_c: velocity of the point of that subtree at the ground origin), so that
+/// L_ic = sum_bodies w_c . (sum_j P_j x g_j) + v_c . (sum_j g_j). Columns of coordinates
+/// that move every body of a path alike are exactly zero (a muscle is internal: its
+/// forces have no net wrench) and are not computed.
+///
+/// Signs: l in m, l_dot in m/s (> 0 lengthening), L in m/rad (rotational u) or m/m
+/// (translational u); the moment arm about coordinate c is -L_ic (OpenSim's
+/// computeMomentArm convention): positive when tension accelerates the coordinate
+/// positively. A zero-length straight segment (coincident consecutive points, below
+/// kCoincidentPointDistance) contributes no direction (its e is taken as 0).
+///
+/// A MusclePaths is per-simulation workspace bound to one Skeleton: construction
+/// allocates everything; updatePositions() and updateSpeeds() allocate nothing.
+///
+/// Reference: De Sapio V, Warren J, Khatib O, Delp S (2005) Simulating the task-level
+/// control of human motion: a methodology and framework for implementation. The Visual
+/// Computer 21(5):289-302. doi:10.1007/s00371-005-0284-4. Deviation: the paper does not
+/// define its Catmull-Rom end conditions or quadrature; the choices above are ours.
+
+#include <string>
+#include <vector>
+
+#include "common/math.h"
+#include "model/function.h"
+#include "model/model.h"
+#include "skeleton/skeleton.h"
+
+namespace myospace {
+
+/// Composite Gauss-Legendre rule for Catmull-Rom segment lengths (see file comment).
+constexpr int kCatmullRomPanels = 2;
+constexpr int kCatmullRomNodesPerPanel = 16;
+/// m: straight segments shorter than this have no direction (e = 0).
+constexpr double kCoincidentPointDistance = 1e-12;
+
+/// Length of the uniform Catmull-Rom spline through `points` (m, any common frame), as
+/// defined in the file comment, and its gradient: `gradient[j]` = dl/dP_j (unitless).
+/// @pre points.size() >= 2, gradient.size() == points.size(). Allocates nothing.
+double calcCatmullRomLength(const std::vector<Vec3>& points, std::vector<Vec3>& gradient);
+/// The same with an explicit point count (first `count` entries used).
+double calcCatmullRomLength(const Vec3* points, int count, Vec3* gradient);
+/// Length of the polyline through `points` and its gradient dl/dP_j (e_{j-1} - e_j).
+double calcPolylineLength(const Vec3* points, int count, Vec3* gradient);
+/// A point of the Catmull-Rom spline: segment k in [0, count-2], parameter t in [0, 1].
+Vec3 calcCatmullRomPoint(const Vec3* points, int count, int segment, double t);
+
+/// Lengths, speeds and the muscle Jacobian of every muscle of a Skeleton's model, at the
+/// Skeleton's working state.
+class MusclePaths {
+ public:
+  /// Precomputes the tree topology the paths use and allocates all workspace. Keeps a
+  /// reference to `skeleton` (which must outlive this object). Muscles are in
+  /// Model::muscles() order.
+  /// @throws InputError if a via or moving point's coordinate is not a scalar coordinate
+  ///         of the Skeleton (a ball or free joint's rotation).
+  explicit MusclePaths(const Skeleton& skeleton);
+
+  const Skeleton& skeleton() const { return *m_skeleton; }
+  int numMuscles() const { return static_cast<int>(m_muscles.size()); }
+  int nu() const { return m_nu; }
+
+  /// Recomputes l(q) and L(q) (and the active points) at the Skeleton's working q, then
+  /// l_dot. Requires nothing but a set state. Allocates nothing.
+  void updatePositions();
+  /// Recomputes l_dot = L u (Eq 2 divided by dt) from the working u; valid after
+  /// updatePositions() at the same q (Skeleton::setSpeeds keeps q). Allocates nothing.
+  void updateSpeeds();
+  /// updatePositions() then updateSpeeds().
+  void update() {
+    updatePositions();
+    updateSpeeds();
+  }
+
+  /// l, m, one per muscle.
+  const VectorX& getLengths() const { return m_lengths; }
+  /// l_dot, m/s, one per muscle (> 0 lengthening).
+  const VectorX& getLengtheningSpeeds() const { return m_speeds; }
+  /// L(q) = dl/dq, r x nu (u space; Eq 2). Row i is muscle i.
+  const MatrixX& getMuscleJacobian() const { return m_jacobian; }
+  /// Moment arm of muscle i about model coordinate c: -L(i, coordinateUIndex(c)),
+  /// m (rotational) or dimensionless (translational).
+  double getMomentArm(int muscle, int coordinate) const;
+
+  /// Active points of muscle i at the last updatePositions() (m, in ground), origin first.
+  int getNumActivePoints(int muscle) const;
+  const Vec3& getActivePoint(int muscle, int k) const;
+  /// Model path-point index (into Muscle::path.points) of active point k.
+  int getActivePointIndex(int muscle, int k) const;
+
+  /// Whether muscle i's length can depend on model coordinate c: c's joint lies on the
+  /// tree path between two bodies that carry points of the path (it moves some of those
+  /// bodies relative to the others), or a via or moving point of the path refers to c.
+  /// Coordinates that act only through constraints (a coupler's independent coordinate)
+  /// are not counted. Fixed at construction; cheap.
+  bool crosses(int muscle, int coordinate) const;
+  /// Muscles (indices, ascending) that cross model coordinate c.
+  std::vector<int> findMusclesCrossing(int coordinate) const;
+
+ private:
+  struct PointDef {
+    int model_index = 0;
+    int body = 0;       // model body index (0 = ground)
+    int body_slot = 0;  // index into the muscle's body list
+    PathPointKind kind = PathPointKind::Fixed;
+    Vec3 location = Vec3::Zero();
+    int via_coordinate = -1;  // model coordinate index
+    double range_min = 0, range_max = 0;
+    int moving_coordinate[3] = {-1, -1, -1};  // model coordinate index per axis
+    int moving_u[3] = {-1, -1, -1};           // its u index
+    Function moving_function[3];
+  };
+  struct MuscleDef {
+    PathInterpolation interpolation = PathInterpolation::Straight;
+    std::vector<PointDef> points;
+    std::vector<int> bodies;                    // distinct bodies carrying points
+    std::vector<std::vector<int>> body_columns; // per body: crossed u columns it moves with
+    std::vector<int> columns;                   // all u columns L may be non-zero in
+    std::vector<int> crossed_coordinates;       // model coordinates, ascending
+    int offset = 0;                             // into the flat per-point workspace
+  };
+
+  void buildTopology();
+  void updateSpatialColumns();
+  void updateMuscle(int i);
+
+  const Skeleton* m_skeleton;
+  int m_nu = 0;
+  std::vector<MuscleDef> m_muscles;
+  // tree: parent body of each body (-1 for ground), u columns of each body's own joint
+  std::vector<int> m_parent_body;
+  std::vector<std::vector<int>> m_body_own_columns;
+  // bodies whose Jacobians give every needed column, with the columns each provides
+  std::vector<int> m_probe_bodies;
+  std::vector<std::vector<int>> m_probe_columns;
+  std::vector<int> m_used_bodies;
+
+  // per-state workspace
+  std::vector<BodyPose> m_poses;  // indexed by model body index
+  MatrixX m_angular_columns;      // 3 x nu: w_c, rad/s per unit u_c, in ground
+  MatrixX m_linear_columns;       // 3 x nu: v_c at the ground origin, in ground
+  MatrixX m_jacobian_scratch_angular, m_jacobian_scratch_linear;
+  std::vector<Vec3> m_points;          // active points, flat, per muscle at offset
+  std::vector<Vec3> m_gradients;       // dl/dP of active points
+  std::vector<int> m_active_defs;      // PointDef index of each active point
+  std::vector<Vec3> m_moving_terms;    // per active point and axis: R_GB e_axis f'(q)
+  std::vector<int> m_num_active;       // per muscle
+  std::vector<Vec3> m_body_moments, m_body_forces;  // per muscle body slot (max size)
+  VectorX m_lengths, m_speeds;
+  MatrixX m_jacobian;
+};
+
+/// Lengths and moment arms of the muscles crossing one coordinate over a sweep of its
+/// values (what `myospace inspect --moment-arms` prints).
+struct MomentArmSweep {
+  int coordinate = -1;             ///< model coordinate index
+  std::vector<double> values;      ///< rad or m, the swept coordinate values
+  std::vector<int> muscles;        ///< model muscle indices crossing the coordinate
+  MatrixX lengths;                 ///< m, values.size() x muscles.size()
+  MatrixX moment_arms;             ///< m (rotational) or 1 (translational), -dl/dq_c
+};
+
+/// Sweeps model coordinate `coordinate` over `values`, every other q as in `base_q`
+/// (size nq), sets the Skeleton's working state to each (u = 0; constraints are not
+/// projected) and records the lengths and moment arms of the muscles crossing it.
+/// Restores the Skeleton's working state at the end. `paths` must be bound to `skeleton`.
+/// @throws InputError if the coordinate is not scalar (ball or free rotation).
+MomentArmSweep calcMomentArmSweep(Skeleton& skeleton, MusclePaths& paths, int coordinate,
+                                  const VectorX& base_q, const std::vector<double>& values);
+
+}  // namespace myospace

@@ -75,6 +75,7 @@ struct OutputSettings {
 struct Scenario {
   std::string name;
   std::string model_file;     ///< resolved path to the model
+  SourceLocation model_source;  ///< where the scenario names the model
   double start_time = 0, end_time = 1;
   IntegratorSettings integrator;
   OutputSettings output;
@@ -82,6 +83,8 @@ struct Scenario {
   std::map<std::string, double> initial_values, initial_speeds;
   /// Initial activations by muscle (others: the excitation at start_time).
   std::map<std::string, double> initial_activations;
+  /// Where each initial value was given (by coordinate or muscle name), for messages.
+  std::map<std::string, SourceLocation> initial_sources;
   /// Feed-forward excitations by muscle; muscles not listed use default_excitation.
   std::map<std::string, Signal> excitations;
   Signal default_excitation = Signal::constant(0.0);

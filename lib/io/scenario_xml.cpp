@@ -1,0 +1,247 @@
+#include "io/scenario_xml.h"
+
+#include <cmath>
+
+#include "io/table.h"
+#include "io/xml_reader.h"
+
+namespace myospace {
+namespace {
+
+std::string resolvePath(const std::string& base, const std::string& path) {
+  if (path.empty() || path.front() == '/' || base.empty()) return path;
+  return base + "/" + path;
+}
+
+std::string directoryOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+double requirePositive(const xml::Element& e, const char* attribute, double value) {
+  if (!(value > 0)) e.fail(std::string(attribute) + " = " + detail::formatNumber(value) + "; must be > 0");
+  return value;
+}
+
+// excitation values are neural inputs in [0, 1]
+void requireUnitInterval(const xml::Element& e, const char* attribute, double value) {
+  if (value < 0 || value > 1)
+    e.fail(std::string(attribute) + " = " + detail::formatNumber(value) + "; must be in [0, 1]");
+}
+
+Signal readSignal(const xml::Element& e, const std::string& base, bool unit_interval) {
+  Signal s;
+  s.source = e.where();
+  const std::string tag = e.tag();
+  if (tag == "constant") {
+    e.allowAttributes({"muscle", "value"});
+    s.kind = Signal::Kind::Constant;
+    s.value = e.requireNumber("value");
+    if (unit_interval) requireUnitInterval(e, "value", s.value);
+  } else if (tag == "step") {
+    e.allowAttributes({"muscle", "time", "before", "after"});
+    s.kind = Signal::Kind::Step;
+    s.time = e.requireNumber("time");
+    s.before = e.requireNumber("before");
+    s.after = e.requireNumber("after");
+    if (unit_interval) {
+      requireUnitInterval(e, "before", s.before);
+      requireUnitInterval(e, "after", s.after);
+    }
+  } else if (tag == "piecewise_linear") {
+    e.allowAttributes({"muscle", "times", "values"});
+    s.kind = Signal::Kind::PiecewiseLinear;
+    s.times = e.requireNumbers("times");
+    s.values = e.requireNumbers("values");
+    if (s.times.size() != s.values.size())
+      e.fail("times has " + std::to_string(s.times.size()) + " numbers but values has " +
+             std::to_string(s.values.size()));
+    for (size_t i = 1; i < s.times.size(); ++i)
+      if (!(s.times[i] > s.times[i - 1]))
+        e.fail("times must increase strictly; " + detail::formatNumber(s.times[i]) + " follows " +
+               detail::formatNumber(s.times[i - 1]));
+    if (unit_interval)
+      for (double v : s.values) requireUnitInterval(e, "values", v);
+  } else if (tag == "sine") {
+    e.allowAttributes({"muscle", "offset", "amplitude", "frequency", "phase"});
+    s.kind = Signal::Kind::Sine;
+    s.offset = e.requireNumber("offset");
+    s.amplitude = e.requireNumber("amplitude");
+    s.frequency = e.requireNumber("frequency");
+    s.phase = e.number("phase", 0.0);
+    if (s.frequency < 0) e.fail("frequency = " + detail::formatNumber(s.frequency) + "; must be >= 0");
+    if (unit_interval &&
+        (s.offset - std::abs(s.amplitude) < 0 || s.offset + std::abs(s.amplitude) > 1))
+      e.fail("offset +- amplitude = [" + detail::formatNumber(s.offset - std::abs(s.amplitude)) +
+             ", " + detail::formatNumber(s.offset + std::abs(s.amplitude)) +
+             "]; an excitation must stay in [0, 1]");
+  } else if (tag == "table") {
+    e.allowAttributes({"muscle", "file", "column"});
+    s.kind = Signal::Kind::Table;
+    s.table_file = resolvePath(base, e.requireString("file"));
+    s.table_column = e.string("column", e.string("muscle", ""));
+    Table table;
+    try {
+      table = readTable(s.table_file);
+    } catch (const InputError& error) {
+      e.fail(std::string("file = \"") + e.requireString("file") + "\": " + error.what());
+    }
+    const int time_column = table.findColumn("time");
+    const int column = table.findColumn(s.table_column);
+    if (time_column < 0) e.fail("table " + s.table_file + " has no \"time\" column");
+    if (column < 0) e.fail("column = \"" + s.table_column + "\" is not a column of " + s.table_file);
+    s.times = table.data[time_column];
+    s.values = table.data[column];
+    for (size_t i = 1; i < s.times.size(); ++i)
+      if (!(s.times[i] > s.times[i - 1]))
+        e.fail("table " + s.table_file + ": time must increase strictly (row " +
+               std::to_string(i + 1) + ")");
+    if (unit_interval)
+      for (double v : s.values)
+        if (v < 0 || v > 1)
+          e.fail("table " + s.table_file + " column \"" + s.table_column + "\" has value " +
+                 detail::formatNumber(v) + "; an excitation must be in [0, 1]");
+  } else {
+    e.fail("unknown signal");
+  }
+  return s;
+}
+
+void readInitialState(const xml::Element& e, Scenario& scenario) {
+  e.allowAttributes({});
+  for (const xml::Element& child : e.children({"coordinate", "activation"})) {
+    if (std::string(child.tag()) == "coordinate") {
+      child.allowAttributes({"name", "value", "speed"});
+      const std::string name = child.requireString("name");
+      if (child.has("value")) scenario.initial_values[name] = child.requireNumber("value");
+      if (child.has("speed")) scenario.initial_speeds[name] = child.requireNumber("speed");
+      scenario.initial_sources[name] = child.where();
+    } else {
+      child.allowAttributes({"muscle", "value"});
+      const std::string name = child.requireString("muscle");
+      const double value = child.requireNumber("value");
+      requireUnitInterval(child, "value", value);
+      scenario.initial_activations[name] = value;
+      scenario.initial_sources[name] = child.where();
+    }
+  }
+}
+
+void readForces(const xml::Element& e, Scenario& scenario) {
+  e.allowAttributes({});
+  for (const xml::Element& child : e.children({"force"})) {
+    child.allowAttributes({"name", "body", "station", "point", "value", "start", "end"});
+    ExternalForce f;
+    f.source = child.where();
+    f.name = child.requireString("name");
+    f.body = child.string("body", "");
+    f.station = child.string("station", "");
+    if (f.body.empty() == f.station.empty()) child.fail("give exactly one of body or station");
+    if (!f.station.empty() && child.has("point")) child.fail("point goes with body, not station");
+    f.point = child.vec3("point", Vec3::Zero());
+    const Vec3 value = child.requireVec3("value");
+    f.fx = Signal::constant(value.x());
+    f.fy = Signal::constant(value.y());
+    f.fz = Signal::constant(value.z());
+    f.start = child.number("start", scenario.start_time);
+    f.end = child.number("end", scenario.end_time);
+    if (!(f.end > f.start))
+      child.fail("end = " + detail::formatNumber(f.end) + "; must be > start = " +
+                 detail::formatNumber(f.start));
+    scenario.forces.push_back(f);
+  }
+}
+
+}  // namespace
+
+Scenario parseScenarioXml(const std::string& text, const std::string& file, const std::string& base) {
+  xml::Document document(text, file);
+  const xml::Element root = document.root("scenario");
+  root.allowAttributes({"name", "version"});
+  Scenario scenario;
+  scenario.source = root.where();
+  scenario.name = root.string("name", "");
+  if (root.has("version") && root.requireNumber("version") != 1)
+    root.fail("version = " + root.requireString("version") + "; this myospace reads version 1");
+
+  const auto model = root.optionalChild("model");
+  if (!model) root.fail("missing <model file=\"...\"/>");
+  model->allowAttributes({"file"});
+  scenario.model_file = resolvePath(base, model->requireString("file"));
+  scenario.model_source = model->where();
+
+  if (const auto time = root.optionalChild("time")) {
+    time->allowAttributes({"start", "end"});
+    scenario.start_time = time->number("start", 0.0);
+    scenario.end_time = time->requireNumber("end");
+    if (!(scenario.end_time > scenario.start_time))
+      time->fail("end = " + detail::formatNumber(scenario.end_time) + "; must be > start = " +
+                 detail::formatNumber(scenario.start_time) + " (the duration must be positive)");
+  } else {
+    root.fail("missing <time end=\"...\"/>");
+  }
+
+  for (const xml::Element& child :
+       root.children({"model", "time", "integrator", "output", "initial_state", "excitations",
+                      "forces", "controller"})) {
+    const std::string tag = child.tag();
+    if (tag == "integrator") {
+      child.allowAttributes({"relative_tolerance", "absolute_tolerance", "max_step", "jacobian"});
+      IntegratorSettings& s = scenario.integrator;
+      s.relative_tolerance = child.number("relative_tolerance", s.relative_tolerance);
+      s.absolute_tolerance = child.number("absolute_tolerance", s.absolute_tolerance);
+      s.max_step = child.number("max_step", s.max_step);
+      s.jacobian = child.string("jacobian", s.jacobian);
+      requirePositive(child, "relative_tolerance", s.relative_tolerance);
+      requirePositive(child, "absolute_tolerance", s.absolute_tolerance);
+      if (s.max_step < 0) child.fail("max_step = " + detail::formatNumber(s.max_step) + "; must be >= 0");
+      if (s.jacobian != "grouped" && s.jacobian != "dense")
+        child.fail("jacobian = \"" + s.jacobian + "\" is not a Jacobian strategy; allowed: grouped, dense");
+    } else if (tag == "output") {
+      child.allowAttributes({"file", "format", "rate", "coordinates", "muscles", "stations"});
+      OutputSettings& o = scenario.output;
+      if (child.has("file")) o.file = resolvePath(base, child.requireString("file"));
+      o.format = child.string("format", o.format);
+      if (o.format != "csv" && o.format != "sto")
+        child.fail("format = \"" + o.format + "\" is not an output format; allowed: csv, sto");
+      o.rate = requirePositive(child, "rate", child.number("rate", o.rate));
+      o.coordinates = child.boolean("coordinates", o.coordinates);
+      o.muscles = child.boolean("muscles", o.muscles);
+      o.stations = child.boolean("stations", o.stations);
+    } else if (tag == "initial_state") {
+      readInitialState(child, scenario);
+    } else if (tag == "excitations") {
+      child.allowAttributes({"default"});
+      if (child.has("default")) {
+        scenario.default_excitation = Signal::constant(child.requireNumber("default"));
+        requireUnitInterval(child, "default", scenario.default_excitation.value);
+        scenario.default_excitation.source = child.where();
+      }
+      for (const xml::Element& signal :
+           child.children({"constant", "step", "piecewise_linear", "sine", "table"})) {
+        const std::string muscle = signal.requireString("muscle");
+        if (scenario.excitations.count(muscle))
+          signal.fail("muscle = \"" + muscle + "\" already has an excitation");
+        scenario.excitations[muscle] = readSignal(signal, base, true);
+      }
+    } else if (tag == "forces") {
+      readForces(child, scenario);
+    } else if (tag == "controller") {
+      child.fail("the task-level controller is not available in this version of myospace");
+    }
+  }
+  if (scenario.output.file.empty()) {
+    std::string stem = file;
+    const auto dot = stem.find_last_of('.');
+    if (dot != std::string::npos && stem.find('/', dot) == std::string::npos) stem = stem.substr(0, dot);
+    scenario.output.file = stem + "." + scenario.output.format;
+  }
+  return scenario;
+}
+
+Scenario readScenarioXml(const std::string& path) {
+  const std::string text = xml::readTextFile(path, "scenario");
+  return parseScenarioXml(text, path, directoryOf(path));
+}
+
+}  // namespace myospace

@@ -36,7 +36,7 @@ Model parseModelXml(const std::string& text, const std::string& file_name_for_me
 /// @throws InputError for malformed XML or anything that does not follow the format.
 ModelData parseModelDataXml(const std::string& text, const std::string& file_name_for_messages);
 
-/// The model as native XML text (UTF-8, 2-space indentation, numbers with round-trip
+/// The model as native XML text (UTF-8, indented, numbers with round-trip
 /// precision). Curve-parameter blocks are written only for values that differ from the
 /// defaults in muscle/muscle_parameters.h.
 std::string modelToXml(const Model& model);

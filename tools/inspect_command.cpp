@@ -27,6 +27,15 @@ struct InspectOptions {
   int points = 0;
 };
 
+// numbers for people: 6 significant digits
+std::string num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+std::string vec(const Vec3& v) { return "[" + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + "]"; }
+
 const char* motionName(MotionType motion) {
   switch (motion) {
     case MotionType::Rotational: return "rotational";
@@ -47,7 +56,7 @@ const char* familyName(MuscleFamily family) {
 
 std::string formatRange(const Coordinate& c) {
   std::ostringstream s;
-  s << "[" << detail::formatNumber(c.range_min) << ", " << detail::formatNumber(c.range_max) << "]";
+  s << "[" << num(c.range_min) << ", " << num(c.range_max) << "]";
   if (c.motion == MotionType::Rotational) {
     char deg[64];
     std::snprintf(deg, sizeof deg, " rad (%.1f..%.1f deg)", c.range_min * 180 / kPi,
@@ -62,21 +71,20 @@ std::string formatRange(const Coordinate& c) {
 void printSummary(const Model& model, std::ostream& out) {
   const ModelData& d = model.data();
   out << "model " << (d.name.empty() ? "(unnamed)" : d.name) << "  (" << d.source.file << ")\n";
-  out << "gravity " << d.gravity.transpose() << " m/s^2\n";
+  out << "gravity " << vec(d.gravity) << " m/s^2\n";
   double total_mass = 0;
   for (const Body& b : d.bodies) total_mass += b.mass;
-  out << "\nbodies: " << d.bodies.size() << " (total mass " << detail::formatNumber(total_mass)
+  out << "\nbodies: " << d.bodies.size() << " (total mass " << num(total_mass)
       << " kg)\n";
   for (const Body& b : d.bodies)
-    out << "  " << b.name << "  mass " << detail::formatNumber(b.mass) << " kg, com ["
-        << b.mass_center.transpose() << "] m\n";
+    out << "  " << b.name << "  mass " << num(b.mass) << " kg, com " << vec(b.mass_center) << " m\n";
   out << "\njoints: " << d.joints.size() << "\n";
   for (const Joint& j : d.joints) {
     out << "  " << j.name << "  " << jointKindName(j.kind) << "  " << j.parent_body << " -> "
         << j.child_body << "\n";
     for (const Coordinate& c : j.coordinates) {
       out << "    coordinate " << c.name << "  " << motionName(c.motion) << "  range "
-          << formatRange(c) << "  default " << detail::formatNumber(c.default_value);
+          << formatRange(c) << "  default " << num(c.default_value);
       if (c.clamped) out << "  clamped";
       if (c.locked) out << "  locked";
       out << "\n";
@@ -97,17 +105,17 @@ void printSummary(const Model& model, std::ostream& out) {
     const MuscleParameters& p = m.parameters;
     out << "  " << m.name << "  " << familyName(p.family) << "  "
         << (p.tendon == TendonModel::Elastic ? "elastic" : "stiff") << " tendon  F_iso "
-        << detail::formatNumber(p.max_isometric_force) << " N  l_opt "
-        << detail::formatNumber(p.optimal_fiber_length) << " m  l_ts "
-        << detail::formatNumber(p.tendon_slack_length) << " m  alpha_o "
-        << detail::formatNumber(p.pennation_angle_at_optimal) << " rad  path "
+        << num(p.max_isometric_force) << " N  l_opt "
+        << num(p.optimal_fiber_length) << " m  l_ts "
+        << num(p.tendon_slack_length) << " m  alpha_o "
+        << num(p.pennation_angle_at_optimal) << " rad  path "
         << m.path.points.size() << " points ("
         << (m.path.interpolation == PathInterpolation::Straight ? "straight" : "catmull_rom")
         << ")\n";
   }
   out << "\nstations: " << d.stations.size() << "\n";
   for (const Station& s : d.stations)
-    out << "  " << s.name << "  on " << s.body << " at [" << s.location.transpose() << "] m\n";
+    out << "  " << s.name << "  on " << s.body << " at " << vec(s.location) << " m\n";
 }
 
 int runInspect(const InspectOptions& options) {

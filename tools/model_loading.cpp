@@ -1,0 +1,85 @@
+#include "tools/model_loading.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "io/model_xml.h"
+#include "skeleton/muscle_path.h"
+#include "skeleton/skeleton.h"
+
+namespace myospace::tools {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+Model loadModel(const std::string& path) {
+  if (endsWith(path, ".xml")) return readModelXml(path);
+  throw InputError(path + ": unknown model file type; myospace reads native models (.xml)");
+}
+
+int writeMomentArmTable(const Model& model, const std::string& coordinate_name,
+                        const std::vector<std::string>& at, int points, const std::string& output) {
+  const int coordinate = model.findCoordinateIndex(coordinate_name);
+  if (coordinate < 0)
+    throw InputError("--moment-arms " + coordinate_name + ": the model has no coordinate of that name");
+  Skeleton skeleton(model);
+  MusclePaths paths(skeleton);
+  VectorX q = skeleton.defaultQ();
+  // --at coord=value pins other coordinates
+  for (const std::string& setting : at) {
+    const auto eq = setting.find('=');
+    if (eq == std::string::npos)
+      throw InputError("--at " + setting + ": expected coord=value");
+    const std::string name = setting.substr(0, eq), text = setting.substr(eq + 1);
+    const int index = model.findCoordinateIndex(name);
+    if (index < 0) throw InputError("--at " + setting + ": the model has no coordinate \"" + name + "\"");
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(value))
+      throw InputError("--at " + setting + ": \"" + text + "\" is not a finite number");
+    const int qi = skeleton.coordinateQIndex(index);
+    if (qi < 0) throw InputError("--at " + setting + ": \"" + name + "\" is not a scalar coordinate");
+    q[qi] = value;
+  }
+  const Coordinate& c = model.coordinate(coordinate);
+  const double step = c.motion == MotionType::Translational ? 1e-3 : kPi / 180;
+  int n = points > 0 ? points
+                     : std::max(11, static_cast<int>(std::floor((c.range_max - c.range_min) / step + 1e-9)) + 1);
+  if (n < 2) n = 2;
+  std::vector<double> values(n);
+  for (int i = 0; i < n; ++i)
+    values[i] = c.range_min + (c.range_max - c.range_min) * i / (n - 1);
+  const MomentArmSweep sweep = calcMomentArmSweep(skeleton, paths, coordinate, q, values);
+
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << coordinate_name;
+  for (int m : sweep.muscles) {
+    const std::string& name = model.muscles()[m].name;
+    csv << "," << name << ".length," << name << ".moment_arm";
+  }
+  csv << "\n";
+  for (int i = 0; i < n; ++i) {
+    csv << sweep.values[i];
+    for (size_t k = 0; k < sweep.muscles.size(); ++k)
+      csv << "," << sweep.lengths(i, k) << "," << sweep.moment_arms(i, k);
+    csv << "\n";
+  }
+  if (output.empty() || output == "-")
+    std::cout << csv.str();
+  else
+    writeFileAtomically(output, csv.str());
+  if (sweep.muscles.empty())
+    std::cerr << "myospace: note: no muscle crosses " << coordinate_name << "\n";
+  return 0;
+}
+
+}  // namespace myospace::tools

@@ -1,0 +1,169 @@
+#pragma once
+/// @file cvode_integrator.h
+/// A generic stiff integrator over CVODE (SUNDIALS 6): variable-order BDF with Newton
+/// iterations, optional projection onto a constraint manifold, integration to boundary
+/// times that are never stepped across (input discontinuities), output at arbitrary
+/// times by CVODE's dense output, counters, and failures turned into SimulationError
+/// messages that name the time, the CVODE flag and the worst state components.
+///
+/// Jacobian strategies (CvodeSettings::jacobian) for the Newton matrix I - gamma J:
+/// - CvodeDifferenceQuotient: CVODE's internal dense difference quotient; n right-hand
+///   side evaluations per Jacobian. The baseline, needs nothing from the system.
+/// - ColoredDifferenceQuotient: the same difference quotient (same increments), but
+///   structurally orthogonal columns of the system's JacobianPattern are perturbed
+///   together (Curtis, Powell & Reid 1974), so one evaluation per column group.
+///   The number of groups can never be smaller than the largest number of nonzeros in a
+///   row: a row that depends on every state (the generalized accelerations u' of a
+///   musculoskeletal plant depend on every muscle's force) forces n evaluations, and
+///   colouring then gains nothing. It pays off when every row is sparse.
+/// - Analytic: the system's calcJacobian() (which may itself combine analytic blocks
+///   with difference quotients of cheaper sub-functions).
+///
+/// Linear solvers (CvodeSettings::linear_solver): Dense (SUNDIALS' dense LU, O(n^3) per
+/// factorisation) or SparseKlu (KLU on the system's pattern plus the diagonal, with
+/// fill-reducing ordering; requires a pattern and a Jacobian method other than
+/// CvodeDifferenceQuotient).
+///
+/// The header exposes no SUNDIALS type. One integrator per simulation; not thread-safe.
+///
+/// References:
+/// - Hindmarsh et al. (2005), "SUNDIALS: Suite of nonlinear and differential/algebraic
+///   equation solvers", ACM TOMS 31(3):363-396, doi:10.1145/1089014.1089020.
+/// - Curtis, Powell, Reid (1974), J. Inst. Maths Applics 13:117-119 (column groups).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/math.h"
+#include "sim/ode_system.h"
+
+namespace myospace {
+
+/// How the Newton iteration's Jacobian is formed (see the file comment).
+enum class JacobianMethod {
+  CvodeDifferenceQuotient,    ///< CVODE's internal dense difference quotient (n evaluations).
+  ColoredDifferenceQuotient,  ///< one evaluation per column group of the system's pattern.
+  Analytic,                   ///< OdeSystem::calcJacobian().
+};
+
+/// Linear solver of the Newton iteration.
+enum class LinearSolverKind {
+  Dense,      ///< SUNDIALS dense LU with partial pivoting.
+  SparseKlu,  ///< KLU sparse LU (SuiteSparse) on the system's Jacobian pattern.
+};
+
+/// Integrator settings. Times in s; tolerances in the units of each state component.
+struct CvodeSettings {
+  double relative_tolerance = 1e-6;  ///< dimensionless, > 0.
+  double absolute_tolerance = 1e-8;  ///< scalar atol, used when no vector is given.
+  /// Per-component atol (size n); overrides OdeSystem::getAbsoluteTolerances(), which
+  /// overrides the scalar.
+  VectorX absolute_tolerances;
+  double initial_step = 0;  ///< s; 0 lets CVODE estimate it.
+  double max_step = 0;      ///< s; 0 = unlimited.
+  double min_step = 0;      ///< s; 0 = none.
+  int max_order = 5;        ///< BDF order limit, 1..5.
+  long max_steps = 20000;   ///< max internal steps to reach one output or stop time.
+  int max_error_test_failures = 7;    ///< per step (CVODE default).
+  int max_convergence_failures = 10;  ///< per step (CVODE default).
+  JacobianMethod jacobian = JacobianMethod::CvodeDifferenceQuotient;
+  LinearSolverKind linear_solver = LinearSolverKind::Dense;
+  /// Also project the local error estimate onto the manifold (CVodeSetProjErrEst).
+  bool project_error_estimate = true;
+  /// Project output states too: CVODE's dense output is a polynomial between steps and
+  /// leaves the manifold there by about the local error (only with a projection).
+  bool project_outputs = true;
+  /// How many state components the failure message names (largest weighted error).
+  int reported_components = 3;
+};
+
+/// Work counters, cumulative since construction (across reinitializations).
+struct CvodeStatistics {
+  long steps = 0;                        ///< internal steps taken.
+  long rhs_evaluations = 0;              ///< f evaluations by steps and Newton iterations.
+  long jacobian_evaluations = 0;         ///< Jacobian evaluations.
+  long jacobian_rhs_evaluations = 0;     ///< f evaluations spent on difference quotients.
+  long linear_solver_setups = 0;         ///< factorisations of I - gamma J.
+  long newton_iterations = 0;            ///< nonlinear (Newton) iterations.
+  long newton_convergence_failures = 0;  ///< Newton iterations that did not converge.
+  long error_test_failures = 0;          ///< steps rejected by the local error test.
+  long projection_evaluations = 0;       ///< calls of OdeSystem::project().
+  long projection_failures = 0;          ///< projection failures.
+  long reinitializations = 0;            ///< reinitialize() calls (the first included).
+  double wall_time = 0;                  ///< s spent inside advanceTo()/integrate().
+  int last_order = 0;                    ///< BDF order of the last step.
+  double last_step = 0;                  ///< s, size of the last step.
+
+  /// All f evaluations: rhs_evaluations + jacobian_rhs_evaluations.
+  long getTotalRhsEvaluations() const { return rhs_evaluations + jacobian_rhs_evaluations; }
+};
+
+/// Receives the state at an output time. y is valid only during the call.
+using OutputCallback = std::function<void(double t, const VectorX& y)>;
+/// Called at a boundary time with the state reached (left limit); may change the state
+/// (an impulse) and whatever inputs the system reads. Integration restarts from there.
+using BoundaryCallback = std::function<void(double t, VectorX& y)>;
+
+/// CVODE BDF/Newton integrator of an OdeSystem. See the file comment.
+class CvodeIntegrator {
+ public:
+  /// Sets up CVODE for the system (which must outlive the integrator).
+  /// @throws InputError for inconsistent settings (tolerances <= 0, a sparse solver
+  ///   without a pattern, an Analytic method without calcJacobian, ...).
+  CvodeIntegrator(OdeSystem& system, const CvodeSettings& settings = CvodeSettings());
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  /// (Re)starts the integration at (t, y): CVODE forgets its history (order 1, new
+  /// initial step). Call it after any change of the system's inputs that makes f
+  /// discontinuous in t, or after changing y.
+  /// @pre y.size() == system size.
+  void reinitialize(double t, const ConstVectorRef& y);
+
+  /// Integrates from getTime() to exactly t_stop without stepping past it (CVODE stop
+  /// time), keeping CVODE's history (no restart). Calls on_output for every time of
+  /// output_times (sorted ascending) in (getTime(), t_stop], with y from CVODE's dense
+  /// output (independent of the internal steps).
+  /// @pre reinitialize() was called, t_stop >= getTime().
+  /// @throws SimulationError on CVODE failure; the state and time stay at the last
+  ///   successful step and outputs already delivered stand. Call reinitialize() before
+  ///   going on.
+  void advanceTo(double t_stop, const std::vector<double>& output_times = {},
+                 const OutputCallback& on_output = nullptr);
+
+  /// Integrates from (t0, y0) to t_end: restarts at t0, emits on_output at every output
+  /// time in [t0, t_end], and at every boundary time b in (t0, t_end) stops exactly at b,
+  /// emits outputs up to b, calls on_boundary(b, y) and restarts from (b, y). So
+  /// discontinuities of inputs at the boundaries are never stepped across.
+  /// @pre output_times and boundary_times sorted ascending.
+  /// @throws SimulationError as advanceTo().
+  void integrate(double t0, const ConstVectorRef& y0, double t_end,
+                 const std::vector<double>& output_times,
+                 const std::vector<double>& boundary_times, const OutputCallback& on_output,
+                 const BoundaryCallback& on_boundary = nullptr);
+
+  /// Current time, s (after the last advanceTo, or of the last successful step).
+  double getTime() const;
+  /// Current state (size n).
+  const VectorX& getState() const;
+  /// Counters so far.
+  CvodeStatistics getStatistics() const;
+  /// Number of f evaluations one ColoredDifferenceQuotient Jacobian costs (column
+  /// groups), or n for the other methods' difference quotients, 0 for Analytic.
+  int getJacobianGroupCount() const;
+  const CvodeSettings& getSettings() const;
+
+  /// Times t0, t0 + 1/rate, ... up to t_end (included when within 1e-9 of a sample),
+  /// computed as t0 + k / rate (no accumulated round-off).
+  /// @pre rate > 0 (1/s), t_end >= t0.
+  static std::vector<double> makeUniformTimes(double t0, double t_end, double rate);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace myospace

@@ -1,0 +1,267 @@
+#include "sim/plant.h"
+
+#include <cmath>
+#include <limits>
+
+#include "muscle/contraction_dynamics.h"
+#include "muscle/stiff_tendon.h"
+#include "skeleton/muscle_torques.h"
+
+namespace myospace {
+namespace {
+
+std::vector<MuscleParameters> muscleParameters(const Model& model) {
+  std::vector<MuscleParameters> p;
+  for (const Muscle& m : model.muscles()) p.push_back(m.parameters);
+  return p;
+}
+
+std::vector<std::string> muscleNames(const Model& model) {
+  std::vector<std::string> names;
+  for (const Muscle& m : model.muscles()) names.push_back(m.name);
+  return names;
+}
+
+// forward-difference increment for a state of typical size `scale`
+double increment(double value, double scale) {
+  static const double kSqrtEps = std::sqrt(std::numeric_limits<double>::epsilon());
+  return kSqrtEps * std::max(std::abs(value), scale);
+}
+
+}  // namespace
+
+MusculoskeletalPlant::MusculoskeletalPlant(const Model& model)
+    : m_model(model),
+      m_skeleton(std::make_unique<Skeleton>(m_model)),
+      m_paths(std::make_unique<MusclePaths>(*m_skeleton)),
+      m_muscles(std::make_unique<MuscleSet>(muscleParameters(m_model), muscleNames(m_model))) {
+  m_layout.nq = m_skeleton->nq();
+  m_layout.nu = m_skeleton->nu();
+  m_layout.num_muscles = m_muscles->size();
+  m_layout.num_elastic = static_cast<int>(m_muscles->getElasticMuscleIndices().size());
+  const int r = m_layout.num_muscles, nu = m_layout.nu;
+  // projection: constraints, or quaternions to keep normalised
+  m_needs_projection = m_skeleton->numConstraintEquations() > 0 || m_layout.nq != nu;
+
+  m_atol_scale.resize(m_layout.size());
+  m_atol_scale.segment(m_layout.q_begin(), m_layout.nq).setOnes();
+  m_atol_scale.segment(m_layout.u_begin(), nu).setConstant(10.0);
+  m_atol_scale.segment(m_layout.a_begin(), r).setOnes();
+  for (int k = 0; k < m_layout.num_elastic; ++k)
+    m_atol_scale[m_layout.lm_begin() + k] =
+        m_model.muscles()[elasticMuscles()[k]].parameters.optimal_fiber_length;
+
+  m_held_excitation = VectorX::Zero(r);
+  m_applied_torque = VectorX::Zero(nu);
+  m_q.resize(m_layout.nq);
+  m_u.resize(nu);
+  m_excitation = VectorX::Zero(r);
+  m_fiber_length = VectorX::Zero(r);
+  m_tau = VectorX::Zero(nu);
+  m_extra_torque = VectorX::Zero(nu);
+  m_udot = VectorX::Zero(nu);
+  m_qdot = VectorX::Zero(m_layout.nq);
+  m_out = m_muscles->makeOutputs();
+  m_y_perturbed.resize(m_layout.size());
+  m_f_perturbed.resize(m_layout.size());
+  m_unit_torque = VectorX::Zero(nu);
+  m_udot0.resize(nu);
+  m_column.resize(nu);
+  m_accel_gain.resize(nu, nu);
+}
+
+void MusculoskeletalPlant::setHeldExcitations(const VectorX& excitation) {
+  MYO_DEMAND(excitation.size() == m_layout.num_muscles, "excitation size");
+  m_held_excitation = excitation;
+  m_excitation_function = nullptr;
+}
+
+void MusculoskeletalPlant::setExternalForces(const std::vector<ExternalForce>& forces) {
+  m_external.clear();
+  for (const ExternalForce& f : forces) {
+    ActiveForce a;
+    Vec3 point = f.point;
+    std::string body = f.body;
+    if (!f.station.empty()) {
+      const int s = m_model.findStationIndex(f.station);
+      if (s < 0) throw InputError(f.source, "<force name=\"" + f.name + "\">",
+                                  "station = \"" + f.station + "\" is not a station of the model");
+      body = m_model.stations()[s].body;
+      point = m_model.stations()[s].location;
+    }
+    a.body = m_model.findBodyIndex(body);
+    if (a.body < 0)
+      throw InputError(f.source, "<force name=\"" + f.name + "\">",
+                       "body = \"" + body + "\" is not a body of the model");
+    a.point = point;
+    a.force = Vec3(f.fx.calcValue(f.start), f.fy.calcValue(f.start), f.fz.calcValue(f.start));
+    a.start = f.start;
+    a.end = f.end;
+    m_external.push_back(a);
+  }
+  m_point_forces.reserve(m_external.size());
+}
+
+VectorX MusculoskeletalPlant::makeInitialState(const VectorX& q, const VectorX& u, const VectorX& a) {
+  const PlantLayout& L = m_layout;
+  MYO_DEMAND(q.size() == L.nq && u.size() == L.nu && a.size() == L.num_muscles, "state sizes");
+  m_skeleton->setState(q, u);
+  if (m_needs_projection) m_skeleton->project(1e-12);
+  m_paths->update();
+  VectorX y(L.size());
+  y.segment(L.q_begin(), L.nq) = m_skeleton->q();
+  y.segment(L.u_begin(), L.nu) = m_skeleton->u();
+  y.segment(L.a_begin(), L.num_muscles) = a;
+  VectorX fiber_length(L.num_muscles);
+  m_muscles->calcEquilibriumFiberLengths(a, m_paths->getLengths(), m_paths->getLengtheningSpeeds(),
+                                         fiber_length);
+  for (int k = 0; k < L.num_elastic; ++k) y[L.lm_begin() + k] = fiber_length[elasticMuscles()[k]];
+  return y;
+}
+
+void MusculoskeletalPlant::computeExcitations(double t) {
+  if (m_excitation_function)
+    m_excitation_function(t, m_excitation);
+  else
+    m_excitation = m_held_excitation;
+}
+
+void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
+  const PlantLayout& L = m_layout;
+  // skeleton state and muscle paths: l(q), l_dot, L(q) (Eq 2)
+  m_q = y.segment(L.q_begin(), L.nq);
+  m_u = y.segment(L.u_begin(), L.nu);
+  m_skeleton->setState(m_q, m_u);
+  m_paths->update();
+  // neural inputs and muscle dynamics (Eq 4-10)
+  computeExcitations(t);
+  for (int k = 0; k < L.num_elastic; ++k) m_fiber_length[elasticMuscles()[k]] = y[L.lm_begin() + k];
+  m_muscles->calcDynamics(y.segment(L.a_begin(), L.num_muscles), m_excitation, m_paths->getLengths(),
+                          m_paths->getLengtheningSpeeds(), m_fiber_length, m_out);
+  // joint torques Gamma = -L^T f_T (Eq 3) plus applied torques
+  calcMuscleTorques(m_paths->getMuscleJacobian(), m_out.tendon_force, m_tau);
+  m_tau += m_applied_torque;
+  if (m_torque_function) {
+    m_torque_function(t, *m_skeleton, m_extra_torque);
+    m_tau += m_extra_torque;
+  }
+  // external forces active in [start, end)
+  m_point_forces.clear();
+  for (const ActiveForce& f : m_external)
+    if (t >= f.start && t < f.end) m_point_forces.push_back({f.body, f.point, f.force});
+}
+
+void MusculoskeletalPlant::computeDerivative(double t, const ConstVectorRef& y, VectorRef ydot) {
+  const PlantLayout& L = m_layout;
+  evaluate(t, y);
+  // skeletal dynamics (Eq 1/18) with constraint forces
+  m_skeleton->calcAccelerations(m_tau, m_point_forces, m_udot);
+  m_skeleton->calcQDot(m_qdot);
+  ydot.segment(L.q_begin(), L.nq) = m_qdot;
+  ydot.segment(L.u_begin(), L.nu) = m_udot;
+  ydot.segment(L.a_begin(), L.num_muscles) = m_out.activation_rate;
+  for (int k = 0; k < L.num_elastic; ++k)
+    ydot[L.lm_begin() + k] = m_out.fiber_velocity[elasticMuscles()[k]];
+}
+
+OdeStatus MusculoskeletalPlant::calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) {
+  computeDerivative(t, y, ydot);
+  for (int i = 0; i < ydot.size(); ++i)
+    if (!std::isfinite(ydot[i])) return OdeStatus::Recoverable;
+  return OdeStatus::Ok;
+}
+
+std::string MusculoskeletalPlant::getComponentName(int i) const {
+  const PlantLayout& L = m_layout;
+  auto coordinateAt = [&](bool speed, int index) -> std::string {
+    for (int c = 0; c < m_model.numCoordinates(); ++c) {
+      const int k = speed ? m_skeleton->coordinateUIndex(c) : m_skeleton->coordinateQIndex(c);
+      if (k == index) return m_model.coordinateNames()[c] + (speed ? ".u" : ".q");
+    }
+    return std::string(speed ? "u[" : "q[") + std::to_string(index) + "]";
+  };
+  if (i < L.u_begin()) return coordinateAt(false, i - L.q_begin());
+  if (i < L.a_begin()) return coordinateAt(true, i - L.u_begin());
+  if (i < L.lm_begin()) return m_model.muscles()[i - L.a_begin()].name + ".activation";
+  return m_model.muscles()[elasticMuscles()[i - L.lm_begin()]].name + ".fiber_length";
+}
+
+OdeStatus MusculoskeletalPlant::project(double /*t*/, const ConstVectorRef& y, VectorRef correction,
+                                        double tolerance, VectorRef /*error*/) {
+  const PlantLayout& L = m_layout;
+  m_q = y.segment(L.q_begin(), L.nq);
+  m_u = y.segment(L.u_begin(), L.nu);
+  m_skeleton->setState(m_q, m_u);
+  try {
+    m_skeleton->project(std::max(tolerance * 1e-3, 1e-12));
+  } catch (const SimulationError&) {
+    return OdeStatus::Recoverable;
+  }
+  correction.setZero();
+  correction.segment(L.q_begin(), L.nq) = m_skeleton->q() - m_q;
+  correction.segment(L.u_begin(), L.nu) = m_skeleton->u() - m_u;
+  return OdeStatus::Ok;
+}
+
+OdeStatus MusculoskeletalPlant::calcJacobian(double t, const ConstVectorRef& y, const ConstVectorRef& fy,
+                                             MatrixRef jacobian) {
+  const PlantLayout& L = m_layout;
+  const int nqu = L.nq + L.nu;
+  // skeleton columns: forward differences of the whole right-hand side
+  m_y_perturbed = y;
+  for (int j = 0; j < nqu; ++j) {
+    const double h = increment(y[j], m_atol_scale[j]);
+    m_y_perturbed[j] = y[j] + h;
+    computeDerivative(t, m_y_perturbed, m_f_perturbed);
+    jacobian.col(j) = (m_f_perturbed - fy) / h;
+    m_y_perturbed[j] = y[j];
+  }
+  // back at y: G = du'/dGamma, by unit torques (u' is affine in Gamma)
+  computeDerivative(t, y, m_f_perturbed);
+  m_udot0 = m_udot;
+  for (int k = 0; k < L.nu; ++k) {
+    m_unit_torque = m_tau;
+    m_unit_torque[k] += 1.0;
+    m_skeleton->calcAccelerations(m_unit_torque, m_point_forces, m_column);
+    m_accel_gain.col(k) = m_column - m_udot0;
+  }
+  // muscle columns: each muscle's own states, from that muscle alone
+  const MatrixX& muscle_jacobian = m_paths->getMuscleJacobian();
+  const VectorX& lengths = m_paths->getLengths();
+  const VectorX& speeds = m_paths->getLengtheningSpeeds();
+  int elastic_k = 0;
+  for (int i = 0; i < L.num_muscles; ++i) {
+    const Musculotendon& muscle = m_muscles->getMuscle(i);
+    const bool elastic = muscle.getTendonModel() == TendonModel::Elastic;
+    const double a = y[L.a_begin() + i];
+    const double lm = elastic ? y[L.lm_begin() + elastic_k] : 0.0;
+    auto contraction = [&](double activation, double fiber_length) {
+      return elastic ? calcElasticTendonContraction(muscle, activation, lengths[i], speeds[i], fiber_length)
+                     : calcStiffTendonContraction(muscle, activation, lengths[i], speeds[i]);
+    };
+    // du'/df_T,i = G (-L_i^T)  (Eq 3)
+    m_column.noalias() = -(m_accel_gain * muscle_jacobian.row(i).transpose());
+    // activation column
+    const int ca = L.a_begin() + i;
+    const double ha = increment(a, 1.0);
+    const ActivationDynamics& activation = muscle.getActivationDynamics();
+    jacobian(ca, ca) = (activation.calcActivationRate(a + ha, m_excitation[i]) -
+                        activation.calcActivationRate(a, m_excitation[i])) / ha;
+    const ContractionInfo base = contraction(a, lm);
+    const ContractionInfo da = contraction(a + ha, lm);
+    jacobian.block(L.u_begin(), ca, L.nu, 1) = m_column * ((da.tendon_force - base.tendon_force) / ha);
+    if (elastic) {
+      const int row = L.lm_begin() + elastic_k;
+      jacobian(row, ca) = (da.fiber_velocity - base.fiber_velocity) / ha;
+      // fibre-length column
+      const double hl = increment(lm, muscle.getParameters().optimal_fiber_length);
+      const ContractionInfo dl = contraction(a, lm + hl);
+      jacobian.block(L.u_begin(), row, L.nu, 1) = m_column * ((dl.tendon_force - base.tendon_force) / hl);
+      jacobian(row, row) = (dl.fiber_velocity - base.fiber_velocity) / hl;
+      ++elastic_k;
+    }
+  }
+  return OdeStatus::Ok;
+}
+
+}  // namespace myospace

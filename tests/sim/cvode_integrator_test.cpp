@@ -1,0 +1,640 @@
+// Tests of the CVODE integrator wrapper (lib/sim/cvode_integrator.h) and the coloured
+// difference-quotient Jacobian (lib/sim/difference_quotient_jacobian.h) on problems with
+// closed forms or published reference values.
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "sim/cvode_integrator.h"
+#include "sim/difference_quotient_jacobian.h"
+
+// Counting global operator new, for the no-allocation test (test binary only).
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+// (GCC's -Wmismatched-new-delete cannot see that this new and delete pair up)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+
+namespace myospace {
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Test systems
+
+// y' = -lambda (y - cos t) - sin t: y(t) = cos t + (y0 - 1) e^{-lambda t}. Stiff for
+// lambda = 1000 (a transient of 1 ms, then a slow solution).
+class StiffLinear : public OdeSystem {
+ public:
+  explicit StiffLinear(double lambda) : m_lambda(lambda) {}
+  int size() const override { return 1; }
+  OdeStatus calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) override {
+    ydot[0] = -m_lambda * (y[0] - std::cos(t)) - std::sin(t);
+    return OdeStatus::Ok;
+  }
+  double calcExact(double t, double y0) const {
+    return std::cos(t) + (y0 - 1.0) * std::exp(-m_lambda * t);
+  }
+
+ private:
+  double m_lambda;
+};
+
+// Robertson (1966) chemical kinetics, the classic stiff test (Hairer & Wanner, Solving
+// ODEs II, sec. IV.1; the CVODE example cvRoberts_dns).
+class Robertson : public OdeSystem {
+ public:
+  int size() const override { return 3; }
+  OdeStatus calcDerivative(double, const ConstVectorRef& y, VectorRef ydot) override {
+    ydot[0] = -0.04 * y[0] + 1e4 * y[1] * y[2];
+    ydot[2] = 3e7 * y[1] * y[1];
+    ydot[1] = -ydot[0] - ydot[2];
+    return OdeStatus::Ok;
+  }
+  std::string getComponentName(int i) const override {
+    return std::string("species") + std::to_string(i + 1) + ".concentration";
+  }
+  bool hasJacobianPattern() const override { return true; }
+  JacobianPattern getJacobianPattern() const override {
+    JacobianPattern pattern(3);
+    pattern.addBlock(0, 2, 0, 3);
+    pattern.add(2, 1);
+    return pattern;
+  }
+  bool hasJacobian() const override { return true; }
+  OdeStatus calcJacobian(double, const ConstVectorRef& y, const ConstVectorRef&,
+                         MatrixRef jacobian) override {
+    jacobian(0, 0) = -0.04;
+    jacobian(0, 1) = 1e4 * y[2];
+    jacobian(0, 2) = 1e4 * y[1];
+    jacobian(2, 1) = 6e7 * y[1];
+    jacobian(1, 0) = 0.04;
+    jacobian(1, 1) = -1e4 * y[2] - 6e7 * y[1];
+    jacobian(1, 2) = -1e4 * y[1];
+    return OdeStatus::Ok;
+  }
+};
+
+// The 1-D Brusselator with diffusion (Hairer & Wanner, Solving ODEs II, sec. IV.1, problem
+// BRUSS), states interleaved [u_1 v_1 u_2 v_2 ...]: a banded Jacobian of bandwidth 2.
+class Brusselator : public OdeSystem {
+ public:
+  explicit Brusselator(int cells) : m_cells(cells) {}
+  int size() const override { return 2 * m_cells; }
+  OdeStatus calcDerivative(double, const ConstVectorRef& y, VectorRef ydot) override {
+    ++m_evaluations;
+    const double c = kAlpha * (m_cells + 1) * (m_cells + 1);
+    for (int i = 0; i < m_cells; ++i) {
+      const double u = y[2 * i], v = y[2 * i + 1];
+      const double u_left = i > 0 ? y[2 * i - 2] : 1.0, u_right = i + 1 < m_cells ? y[2 * i + 2] : 1.0;
+      const double v_left = i > 0 ? y[2 * i - 1] : 3.0, v_right = i + 1 < m_cells ? y[2 * i + 3] : 3.0;
+      ydot[2 * i] = 1 + u * u * v - 4 * u + c * (u_left - 2 * u + u_right);
+      ydot[2 * i + 1] = 3 * u - u * u * v + c * (v_left - 2 * v + v_right);
+    }
+    return OdeStatus::Ok;
+  }
+  bool hasJacobianPattern() const override { return true; }
+  JacobianPattern getJacobianPattern() const override {
+    JacobianPattern pattern(size());
+    for (int i = 0; i < m_cells; ++i)
+      for (int row = 2 * i; row < 2 * i + 2; ++row) {
+        pattern.addBlock(row, 1, 2 * i, 2);                       // local reaction
+        if (i > 0) pattern.add(row, row - 2);                     // left neighbour
+        if (i + 1 < m_cells) pattern.add(row, row + 2);           // right neighbour
+      }
+    return pattern;
+  }
+  bool hasJacobian() const override { return true; }
+  OdeStatus calcJacobian(double, const ConstVectorRef& y, const ConstVectorRef&,
+                         MatrixRef jacobian) override {
+    const double c = kAlpha * (m_cells + 1) * (m_cells + 1);
+    for (int i = 0; i < m_cells; ++i) {
+      const double u = y[2 * i], v = y[2 * i + 1];
+      const int ru = 2 * i, rv = 2 * i + 1;
+      jacobian(ru, ru) = 2 * u * v - 4 - 2 * c;
+      jacobian(ru, rv) = u * u;
+      jacobian(rv, ru) = 3 - 2 * u * v;
+      jacobian(rv, rv) = -u * u - 2 * c;
+      if (i > 0) jacobian(ru, ru - 2) = c, jacobian(rv, rv - 2) = c;
+      if (i + 1 < m_cells) jacobian(ru, ru + 2) = c, jacobian(rv, rv + 2) = c;
+    }
+    return OdeStatus::Ok;
+  }
+  VectorX calcInitialState() const {
+    VectorX y(size());
+    for (int i = 0; i < m_cells; ++i) {
+      const double x = (i + 1.0) / (m_cells + 1.0);
+      y[2 * i] = 1 + std::sin(2 * kPi * x);
+      y[2 * i + 1] = 3;
+    }
+    return y;
+  }
+  long getEvaluations() const { return m_evaluations; }
+
+ private:
+  static constexpr double kAlpha = 1.0 / 50.0;
+  int m_cells;
+  long m_evaluations = 0;
+};
+
+// y' = -rate (y - input), with a piecewise-constant input the test changes at boundaries.
+// Records the largest t at which f saw each input value.
+class FirstOrderLag : public OdeSystem {
+ public:
+  explicit FirstOrderLag(double rate) : m_rate(rate) {}
+  int size() const override { return 1; }
+  OdeStatus calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) override {
+    ydot[0] = -m_rate * (y[0] - m_input);
+    m_latest_time_of_segment = std::max(m_latest_time_of_segment, t);
+    return OdeStatus::Ok;
+  }
+  void setInput(double input) {
+    m_input = input;
+    m_latest_time_of_segment = -1e300;
+  }
+  double getLatestTimeOfSegment() const { return m_latest_time_of_segment; }
+
+ private:
+  double m_rate;
+  double m_input = 0;
+  double m_latest_time_of_segment = -1e300;
+};
+
+// A point rotating on the unit circle, y = (x, z), y' = omega (-z, x), with projection
+// back onto |y| = 1.
+class RotatingPoint : public OdeSystem {
+ public:
+  RotatingPoint(double omega, bool project) : m_omega(omega), m_project(project) {}
+  int size() const override { return 2; }
+  OdeStatus calcDerivative(double, const ConstVectorRef& y, VectorRef ydot) override {
+    ydot[0] = -m_omega * y[1];
+    ydot[1] = m_omega * y[0];
+    return OdeStatus::Ok;
+  }
+  bool hasProjection() const override { return m_project; }
+  OdeStatus project(double, const ConstVectorRef& y, VectorRef correction, double,
+                    VectorRef error) override {
+    const double radius = y.norm();
+    if (!(radius > 0)) return OdeStatus::Recoverable;
+    correction = y / radius - y;
+    if (error.size() == 2) {
+      // keep only the error's tangential part
+      const Eigen::Vector2d normal = (y + correction) / 1.0;
+      error -= normal * normal.dot(error);
+    }
+    return OdeStatus::Ok;
+  }
+
+ private:
+  double m_omega;
+  bool m_project;
+};
+
+// x' = x^2 blows up at t = 1 / x(0); z' = -z stays harmless.
+class BlowUp : public OdeSystem {
+ public:
+  int size() const override { return 2; }
+  OdeStatus calcDerivative(double, const ConstVectorRef& y, VectorRef ydot) override {
+    ydot[0] = -y[0];
+    ydot[1] = y[1] * y[1];
+    return OdeStatus::Ok;
+  }
+  std::string getComponentName(int i) const override {
+    return i == 0 ? "decay.value" : "blowup.value";
+  }
+};
+
+// y' = -y, but f fails for t > t_fail, either by status or by throwing.
+class FailsLate : public OdeSystem {
+ public:
+  FailsLate(double t_fail, bool throws) : m_t_fail(t_fail), m_throws(throws) {}
+  int size() const override { return 1; }
+  OdeStatus calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) override {
+    if (t > m_t_fail) {
+      if (m_throws)
+        throw SimulationError("BIClong: fiber_length = -0.01 m; must be > 0");
+      return OdeStatus::Unrecoverable;
+    }
+    ydot[0] = -y[0];
+    return OdeStatus::Ok;
+  }
+  std::string getComponentName(int) const override { return "BIClong.fiber_length"; }
+
+ private:
+  double m_t_fail;
+  bool m_throws;
+};
+
+double parseFailureTime(const std::string& message) {
+  const std::string key = "failed at t = ";
+  const auto at = message.find(key);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(message.c_str() + at + key.size(), nullptr);
+}
+
+// ---------------------------------------------------------------------------------------
+
+TEST_CASE("A stiff linear system with a fast transient matches its closed form in few steps") {
+  StiffLinear system(1000.0);
+  CvodeSettings settings;
+  settings.relative_tolerance = 1e-8;
+  settings.absolute_tolerance = 1e-10;
+  CvodeIntegrator integrator(system, settings);
+
+  const double y0 = 2.0;
+  const auto times = CvodeIntegrator::makeUniformTimes(0.0, 10.0, 100.0);
+  double worst = 0;
+  integrator.integrate(0.0, VectorX::Constant(1, y0), 10.0, times, {},
+                       [&](double t, const VectorX& y) {
+                         worst = std::max(worst, std::abs(y[0] - system.calcExact(t, y0)));
+                       });
+  // global error of variable-order BDF on this contractive problem stays within a few
+  // hundred local tolerances (rtol |y| + atol ~ 1e-8)
+  constexpr double kGlobalErrorTolerance = 1e-6;
+  CHECK(worst < kGlobalErrorTolerance);
+  // an explicit method needs h < 2/lambda = 2 ms for stability: >= 5000 steps to t = 10
+  constexpr long kExplicitStabilitySteps = 5000;
+  const CvodeStatistics stats = integrator.getStatistics();
+  CHECK(stats.steps < kExplicitStabilitySteps / 5);
+  CHECK(integrator.getTime() == 10.0);
+  INFO("steps " << stats.steps << ", f evaluations " << stats.getTotalRhsEvaluations());
+}
+
+TEST_CASE("Robertson kinetics at t = 40 match the published reference values") {
+  // Reference (Hairer & Wanner; the CVODE and IDA example outputs at t = 40):
+  const double kReference[3] = {0.7158270687, 9.185534764e-6, 0.2841637457};
+  struct Variant {
+    const char* name;
+    JacobianMethod jacobian;
+    LinearSolverKind solver;
+  };
+  const Variant variants[] = {
+      {"CVODE dense DQ", JacobianMethod::CvodeDifferenceQuotient, LinearSolverKind::Dense},
+      {"coloured DQ, dense LU", JacobianMethod::ColoredDifferenceQuotient, LinearSolverKind::Dense},
+      {"analytic, dense LU", JacobianMethod::Analytic, LinearSolverKind::Dense},
+      {"coloured DQ, KLU", JacobianMethod::ColoredDifferenceQuotient, LinearSolverKind::SparseKlu},
+      {"analytic, KLU", JacobianMethod::Analytic, LinearSolverKind::SparseKlu},
+  };
+  for (const Variant& variant : variants) {
+    SECTION(variant.name) {
+      Robertson system;
+      CvodeSettings settings;
+      settings.relative_tolerance = 1e-10;
+      settings.absolute_tolerances = Eigen::Vector3d(1e-14, 1e-18, 1e-14);
+      settings.jacobian = variant.jacobian;
+      settings.linear_solver = variant.solver;
+      CvodeIntegrator integrator(system, settings);
+      integrator.reinitialize(0.0, Eigen::Vector3d(1, 0, 0));
+      integrator.advanceTo(40.0);
+      const VectorX& y = integrator.getState();
+      // the reference has 10 significant digits; rtol 1e-10 gives a global error of
+      // ~1e-8 relative on this problem, so 1e-7 relative is both achievable and tight
+      constexpr double kRelativeTolerance = 1e-7;
+      for (int i = 0; i < 3; ++i) {
+        INFO(variant.name << ": y" << i + 1 << " = " << y[i]);
+        CHECK(std::abs(y[i] - kReference[i]) <= kRelativeTolerance * kReference[i]);
+      }
+      // mass is conserved by the equations: y1 + y2 + y3 = 1
+      constexpr double kMassTolerance = 1e-9;
+      CHECK(std::abs(y.sum() - 1.0) < kMassTolerance);
+    }
+  }
+}
+
+TEST_CASE("The coloured difference quotient equals the dense one and costs a handful of evaluations") {
+  Brusselator system(100);
+  const int n = system.size();
+  const VectorX y = system.calcInitialState();
+  VectorX fy(n);
+  system.calcDerivative(0.0, y, fy);
+  const VectorX weights = VectorX::Constant(n, 1e6);  // 1 / (rtol |y| + atol), typical
+  const double step = 1e-3;
+
+  auto colored = DifferenceQuotientJacobian::makeColored(system.getJacobianPattern());
+  auto dense = DifferenceQuotientJacobian::makeDense(n);
+  MatrixX j_colored(n, n), j_dense(n, n), j_exact = MatrixX::Zero(n, n);
+
+  const long before_colored = system.getEvaluations();
+  REQUIRE(colored.calcDense(system, 0.0, y, fy, weights, step, j_colored) == OdeStatus::Ok);
+  const long colored_evaluations = system.getEvaluations() - before_colored;
+  const long before_dense = system.getEvaluations();
+  REQUIRE(dense.calcDense(system, 0.0, y, fy, weights, step, j_dense) == OdeStatus::Ok);
+  const long dense_evaluations = system.getEvaluations() - before_dense;
+  system.calcJacobian(0.0, y, fy, j_exact);
+
+  // a row of BRUSS has 4 nonzeros, so no grouping can do with fewer than 4 evaluations;
+  // greedy colouring of this band pattern needs at most 6
+  CHECK(colored_evaluations == colored.getGroupCount());
+  CHECK(colored_evaluations >= 4);
+  CHECK(colored_evaluations <= 6);
+  CHECK(dense_evaluations == n);
+
+  // the same increments perturb columns that share no row, so each entry comes from the
+  // same arithmetic: equal to rounding
+  constexpr double kSameArithmetic = 1e-12;
+  CHECK((j_colored - j_dense).cwiseAbs().maxCoeff() <= kSameArithmetic * j_dense.cwiseAbs().maxCoeff());
+  // and both approximate the analytic Jacobian to forward-difference accuracy:
+  // truncation ~ |f''| inc / 2 with inc ~ sqrt(eps) |y| ~ 1e-8, round-off ~ eps |f| / inc
+  constexpr double kForwardDifferenceAccuracy = 1e-5;
+  CHECK((j_colored - j_exact).cwiseAbs().maxCoeff() <=
+        kForwardDifferenceAccuracy * j_exact.cwiseAbs().maxCoeff());
+}
+
+TEST_CASE("A greedy colouring never puts two columns that share a row in one group") {
+  // an arrow pattern as a musculoskeletal plant has: a dense core of 8 states coupled
+  // both ways to 20 two-state satellites that are otherwise independent
+  const int core = 8, satellites = 20, n = core + 2 * satellites;
+  JacobianPattern pattern(n);
+  pattern.addBlock(0, core, 0, core);
+  for (int s = 0; s < satellites; ++s) {
+    const int first = core + 2 * s;
+    pattern.addBlock(first, 2, first, 2);  // a satellite's own 2x2 block
+    pattern.addBlock(first, 2, 0, core);   // satellite <- core
+  }
+  SECTION("with core rows that ignore the satellites, the satellites share groups") {
+    const auto groups = pattern.calcColumnGroups();
+    // the core columns conflict with everything; satellite columns only with their twin
+    CHECK(groups.size() == static_cast<size_t>(core + 2));
+  }
+  SECTION("with core rows that read every satellite, no two columns can share a group") {
+    pattern.addBlock(core / 2, core / 2, core, 2 * satellites);  // core accelerations <- satellites
+    const auto groups = pattern.calcColumnGroups();
+    // a row with n nonzeros: the lower bound on groups is n
+    CHECK(groups.size() == static_cast<size_t>(n));
+  }
+  // every grouping is valid: no two columns of a group share a row
+  const auto groups = pattern.calcColumnGroups();
+  std::vector<int> group_of_row(static_cast<size_t>(n));
+  for (const auto& group : groups) {
+    std::fill(group_of_row.begin(), group_of_row.end(), -1);
+    for (int column : group)
+      for (int row : pattern.getRowsOfColumn(column)) {
+        CHECK(group_of_row[static_cast<size_t>(row)] == -1);
+        group_of_row[static_cast<size_t>(row)] = column;
+      }
+  }
+}
+
+TEST_CASE("Integrating with the coloured Jacobian gives the same solution for far fewer evaluations") {
+  const double t_end = 10.0;
+  const int cells = 100;
+  auto run = [&](JacobianMethod method, LinearSolverKind solver, VectorX& y_end) {
+    Brusselator system(cells);
+    CvodeSettings settings;
+    settings.relative_tolerance = 1e-8;
+    settings.absolute_tolerance = 1e-10;
+    settings.jacobian = method;
+    settings.linear_solver = solver;
+    CvodeIntegrator integrator(system, settings);
+    integrator.reinitialize(0.0, system.calcInitialState());
+    integrator.advanceTo(t_end);
+    y_end = integrator.getState();
+    return integrator.getStatistics();
+  };
+  VectorX y_dense, y_colored, y_klu;
+  const auto dense = run(JacobianMethod::CvodeDifferenceQuotient, LinearSolverKind::Dense, y_dense);
+  const auto colored = run(JacobianMethod::ColoredDifferenceQuotient, LinearSolverKind::Dense, y_colored);
+  const auto klu = run(JacobianMethod::ColoredDifferenceQuotient, LinearSolverKind::SparseKlu, y_klu);
+
+  // three runs at rtol 1e-8 agree to well within their own global error (~1e-6)
+  constexpr double kRunAgreement = 1e-6;
+  CHECK((y_colored - y_dense).cwiseAbs().maxCoeff() < kRunAgreement);
+  CHECK((y_klu - y_dense).cwiseAbs().maxCoeff() < kRunAgreement);
+
+  // one Jacobian costs n = 200 evaluations densely, <= 6 coloured
+  REQUIRE(dense.jacobian_evaluations > 0);
+  REQUIRE(colored.jacobian_evaluations > 0);
+  const double dense_per_jacobian =
+      static_cast<double>(dense.jacobian_rhs_evaluations) / dense.jacobian_evaluations;
+  const double colored_per_jacobian =
+      static_cast<double>(colored.jacobian_rhs_evaluations) / colored.jacobian_evaluations;
+  CHECK(dense_per_jacobian == Approx(2.0 * cells));
+  CHECK(colored_per_jacobian <= 6.0);
+  CHECK(klu.jacobian_rhs_evaluations / klu.jacobian_evaluations <= 6);
+  INFO("dense: " << dense.steps << " steps, " << dense.getTotalRhsEvaluations()
+                 << " f; coloured: " << colored.steps << " steps, "
+                 << colored.getTotalRhsEvaluations() << " f");
+  CHECK(colored.jacobian_rhs_evaluations * 20 < dense.jacobian_rhs_evaluations);
+  CHECK(colored.getTotalRhsEvaluations() * 3 < dense.getTotalRhsEvaluations());
+}
+
+TEST_CASE("Dense output at a fixed rate matches the closed form between internal steps") {
+  StiffLinear system(1000.0);
+  CvodeSettings settings;
+  settings.relative_tolerance = 1e-9;
+  settings.absolute_tolerance = 1e-11;
+  CvodeIntegrator integrator(system, settings);
+  const double y0 = 1.5;
+  const auto times = CvodeIntegrator::makeUniformTimes(0.0, 2.0, 1000.0);  // 1 kHz
+  std::vector<double> seen_times;
+  double worst = 0;
+  integrator.integrate(0.0, VectorX::Constant(1, y0), 2.0, times, {},
+                       [&](double t, const VectorX& y) {
+                         seen_times.push_back(t);
+                         worst = std::max(worst, std::abs(y[0] - system.calcExact(t, y0)));
+                       });
+  REQUIRE(seen_times == times);
+  const CvodeStatistics stats = integrator.getStatistics();
+  // far fewer steps than outputs: most outputs lie between internal steps
+  CHECK(stats.steps * 4 < static_cast<long>(times.size()));
+  // interpolation error of CVODE's dense output is of the order of the local error
+  constexpr double kInterpolationTolerance = 1e-7;
+  CHECK(worst < kInterpolationTolerance);
+}
+
+TEST_CASE("Steps of an input at boundary times are never stepped across") {
+  // y' = -k (y - input): input 0 on [0, 0.3), 1 on [0.3, 0.7), -0.5 on [0.7, 1]
+  const double k = 20.0;
+  const std::vector<double> boundaries = {0.3, 0.7};
+  const double inputs[] = {0.0, 1.0, -0.5};
+  FirstOrderLag system(k);
+  CvodeSettings settings;
+  settings.relative_tolerance = 1e-10;
+  settings.absolute_tolerance = 1e-12;
+  CvodeIntegrator integrator(system, settings);
+
+  auto exact = [&](double t) {
+    double y = 0.8, t_start = 0.0;
+    for (int segment = 0; segment < 3; ++segment) {
+      const double t_segment_end = segment < 2 ? boundaries[static_cast<size_t>(segment)] : 1e9;
+      const double t_here = std::min(t, t_segment_end);
+      const double u = inputs[segment];
+      const double y_here = u + (y - u) * std::exp(-k * (t_here - t_start));
+      if (t <= t_segment_end) return y_here;
+      y = y_here;
+      t_start = t_segment_end;
+    }
+    return y;
+  };
+
+  int segment = 0;
+  bool crossed = false;
+  system.setInput(inputs[0]);
+  const auto times = CvodeIntegrator::makeUniformTimes(0.0, 1.0, 200.0);
+  double worst = 0;
+  integrator.integrate(
+      0.0, VectorX::Constant(1, 0.8), 1.0, times, boundaries,
+      [&](double t, const VectorX& y) { worst = std::max(worst, std::abs(y[0] - exact(t))); },
+      [&](double t, VectorX&) {
+        // f never saw this segment's input beyond the segment's end
+        if (system.getLatestTimeOfSegment() > t) crossed = true;
+        ++segment;
+        system.setInput(inputs[segment]);
+      });
+  CHECK_FALSE(crossed);
+  CHECK(segment == 2);
+  CHECK(integrator.getStatistics().reinitializations == 3);
+  // rtol 1e-10 on a contractive scalar problem: global error well below 1e-8
+  constexpr double kPiecewiseTolerance = 1e-8;
+  CHECK(worst < kPiecewiseTolerance);
+}
+
+TEST_CASE("Projection keeps a rotating point on the unit circle to 1e-10") {
+  const double omega = 2 * kPi;  // one turn per second
+  auto run = [&](bool project, double& worst_radius, double& worst_position) {
+    RotatingPoint system(omega, project);
+    CvodeSettings settings;
+    settings.relative_tolerance = 1e-6;
+    settings.absolute_tolerance = 1e-8;
+    CvodeIntegrator integrator(system, settings);
+    worst_radius = worst_position = 0;
+    integrator.integrate(0.0, Eigen::Vector2d(1, 0), 5.0,
+                         CvodeIntegrator::makeUniformTimes(0.0, 5.0, 100.0), {},
+                         [&](double t, const VectorX& y) {
+                           worst_radius = std::max(worst_radius, std::abs(y.norm() - 1.0));
+                           worst_position = std::max(
+                               worst_position,
+                               (y - Eigen::Vector2d(std::cos(omega * t), std::sin(omega * t))).norm());
+                         });
+    return integrator.getStatistics();
+  };
+  double radius_free, position_free, radius_projected, position_projected;
+  run(false, radius_free, position_free);
+  const CvodeStatistics stats = run(true, radius_projected, position_projected);
+  // without projection BDF drifts off the circle at the level of the tolerance
+  CHECK(radius_free > 1e-8);
+  constexpr double kManifoldTolerance = 1e-10;
+  CHECK(radius_projected < kManifoldTolerance);
+  CHECK(stats.projection_evaluations > 0);
+  // projection must not spoil the phase: five turns at rtol 1e-6 stay within 1e-3
+  constexpr double kPhaseTolerance = 1e-3;
+  CHECK(position_projected < kPhaseTolerance);
+}
+
+TEST_CASE("A blow-up throws a SimulationError naming the time, the flag and the component") {
+  BlowUp system;  // blowup.value = 1 / (1 - t)
+  CvodeSettings settings;
+  settings.max_steps = 5000;
+  CvodeIntegrator integrator(system, settings);
+  std::vector<double> output_times;
+  const auto times = CvodeIntegrator::makeUniformTimes(0.0, 2.0, 100.0);
+  std::string message;
+  try {
+    integrator.integrate(0.0, Eigen::Vector2d(1, 1), 2.0, times, {},
+                         [&](double t, const VectorX&) { output_times.push_back(t); });
+  } catch (const SimulationError& error) {
+    message = error.what();
+  }
+  INFO(message);
+  REQUIRE_FALSE(message.empty());
+  const double t_fail = parseFailureTime(message);
+  // the solution 1 / (1 - t) leaves floating point just before t = 1
+  CHECK(t_fail > 0.99);
+  CHECK(t_fail < 1.0);
+  CHECK(message.find("CV_") != std::string::npos);
+  CHECK(message.find("largest weighted local errors: blowup.value") != std::string::npos);
+  // the outputs before the failure were delivered and stand
+  REQUIRE_FALSE(output_times.empty());
+  CHECK(output_times.back() <= t_fail);
+  CHECK(output_times.back() >= 0.98);
+  CHECK(integrator.getTime() == t_fail);
+}
+
+TEST_CASE("A right-hand side that fails for good stops integration with its time and reason") {
+  SECTION("by status: the CVODE flag is named") {
+    FailsLate system(0.5, false);
+    CvodeIntegrator integrator(system);
+    integrator.reinitialize(0.0, VectorX::Constant(1, 1.0));
+    std::string message;
+    try {
+      integrator.advanceTo(1.0);
+    } catch (const SimulationError& error) {
+      message = error.what();
+    }
+    INFO(message);
+    CHECK(message.find("CV_RHSFUNC_FAIL") != std::string::npos);
+    const double t_fail = parseFailureTime(message);
+    CHECK(t_fail <= 0.5);
+    CHECK(t_fail > 0.4);
+    CHECK(message.find("BIClong.fiber_length") != std::string::npos);
+  }
+  SECTION("by exception: the system's message is kept") {
+    FailsLate system(0.5, true);
+    CvodeIntegrator integrator(system);
+    integrator.reinitialize(0.0, VectorX::Constant(1, 1.0));
+    std::string message;
+    try {
+      integrator.advanceTo(1.0);
+    } catch (const SimulationError& error) {
+      message = error.what();
+    }
+    INFO(message);
+    CHECK(message.find("fiber_length = -0.01 m; must be > 0") != std::string::npos);
+    CHECK(parseFailureTime(message) <= 0.5);
+    // and the integrator can be restarted from where it stopped
+    integrator.reinitialize(integrator.getTime(), integrator.getState());
+    CHECK(integrator.getState()[0] == Approx(std::exp(-integrator.getTime())).epsilon(1e-4));
+  }
+}
+
+TEST_CASE("Bad settings are rejected with the setting and its value") {
+  Brusselator system(3);
+  CvodeSettings settings;
+  settings.relative_tolerance = -1;
+  CHECK_THROWS_WITH(CvodeIntegrator(system, settings),
+                    Catch::Contains("relative_tolerance = -1; must be > 0"));
+  StiffLinear no_pattern(1.0);
+  CvodeSettings sparse;
+  sparse.linear_solver = LinearSolverKind::SparseKlu;
+  sparse.jacobian = JacobianMethod::ColoredDifferenceQuotient;
+  CHECK_THROWS_AS(CvodeIntegrator(no_pattern, sparse), InputError);
+}
+
+TEST_CASE("The integration loop allocates nothing after the first interval") {
+  for (auto solver : {LinearSolverKind::Dense, LinearSolverKind::SparseKlu}) {
+    Brusselator system(20);
+    CvodeSettings settings;
+    settings.jacobian = JacobianMethod::ColoredDifferenceQuotient;
+    settings.linear_solver = solver;
+    CvodeIntegrator integrator(system, settings);
+    integrator.reinitialize(0.0, system.calcInitialState());
+    const auto times = CvodeIntegrator::makeUniformTimes(0.0, 2.0, 100.0);
+    double sum = 0;
+    const OutputCallback on_output = [&](double, const VectorX& y) { sum += y[0]; };
+    integrator.advanceTo(0.1, times, on_output);  // warm-up: first factorisation etc.
+    const long before = g_allocations.load();
+    integrator.advanceTo(2.0, times, on_output);
+    const long allocations = g_allocations.load() - before;
+    CHECK(allocations == 0);
+    CHECK(integrator.getStatistics().jacobian_evaluations > 1);
+    CHECK(sum != 0);
+  }
+}
+
+}  // namespace
+}  // namespace myospace

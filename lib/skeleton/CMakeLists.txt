@@ -1,2 +1,9 @@
 # Simbody appears only in this module (and in what sim/ needs of its state).
-myospace_module(skeleton SOURCES skeleton.cpp muscle_path.cpp muscle_torques.cpp DEPS myospace_model SimTKsimbody SimTKmath SimTKcommon)
+myospace_module(skeleton
+  SOURCES
+    skeleton.cpp
+    muscle_path.cpp
+    muscle_torques.cpp
+    skeleton_build.cpp
+    simbody_function.cpp
+  DEPS myospace_model SimTKsimbody SimTKmath SimTKcommon)

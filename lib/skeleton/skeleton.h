@@ -128,6 +128,7 @@ class Skeleton {
   bool project(double tolerance);
 
  private:
+  friend class SkeletonSimbodyAccess;  // skeleton_simbody.h: Simbody access for sim/, tests
   struct Impl;
   std::unique_ptr<Impl> m_impl;
 };

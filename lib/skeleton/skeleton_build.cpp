@@ -1,0 +1,397 @@
+/// @file skeleton_build.cpp
+/// Builds the Simbody system of a Model: bodies, mobilizers, constraints, locks, gravity.
+///
+/// Joints map to Simbody mobilizers with the joint frames F (on the parent) and M (on the
+/// child) as the mobilizer's inboard and outboard frames: weld -> Weld, pin -> Pin (about
+/// z), slider -> Slider (along x), universal -> Universal, ball -> Ball (quaternion),
+/// planar -> Planar, free -> Free, custom -> FunctionBased (OpenSim CustomJoint: the six
+/// spatial axes rotation1..3, translation1..3; the joint's coordinates are its mobilities
+/// in Joint::coordinates order). Couplers are Constraint::CoordinateCoupler with
+/// c = q_dependent - f(q_independent) (OpenSim CoordinateCouplerConstraint), welds
+/// Constraint::Weld, points Constraint::Ball. A locked coordinate is held at its default
+/// value by Constraint::PrescribedMotion (as OpenSim locks coordinates). A clamped
+/// coordinate's range is not enforced in dynamics (as in OpenSim, where clamping limits
+/// what a user or an assembly sets, not what the dynamics does).
+///
+/// Deviation from OpenSim: a custom joint whose every axis is constant becomes a weld at
+/// the constant transform (OpenSim rejects a CustomJoint without coordinates).
+
+#include <array>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <string>
+
+#include "common/error.h"
+#include "skeleton/simbody_function.h"
+#include "skeleton/skeleton_impl.h"
+
+namespace myospace {
+
+namespace {
+
+SimTK::Vec3 toSimTK(const Vec3& v) { return SimTK::Vec3(v[0], v[1], v[2]); }
+
+std::string elementName(const char* kind, const std::string& name) {
+  return std::string("<") + kind + " name=\"" + name + "\">";
+}
+
+/// A frame's transform in its body: position, body-fixed X-Y-Z rotation.
+SimTK::Transform toTransform(const FrameOffset& frame) {
+  const Vec3& o = frame.orientation;
+  return SimTK::Transform(SimTK::Rotation(SimTK::BodyRotationSequence, o[0], SimTK::XAxis, o[1],
+                                          SimTK::YAxis, o[2], SimTK::ZAxis),
+                          toSimTK(frame.position));
+}
+
+/// Mass properties about the body origin from the model's central inertia.
+SimTK::MassProperties toMassProperties(const Body& body) {
+  const SimTK::Vec3 com = toSimTK(body.mass_center);
+  try {
+    const SimTK::Inertia central(toSimTK(body.inertia_moments), toSimTK(body.inertia_products));
+    // parallel axis theorem: I_o = I_c + m (|c|^2 1 - c c^T), c = origin from the COM
+    return SimTK::MassProperties(body.mass, com, central.shiftFromMassCenter(-com, body.mass));
+  } catch (const std::exception& e) {
+    throw InputError(body.source, elementName("body", body.name),
+                     std::string("inertia is not physical: ") + e.what());
+  }
+}
+
+/// The q and u index of coordinate k within its mobilizer (-1 q: quaternion rotation).
+void mobilizerSlot(JointKind kind, int k, int& mobilizer_q, int& mobilizer_u) {
+  mobilizer_u = k;
+  if (kind == JointKind::Ball) {
+    mobilizer_q = -1;
+  } else if (kind == JointKind::Free) {
+    mobilizer_q = k < 3 ? -1 : k + 1;  // quaternion (4 q), then x, y, z
+  } else {
+    mobilizer_q = k;
+  }
+}
+
+/// A constant axis whose amount is zero does not move anything: its direction is free.
+bool axisIsDead(const SpatialAxis& axis) {
+  return axis.coordinate.empty() && axis.function.calcValue(0.0) == 0.0;
+}
+
+/// Makes the three axes of a rotation (or translation) triple pairwise independent, as
+/// Simbody's FunctionBased mobilizer requires (OpenSim's constructIndependentAxes). Live
+/// axes are kept; dead ones (no effect) get a direction independent of the others.
+/// @throws InputError when two live axes are parallel.
+void makeIndependentAxes(const Joint& joint, int first, std::array<SimTK::Vec3, 6>& axes) {
+  constexpr double kParallel = 1e-4;  // |a x b| below this: parallel (Simbody asserts 1e-5)
+  std::array<bool, 3> known{};
+  for (int i = 0; i < 3; ++i) {
+    const SpatialAxis& axis = joint.spatial[first + i];
+    known[i] = !axisIsDead(axis);
+    if (!known[i]) continue;
+    const double norm = axis.axis.norm();
+    if (!(norm > 0) || !std::isfinite(norm))
+      throw InputError(joint.source, elementName("joint", joint.name),
+                       "spatial axis " + std::to_string(first + i + 1) + " has no direction");
+    axes[first + i] = toSimTK(axis.axis / norm);
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j)
+      if (known[i] && known[j] && (axes[first + i] % axes[first + j]).norm() < kParallel)
+        throw InputError(joint.source, elementName("joint", joint.name),
+                         std::string(first == 0 ? "rotation" : "translation") + " axes " +
+                             std::to_string(i + 1) + " and " + std::to_string(j + 1) +
+                             " are parallel; Simbody needs independent axes");
+  // give each dead axis a direction independent of the known ones
+  for (int i = 0; i < 3; ++i) {
+    if (known[i]) continue;
+    std::array<SimTK::Vec3, 5> candidates;
+    int n = 0;
+    const SimTK::Vec3* others[2] = {nullptr, nullptr};
+    int num_others = 0;
+    for (int j = 0; j < 3; ++j)
+      if (j != i && known[j]) others[num_others++] = &axes[first + j];
+    if (num_others == 2) candidates[n++] = (*others[0] % *others[1]).normalize();
+    candidates[n++] = SimTK::Vec3(1, 0, 0);
+    candidates[n++] = SimTK::Vec3(0, 1, 0);
+    candidates[n++] = SimTK::Vec3(0, 0, 1);
+    for (int c = 0; c < n; ++c) {
+      bool independent = true;
+      for (int o = 0; o < num_others; ++o)
+        if ((candidates[c] % *others[o]).norm() < 0.1) independent = false;
+      if (independent) {
+        axes[first + i] = candidates[c];
+        break;
+      }
+    }
+    known[i] = true;
+  }
+}
+
+}  // namespace
+
+Skeleton::Impl::Impl(const Model& model_in)
+    : model(model_in), matter(system), forces(system), applied_forces(forces, matter) {
+  const ModelData& data = model.data();
+  SimTK::Force::Gravity(forces, matter, toSimTK(data.gravity));
+
+  // ---- bodies and mobilizers, parent before child ----
+  body_mobods.assign(data.bodies.size() + 1, SimTK::MobilizedBodyIndex());
+  body_mobods[0] = SimTK::GroundIndex;
+  for (int joint_index : model.jointTopologicalOrder()) {
+    const Joint& joint = data.joints[joint_index];
+    const std::string element = elementName("joint", joint.name);
+    const int parent = model.findBodyIndex(joint.parent_body);
+    const int child = model.findBodyIndex(joint.child_body);
+    if (parent < 0 || child <= 0 || !body_mobods[parent].isValid() || body_mobods[child].isValid())
+      throw InputError(joint.source, element,
+                       "parent_body \"" + joint.parent_body + "\" / child_body \"" +
+                           joint.child_body + "\" do not form a tree rooted at ground");
+    const int expected = jointKindCoordinateCount(joint.kind);
+    const int count = static_cast<int>(joint.coordinates.size());
+    if (expected >= 0 && count != expected)
+      throw InputError(joint.source, element,
+                       std::string(jointKindName(joint.kind)) + " joint has " +
+                           std::to_string(count) + " coordinates; must have " +
+                           std::to_string(expected));
+
+    SimTK::MobilizedBody& parent_mobod = matter.updMobilizedBody(body_mobods[parent]);
+    const SimTK::Body::Rigid body_info(toMassProperties(data.bodies[child - 1]));
+    const SimTK::Transform X_PF = toTransform(joint.frame_in_parent);
+    const SimTK::Transform X_BM = toTransform(joint.frame_in_child);
+    SimTK::MobilizedBodyIndex index;
+    switch (joint.kind) {
+      case JointKind::Weld:
+        index = SimTK::MobilizedBody::Weld(parent_mobod, X_PF, body_info, X_BM)
+                    .getMobilizedBodyIndex();
+        break;
+      case JointKind::Pin:
+        index = SimTK::MobilizedBody::Pin(parent_mobod, X_PF, body_info, X_BM)
+                    .getMobilizedBodyIndex();
+        break;
+      case JointKind::Slider:
+        index = SimTK::MobilizedBody::Slider(parent_mobod, X_PF, body_info, X_BM)
+                    .getMobilizedBodyIndex();
+        break;
+      case JointKind::Universal:
+        index = SimTK::MobilizedBody::Universal(parent_mobod, X_PF, body_info, X_BM)
+                    .getMobilizedBodyIndex();
+        break;
+      case JointKind::Ball:
+        index = SimTK::MobilizedBody::Ball(parent_mobod, X_PF, body_info, X_BM)
+                    .getMobilizedBodyIndex();
+        break;
+      case JointKind::Planar:
+        index = SimTK::MobilizedBody::Planar(parent_mobod, X_PF, body_info, X_BM)
+                    .getMobilizedBodyIndex();
+        break;
+      case JointKind::Free:
+        index = SimTK::MobilizedBody::Free(parent_mobod, X_PF, body_info, X_BM)
+                    .getMobilizedBodyIndex();
+        break;
+      case JointKind::Custom: {
+        // six spatial functions of the joint's coordinates (OpenSim SpatialTransform)
+        std::vector<const SimTK::Function*> functions(6);
+        std::vector<std::vector<int>> coordinate_indices(6);
+        std::array<SimTK::Vec3, 6> axes;
+        std::vector<bool> used(joint.coordinates.size(), false);
+        for (int i = 0; i < 6; ++i) {
+          const SpatialAxis& axis = joint.spatial[i];
+          int argument_size = 0;
+          if (!axis.coordinate.empty()) {
+            int k = -1;
+            for (int c = 0; c < count; ++c)
+              if (joint.coordinates[c].name == axis.coordinate) k = c;
+            if (k < 0)
+              throw InputError(joint.source, element,
+                               "spatial axis " + std::to_string(i + 1) + " names coordinate \"" +
+                                   axis.coordinate + "\", which is not one of the joint's");
+            coordinate_indices[i] = {k};
+            used[k] = true;
+            argument_size = 1;
+          }
+          functions[i] = new SimbodyAxisFunction(axis.function, argument_size);
+        }
+        makeIndependentAxes(joint, 0, axes);
+        makeIndependentAxes(joint, 3, axes);
+        for (int c = 0; c < count; ++c)
+          if (!used[c])
+            throw InputError(joint.coordinates[c].source,
+                             elementName("coordinate", joint.coordinates[c].name),
+                             "no spatial axis of custom joint \"" + joint.name +
+                                 "\" uses it (its mass matrix column would vanish)");
+        if (count == 0) {
+          // nothing moves: a weld at the constant transform X_FM
+          const SimTK::Vector no_arguments;
+          auto rotation = [&](int i) {
+            return SimTK::Rotation(functions[i]->calcValue(no_arguments), SimTK::UnitVec3(axes[i]));
+          };
+          const SimTK::Rotation R_FM = rotation(0) * rotation(1) * rotation(2);
+          SimTK::Vec3 p_FM(0);
+          for (int i = 3; i < 6; ++i) p_FM += functions[i]->calcValue(no_arguments) * axes[i];
+          for (const SimTK::Function* function : functions) delete function;
+          index = SimTK::MobilizedBody::Weld(parent_mobod, X_PF * SimTK::Transform(R_FM, p_FM),
+                                             body_info, X_BM)
+                      .getMobilizedBodyIndex();
+        } else {
+          // the mobilizer takes ownership of the functions
+          index = SimTK::MobilizedBody::FunctionBased(
+                      parent_mobod, X_PF, body_info, X_BM, count, functions, coordinate_indices,
+                      std::vector<SimTK::Vec3>(axes.begin(), axes.end()))
+                      .getMobilizedBodyIndex();
+        }
+        break;
+      }
+    }
+    body_mobods[child] = index;
+  }
+  for (std::size_t b = 1; b < body_mobods.size(); ++b)
+    if (!body_mobods[b].isValid())
+      throw InputError(data.bodies[b - 1].source, elementName("body", data.bodies[b - 1].name),
+                       "no joint connects this body to the tree");
+
+  // ---- coordinate slots (q, u indices known after realizeModel) ----
+  for (int j = 0; j < static_cast<int>(data.joints.size()); ++j) {
+    const Joint& joint = data.joints[j];
+    for (int k = 0; k < static_cast<int>(joint.coordinates.size()); ++k) {
+      CoordinateSlot slot;
+      slot.joint = j;
+      slot.index_in_joint = k;
+      slot.mobod = body_mobods[model.findBodyIndex(joint.child_body)];
+      mobilizerSlot(joint.kind, k, slot.mobilizer_q, slot.mobilizer_u);
+      if (slot.mobilizer_q < 0) slot.rotation_axis = k;
+      coordinates.push_back(slot);
+    }
+  }
+  MYO_DEMAND(static_cast<int>(coordinates.size()) == model.numCoordinates(),
+             "coordinate count differs from the model's");
+
+  // ---- constraints ----
+  auto scalarSlot = [&](const std::string& name, const SourceLocation& where,
+                        const std::string& element) -> const CoordinateSlot& {
+    const int c = model.findCoordinateIndex(name);
+    if (c < 0) throw InputError(where, element, "unknown coordinate \"" + name + "\"");
+    if (coordinates[c].mobilizer_q < 0)
+      throw InputError(where, element,
+                       "coordinate \"" + name +
+                           "\" is a rotation of a ball or free joint (a quaternion); only "
+                           "scalar coordinates can be coupled or locked");
+    return coordinates[c];
+  };
+  for (const CoordinateCouplerConstraint& coupler : data.couplers) {
+    const std::string element = elementName("coordinate_coupler", coupler.name);
+    const CoordinateSlot& independent = scalarSlot(coupler.independent, coupler.source, element);
+    const CoordinateSlot& dependent = scalarSlot(coupler.dependent, coupler.source, element);
+    const std::vector<SimTK::MobilizedBodyIndex> mobods{independent.mobod, dependent.mobod};
+    const std::vector<SimTK::MobilizerQIndex> qs{SimTK::MobilizerQIndex(independent.mobilizer_q),
+                                                 SimTK::MobilizerQIndex(dependent.mobilizer_q)};
+    constraints.push_back(SimTK::Constraint::CoordinateCoupler(
+        matter, new SimbodyCouplerFunction(coupler.function), mobods, qs));
+  }
+  for (const WeldConstraint& weld : data.welds) {
+    SimTK::MobilizedBody& body1 = matter.updMobilizedBody(body_mobods[model.findBodyIndex(weld.body1)]);
+    SimTK::MobilizedBody& body2 = matter.updMobilizedBody(body_mobods[model.findBodyIndex(weld.body2)]);
+    constraints.push_back(
+        SimTK::Constraint::Weld(body1, toTransform(weld.frame1), body2, toTransform(weld.frame2)));
+  }
+  for (const PointConstraint& point : data.points) {
+    SimTK::MobilizedBody& body1 = matter.updMobilizedBody(body_mobods[model.findBodyIndex(point.body1)]);
+    SimTK::MobilizedBody& body2 = matter.updMobilizedBody(body_mobods[model.findBodyIndex(point.body2)]);
+    constraints.push_back(SimTK::Constraint::Ball(body1, toSimTK(point.point1), body2,
+                                                  toSimTK(point.point2)));
+  }
+  for (int c = 0; c < model.numCoordinates(); ++c) {
+    const Coordinate& coordinate = model.coordinate(c);
+    if (!coordinate.locked) continue;
+    const CoordinateSlot& slot =
+        scalarSlot(coordinate.name, coordinate.source, elementName("coordinate", coordinate.name));
+    constraints.push_back(SimTK::Constraint::PrescribedMotion(
+        matter, new SimTK::Function::Constant(coordinate.default_value, 1), slot.mobod,
+        SimTK::MobilizerQIndex(slot.mobilizer_q)));
+  }
+
+  // ---- topology, state, indices ----
+  try {
+    system.realizeTopology();
+    state = system.getDefaultState();
+    system.realize(state, SimTK::Stage::Instance);
+  } catch (const std::exception& e) {
+    throw InputError(data.source, elementName("model", data.name),
+                     std::string("Simbody could not build the system: ") + e.what());
+  }
+  num_q = state.getNQ();
+  num_u = state.getNU();
+  for (CoordinateSlot& slot : coordinates) {
+    const SimTK::MobilizedBody& mobod = matter.getMobilizedBody(slot.mobod);
+    const int first_q = mobod.getFirstQIndex(state);
+    const int first_u = mobod.getFirstUIndex(state);
+    slot.u_index = first_u + slot.mobilizer_u;
+    if (slot.mobilizer_q >= 0) {
+      slot.q_index = first_q + slot.mobilizer_q;
+    } else {
+      slot.quaternion_q_index = first_q;
+      MYO_DEMAND(mobod.getNumQ(state) == 4 || mobod.getNumQ(state) == 7,
+                 "ball/free joint is not using quaternions");
+    }
+  }
+  for (const SimTK::Constraint& constraint : constraints) {
+    int mp = 0, mv = 0, ma = 0;
+    constraint.getNumConstraintEquationsInUse(state, mp, mv, ma);
+    num_constraint_equations += mp;
+  }
+
+  // ---- defaults: q, u from the coordinates' defaults ----
+  default_q.resize(num_q);
+  default_u.resize(num_u);
+  for (int i = 0; i < num_q; ++i) default_q[i] = state.getQ()[i];
+  for (int i = 0; i < num_u; ++i) default_u[i] = 0;
+  for (int c = 0; c < model.numCoordinates(); ++c) {
+    const CoordinateSlot& slot = coordinates[c];
+    const Coordinate& coordinate = model.coordinate(c);
+    default_u[slot.u_index] = coordinate.default_speed;
+    if (slot.q_index >= 0) {
+      default_q[slot.q_index] = coordinate.default_value;
+    } else if (slot.rotation_axis == 0) {
+      // the joint's three rotations (x, y, z body-fixed) as one quaternion, scalar first
+      const Joint& joint = data.joints[slot.joint];
+      const SimTK::Rotation R_FM(SimTK::BodyRotationSequence,
+                                 joint.coordinates[slot.index_in_joint].default_value,
+                                 SimTK::XAxis,
+                                 joint.coordinates[slot.index_in_joint + 1].default_value,
+                                 SimTK::YAxis,
+                                 joint.coordinates[slot.index_in_joint + 2].default_value,
+                                 SimTK::ZAxis);
+      const SimTK::Quaternion quaternion = R_FM.convertRotationToQuaternion();
+      for (int i = 0; i < 4; ++i) default_q[slot.quaternion_q_index + i] = quaternion[i];
+    }
+  }
+
+  // ---- mass distribution, scratch ----
+  for (std::size_t b = 0; b < data.bodies.size(); ++b) {
+    if (data.bodies[b].mass <= 0) continue;
+    mass_bodies.push_back(body_mobods[b + 1]);
+    mass_centers.push_back(toSimTK(data.bodies[b].mass_center));
+    body_masses.push_back(data.bodies[b].mass);
+    total_mass += data.bodies[b].mass;
+  }
+  const int num_bodies = matter.getNumBodies();
+  mobility_scratch.resize(num_u);
+  u_scratch.resize(num_u);
+  body_scratch.resize(num_bodies);
+  matrix_scratch.resize(num_u, num_u);
+  mass_center_bias.resize(static_cast<int>(mass_bodies.size()));
+  one_vec3.resize(1);
+  one_spatial.resize(1);
+  one_body.resize(1);
+  one_station.resize(1);
+  mobility_scratch.setToZero();
+  body_scratch.setToZero();
+  applied_forces.setAllMobilityForces(state, mobility_scratch);
+  applied_forces.setAllBodyForces(state, body_scratch);
+
+  // ---- working state: the defaults ----
+  SimTK::Vector& state_q = state.updQ();
+  for (int i = 0; i < num_q; ++i) state_q[i] = default_q[i];
+  SimTK::Vector& state_u = state.updU();
+  for (int i = 0; i < num_u; ++i) state_u[i] = default_u[i];
+  q = default_q;
+  u = default_u;
+}
+
+}  // namespace myospace

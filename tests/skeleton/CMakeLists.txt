@@ -1,0 +1,16 @@
+# Skeleton tests. One myospace_test() per test program; keep this a simple list.
+myospace_test(skeleton_test SOURCES skeleton_test.cpp DEPS myospace_skeleton)
+
+# CVODE and Simbody in one binary. The link rule of DESIGN.md: Simbody's libSimTKmath
+# exports an old copy of SUNDIALS' C API under the same names, so the static CVODE comes
+# first and no static library's symbols are re-exported from the executable.
+myospace_test(cvode_simbody_link_test SOURCES cvode_simbody_link_test.cpp
+              DEPS SUNDIALS::cvode_static myospace_skeleton)
+target_link_options(cvode_simbody_link_test PRIVATE "LINKER:--exclude-libs,ALL")
+
+# Muscle paths, the muscle Jacobian and muscle torques (helpers: arm26 from ../shared/ CSVs,
+# path test models, an allocation counter).
+myospace_test(test_muscle_path SOURCES muscle_path_test.cpp arm26_model.cpp path_test_models.cpp
+              allocation_counter.cpp DEPS myospace_skeleton)
+myospace_test(test_muscle_torques SOURCES muscle_torques_test.cpp arm26_model.cpp path_test_models.cpp
+              allocation_counter.cpp DEPS myospace_skeleton)

@@ -1,0 +1,35 @@
+#include "muscle/activation_dynamics.h"
+
+namespace myospace {
+
+ActivationDynamics::ActivationDynamics(ActivationLaw law, double activation_time_constant,
+                                       double deactivation_time_constant,
+                                       double minimum_activation)
+    : m_law(law),
+      m_tau_a(activation_time_constant),
+      m_tau_d(deactivation_time_constant),
+      m_min(minimum_activation) {}
+
+ActivationDynamics::ActivationDynamics(const MuscleParameters& p)
+    : ActivationDynamics(p.activation_law, p.activation_time_constant,
+                         p.deactivation_time_constant, p.minimum_activation) {}
+
+double ActivationDynamics::calcTimeConstant(double activation, double excitation) const {
+  const double a = clampActivation(activation);
+  const double u = clampActivation(excitation);
+  switch (m_law) {
+    case ActivationLaw::Paper2005:  // paper Eq 5
+      return u >= a ? (m_tau_a - m_tau_d) * u + m_tau_d : m_tau_d;
+    case ActivationLaw::Thelen2003:  // Thelen (2003) Eq 4, OpenSim 4.x
+      return u > a ? m_tau_a * (0.5 + 1.5 * a) : m_tau_d / (0.5 + 1.5 * a);
+  }
+  return m_tau_d;
+}
+
+double ActivationDynamics::calcActivationRate(double activation, double excitation) const {
+  const double a = clampActivation(activation);
+  const double u = clampActivation(excitation);
+  return (u - a) / calcTimeConstant(a, u);  // paper Eq 4
+}
+
+}  // namespace myospace

@@ -1,1 +1,0 @@
-#include "muscle/muscle_parameters.h"

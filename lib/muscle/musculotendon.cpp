@@ -1,0 +1,106 @@
+#include "muscle/musculotendon.h"
+
+#include <algorithm>
+
+#include "common/error.h"
+
+namespace myospace {
+
+namespace {
+
+std::string element(const std::string& name) { return "<muscle name=\"" + name + "\">"; }
+
+[[noreturn]] void fail(const std::string& name, const std::string& message) {
+  throw InputError(SourceLocation{}, element(name), message);
+}
+
+// the Thelen parameters, checked for what the closed forms need (defaults for other families)
+ThelenCurveParameters checkedThelen(const MuscleParameters& p, const std::string& name) {
+  if (p.family != MuscleFamily::Thelen2003) return ThelenCurveParameters{};
+  const ThelenCurveParameters& t = p.thelen;
+  const double threshold = t.fv_linear_extrapolation_threshold;
+  if (!(t.max_lengthening_force > 1))
+    fail(name, "thelen max_lengthening_force = " + detail::formatNumber(t.max_lengthening_force) +
+                   "; must be > 1");
+  if (!(threshold < 1 && threshold * t.max_lengthening_force > 1))
+    fail(name, "thelen fv_linear_extrapolation_threshold = " + detail::formatNumber(threshold) +
+                   "; must be in (1 / max_lengthening_force, 1) = (" +
+                   detail::formatNumber(1 / t.max_lengthening_force) +
+                   ", 1) (at 1 the eccentric force-velocity branch is singular)");
+  if (p.tendon == TendonModel::Elastic && !(p.minimum_activation >= 0.01))
+    fail(name, "minimum_activation = " + detail::formatNumber(p.minimum_activation) +
+                   "; an elastic-tendon Thelen2003 muscle needs >= 0.01 (OpenSim's rule: its "
+                   "fibre velocity is singular at zero activation)");
+  return t;
+}
+
+double minimumFiberLengthFloor(const MuscleParameters& p) {
+  if (p.family == MuscleFamily::Millard2012)
+    return p.millard.active_min_norm_fiber_length * p.optimal_fiber_length;
+  return 0.01 * p.optimal_fiber_length;
+}
+
+}  // namespace
+
+MillardFormulation Musculotendon::selectMillardFormulation(const MuscleParameters& p) {
+  if (p.tendon == TendonModel::Elastic && p.millard.fiber_damping < kMillardMinimumDamping)
+    return MillardFormulation::ClassicHill;
+  return MillardFormulation::Damped;
+}
+
+Musculotendon::Musculotendon(const MuscleParameters& p, std::string name,
+                             std::shared_ptr<const Millard2012Curves> shared_millard_curves)
+    : m_p(p),
+      m_name(std::move(name)),
+      m_activation(p),
+      m_pennation(p.optimal_fiber_length, p.pennation_angle_at_optimal, p.max_pennation_angle,
+                  minimumFiberLengthFloor(p)),
+      m_thelen(checkedThelen(p, m_name)),
+      m_max_fiber_velocity(p.max_contraction_velocity * p.optimal_fiber_length) {
+  switch (p.family) {
+    case MuscleFamily::Thelen2003:
+      break;
+    case MuscleFamily::Millard2012: {
+      m_millard_formulation = selectMillardFormulation(p);
+      if (m_millard_formulation == MillardFormulation::ClassicHill && !(p.minimum_activation >= 0.01))
+        fail(m_name, "minimum_activation = " + detail::formatNumber(p.minimum_activation) +
+                         "; an elastic-tendon Millard2012 muscle without fibre damping (fiber_damping "
+                         "= " + detail::formatNumber(p.millard.fiber_damping) +
+                         " < 0.001) needs >= 0.01 (OpenSim's rule)");
+      m_damping = p.millard.fiber_damping >= kMillardMinimumDamping ? p.millard.fiber_damping : 0.0;
+      if (shared_millard_curves) {
+        MYO_DEMAND(shared_millard_curves->getFormulation() == m_millard_formulation,
+                   "shared Millard curves were built for another formulation");
+        m_millard = std::move(shared_millard_curves);
+      } else {
+        m_millard = std::make_shared<const Millard2012Curves>(p.millard, m_millard_formulation);
+      }
+      break;
+    }
+    case MuscleFamily::DeGrooteFregly2016:
+      fail(m_name, "family DeGrooteFregly2016 is not supported by the muscle numerics yet; use "
+                   "Thelen2003 or Millard2012");
+  }
+}
+
+CurveValue Musculotendon::calcActiveForceLength(double l) const {
+  if (m_p.family == MuscleFamily::Millard2012) return m_millard->getActiveForceLength().calcValueAndSlope(l);
+  return m_thelen.calcActiveForceLength(l);
+}
+
+CurveValue Musculotendon::calcPassiveForceLength(double l) const {
+  if (m_p.family == MuscleFamily::Millard2012) return m_millard->getFiberForceLength().calcValueAndSlope(l);
+  return m_thelen.calcPassiveForceLength(l);
+}
+
+CurveValue Musculotendon::calcTendonForceLength(double l) const {
+  if (m_p.family == MuscleFamily::Millard2012) return m_millard->getTendonForceLength().calcValueAndSlope(l);
+  return m_thelen.calcTendonForceLength(l);
+}
+
+CurveValue Musculotendon::calcForceVelocity(double v, double activation) const {
+  if (m_p.family == MuscleFamily::Millard2012) return m_millard->getForceVelocity().calcValueAndSlope(v);
+  return m_thelen.calcForceVelocity(v, activation);
+}
+
+}  // namespace myospace

@@ -1,0 +1,91 @@
+#pragma once
+/// @file musculotendon.h
+/// One musculotendon actuator compiled for evaluation: its parameters, activation
+/// dynamics, pennation geometry and curve set (Thelen 2003 closed forms or Millard 2012
+/// Bezier curves), built once and then only read. The contraction computations that use
+/// it are in contraction_dynamics.h (elastic tendon), stiff_tendon.h and equilibrium.h.
+///
+/// Which fibre-velocity solution each family uses (elastic tendon):
+/// - Thelen2003: the force-velocity relation is inverted in closed form (Thelen 2003 Eq 6-7
+///   with OpenSim's linear extrapolation beyond f_V <= 0 and f_V >= threshold F_len), as
+///   OpenSim's Thelen2003Muscle. Requires a_min > 0 (OpenSim: >= 0.01).
+/// - Millard2012 with fiber_damping >= 0.001 (OpenSim's default, 0.1): damped equilibrium
+///   f_T = (a f_L f_V(v) + f_PE + beta v) cos(alpha) solved for v (Millard 2013 Eq 8), defined
+///   at zero activation, as OpenSim's Millard2012EquilibriumMuscle.
+/// - Millard2012 with fiber_damping < 0.001: classic Hill, v from the inverse force-velocity
+///   curve (Millard 2013 Eq 6). Requires a_min >= 0.01 (OpenSim's rule).
+///
+/// Minimum fibre length (the fibre-length clamp), as OpenSim:
+/// - Thelen2003: h / sin(alpha_max), with a floor of 0.01 l_M^o for unpennated muscles
+///   (OpenSim has 0 there; the floor only keeps lengths positive).
+/// - Millard2012: max(h / sin(alpha_max), min_norm_active_fiber_length l_M^o).
+
+#include <memory>
+#include <string>
+
+#include "muscle/activation_dynamics.h"
+#include "muscle/curve_value.h"
+#include "muscle/fixed_width_pennation.h"
+#include "muscle/millard2012_curves.h"
+#include "muscle/muscle_parameters.h"
+#include "muscle/thelen2003_curves.h"
+
+namespace myospace {
+
+/// One musculotendon actuator's numerics (immutable once built).
+class Musculotendon {
+ public:
+  /// @param parameters validated by the model (ranges); this constructor adds the checks
+  ///        the numerics need (see file doc) and throws InputError naming the muscle.
+  /// @param name used in error messages.
+  /// @param shared_millard_curves optional prebuilt Millard curves for these exact
+  ///        parameters and formulation (a MuscleSet shares one set between equal muscles).
+  /// @throws InputError for parameters the numerics cannot use.
+  explicit Musculotendon(const MuscleParameters& parameters, std::string name = "",
+                         std::shared_ptr<const Millard2012Curves> shared_millard_curves = nullptr);
+
+  const std::string& getName() const { return m_name; }
+  const MuscleParameters& getParameters() const { return m_p; }
+  MuscleFamily getFamily() const { return m_p.family; }
+  TendonModel getTendonModel() const { return m_p.tendon; }
+  const ActivationDynamics& getActivationDynamics() const { return m_activation; }
+  const FixedWidthPennation& getPennation() const { return m_pennation; }
+  /// Shortest admissible fibre, m (see file doc).
+  double getMinimumFiberLength() const { return m_pennation.getMinimumFiberLength(); }
+  /// Fibre damping beta used (normalised, dimensionless); 0 for Thelen and undamped Millard.
+  double getFiberDamping() const { return m_damping; }
+  /// Millard formulation in use (meaningful for Millard muscles only).
+  MillardFormulation getMillardFormulation() const { return m_millard_formulation; }
+  /// v_max l_M^o, m/s: the velocity normaliser.
+  double getMaxFiberVelocity() const { return m_max_fiber_velocity; }
+
+  /// f_L(l~), active force-length multiplier, and its slope.
+  CurveValue calcActiveForceLength(double norm_fiber_length) const;
+  /// f_PE(l~), passive fibre force-length multiplier, and its slope.
+  CurveValue calcPassiveForceLength(double norm_fiber_length) const;
+  /// f_T(l~_T), tendon force-length multiplier, and its slope.
+  CurveValue calcTendonForceLength(double norm_tendon_length) const;
+  /// f_V(v~) and its slope. Millard: the force-velocity curve. Thelen: the curve at
+  /// activation a (Thelen's f_V depends on a).
+  CurveValue calcForceVelocity(double norm_fiber_velocity, double activation) const;
+
+  const Thelen2003Curves& getThelenCurves() const { return m_thelen; }
+  /// @pre getFamily() == MuscleFamily::Millard2012.
+  const Millard2012Curves& getMillardCurves() const { return *m_millard; }
+
+  /// The Millard formulation these parameters select (see file doc).
+  static MillardFormulation selectMillardFormulation(const MuscleParameters& parameters);
+
+ private:
+  MuscleParameters m_p;
+  std::string m_name;
+  ActivationDynamics m_activation;
+  FixedWidthPennation m_pennation;
+  Thelen2003Curves m_thelen;
+  std::shared_ptr<const Millard2012Curves> m_millard;
+  MillardFormulation m_millard_formulation = MillardFormulation::Damped;
+  double m_damping = 0.0;
+  double m_max_fiber_velocity = 0.0;
+};
+
+}  // namespace myospace

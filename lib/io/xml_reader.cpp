@@ -150,9 +150,13 @@ std::optional<Element> Element::optionalChild(const char* tag) const {
 Document::Document(const std::string& text, std::string file_name)
     : m_file(std::make_unique<std::string>(std::move(file_name))) {
   if (m_document.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    const char* detail = m_document.ErrorStr();
-    throw InputError(SourceLocation{*m_file, m_document.ErrorLineNum()}, "",
-                     std::string("malformed XML: ") + (detail ? detail : m_document.ErrorName()));
+    // ErrorStr() is "Error=NAME ErrorID=N (0xN) Line number=L: detail"; keep NAME and detail
+    std::string message = std::string("malformed XML: ") + m_document.ErrorName();
+    const std::string detail = m_document.ErrorStr() ? m_document.ErrorStr() : "";
+    const size_t line_label = detail.find("Line number=");
+    const size_t colon = line_label == std::string::npos ? std::string::npos : detail.find(": ", line_label);
+    if (colon != std::string::npos) message += " (" + detail.substr(colon + 2) + ")";
+    throw InputError(SourceLocation{*m_file, m_document.ErrorLineNum()}, "", message);
   }
 }
 

@@ -39,7 +39,7 @@ void checkKnots(FunctionKind kind, const std::vector<double>& x, const std::vect
                          std::to_string(y.size()) + "; they must have the same number");
   if (x.size() < 2)
     throw InputError(where, element,
-                     "has " + std::to_string(x.size()) + " points; needs at least 2");
+                     "has " + std::to_string(x.size()) + " point(s); needs at least 2");
   for (size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i]))
       throw InputError(where, element,

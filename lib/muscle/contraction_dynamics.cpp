@@ -10,6 +10,9 @@ namespace {
 // a f_L below this is treated as this (Thelen, classic Millard): it only matters when the
 // Gaussian f_L underflows at absurd fibre lengths, and keeps the velocity finite there
 constexpr double kMinActiveForceLengthScale = 1e-12;
+// normalised fibre velocities this small are rounding (curve values at knots are exact only
+// to ~1e-30): they count as "not lengthening" in the minimum-length clamp
+constexpr double kRoundingVelocity = 1e-12;
 
 // f(v~) = a f_L f_V(v~) + beta v~ - target along the linear extension x -> y0 + s (x - x0)
 double solveLinearPiece(double afl, double beta, double target, double x0, double y0, double s) {
@@ -44,6 +47,7 @@ DampedVelocity solveDampedNormFiberVelocity(const QuinticBezierCurve& fv, double
     g_end = residualAtKnot(fv.getSegment(i).getXEnd(), fv.getSegment(i).getYEnd());
   }
   const QuinticBezierSegment& s = fv.getSegment(i);
+  if (g_end == 0) return {s.getXEnd(), s.getYEnd()};  // exactly at a knot (e.g. isometric)
   const double g_begin = residualAtKnot(s.getXBegin(), s.getYBegin());
   // Newton in the segment parameter u, safeguarded by the bracket [lo, hi]
   double lo = 0, hi = 1;
@@ -107,7 +111,7 @@ ContractionInfo calcElasticTendonContraction(const Musculotendon& muscle, double
       v_norm = muscle.getThelenCurves().calcNormFiberVelocity(fv, a).value;
   }
   // fibre at its minimum length and shortening: held there (OpenSim's clamp)
-  out.fiber_clamped = fiber_length <= muscle.getMinimumFiberLength() && v_norm <= 0;
+  out.fiber_clamped = fiber_length <= muscle.getMinimumFiberLength() && v_norm <= kRoundingVelocity;
   if (out.fiber_clamped) {
     v_norm = 0;
     fv = 1;

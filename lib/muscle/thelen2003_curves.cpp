@@ -1,5 +1,6 @@
 #include "muscle/thelen2003_curves.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.h"
@@ -9,6 +10,8 @@ namespace myospace {
 namespace {
 constexpr double kToeShape = 3.0;   // k_toe, Thelen (2003) Eq 1
 constexpr double kToeForce = 0.33;  // F_toe, Thelen (2003) Eq 1
+// f_PE's exponent beyond which the exponential is continued linearly (overflow guard)
+constexpr double kMaxPassiveExponent = 100.0;
 }  // namespace
 
 Thelen2003Curves::Thelen2003Curves(const ThelenCurveParameters& p) : m_p(p) {
@@ -36,8 +39,13 @@ CurveValue Thelen2003Curves::calcActiveForceLength(double l) const {
 
 CurveValue Thelen2003Curves::calcPassiveForceLength(double l) const {
   if (!(l > 1.0)) return {0.0, 0.0};
-  const double e = std::exp(m_passive_rate * (l - 1.0));  // Thelen (2003) Eq 2
-  return {(e - 1.0) * m_inv_passive_scale, m_passive_rate * e * m_inv_passive_scale};
+  // overflow guard: past exponent kMaxPassiveExponent (f_PE ~ 1e43) continue along the tangent
+  const double exponent = m_passive_rate * (l - 1.0);
+  const double e = std::exp(std::min(exponent, kMaxPassiveExponent));  // Thelen (2003) Eq 2
+  const double slope = m_passive_rate * e * m_inv_passive_scale;
+  const double value = (e - 1.0) * m_inv_passive_scale;
+  if (exponent <= kMaxPassiveExponent) return {value, slope};
+  return {value + slope * (exponent - kMaxPassiveExponent) / m_passive_rate, slope};
 }
 
 CurveValue Thelen2003Curves::calcTendonForceLength(double l_tendon) const {

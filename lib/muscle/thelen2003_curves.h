@@ -21,7 +21,8 @@
 ///   contractions in older adults. J Biomech Eng 125(1):70-77. doi:10.1115/1.1531112
 /// - OpenSim 4.x OpenSim/Actuators/Thelen2003Muscle.cpp (calcfse, calcfal, calcfpe,
 ///   calcdlceN, calcfvInv; read, code written here).
-/// Deviations: the force-velocity multiplier from v~ (OpenSim's calcfvInv, a Newton solve)
+/// Deviations: f_PE continues along its tangent once its exponent exceeds 100 (f_PE ~ 1e43,
+/// far beyond any physical stretch), so that it never overflows. The force-velocity multiplier from v~ (OpenSim's calcfvInv, a Newton solve)
 /// is computed here in closed form by inverting each branch of Eq 6; same function.
 
 #include "muscle/curve_value.h"

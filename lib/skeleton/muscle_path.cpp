@@ -185,14 +185,11 @@ void MusclePaths::buildTopology() {
       if (b == ancestor) return true;
     return false;
   };
-  auto scalarCoordinate = [&](const Muscle& muscle, const PathPoint& point, const std::string& name) {
+  // Model validation accepts only scalar coordinates for via and moving points
+  auto scalarCoordinate = [&](const std::string& name) {
     const int c = model.findCoordinateIndex(name);
-    MYO_DEMAND(c >= 0, "a validated model resolves path point coordinates");
-    if (m_skeleton->coordinateQIndex(c) < 0)
-      throw InputError(point.source.line > 0 ? point.source : muscle.source,
-                       "<muscle name=\"" + muscle.name + "\">",
-                       "path point " + point.name + " depends on coordinate = \"" + name +
-                           "\", a ball or free joint rotation; it must be a scalar coordinate");
+    MYO_DEMAND(c >= 0 && m_skeleton->coordinateQIndex(c) >= 0,
+               "a validated model's path points depend on scalar coordinates");
     return c;
   };
 
@@ -219,7 +216,7 @@ void MusclePaths::buildTopology() {
       pd.kind = p.kind;
       pd.location = p.location;
       if (p.kind == PathPointKind::Via) {
-        pd.via_coordinate = scalarCoordinate(muscle, p, p.coordinate);
+        pd.via_coordinate = scalarCoordinate(p.coordinate);
         pd.range_min = p.range_min;
         pd.range_max = p.range_max;
         coordinates.push_back(pd.via_coordinate);
@@ -227,7 +224,7 @@ void MusclePaths::buildTopology() {
       if (p.kind == PathPointKind::Moving) {
         for (int a = 0; a < 3; ++a) {
           if (p.moving_coordinate[a].empty()) continue;
-          pd.moving_coordinate[a] = scalarCoordinate(muscle, p, p.moving_coordinate[a]);
+          pd.moving_coordinate[a] = scalarCoordinate(p.moving_coordinate[a]);
           pd.moving_u[a] = m_skeleton->coordinateUIndex(pd.moving_coordinate[a]);
           pd.moving_function[a] = p.moving_function[a];
           coordinates.push_back(pd.moving_coordinate[a]);

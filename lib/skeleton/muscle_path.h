@@ -42,7 +42,9 @@
 /// kCoincidentPointDistance) contributes no direction (its e is taken as 0).
 ///
 /// A MusclePaths is per-simulation workspace bound to one Skeleton: construction
-/// allocates everything; updatePositions() and updateSpeeds() allocate nothing.
+/// allocates everything; updatePositions() and updateSpeeds() allocate nothing themselves
+/// (Simbody allocates inside the Skeleton queries updatePositions() makes: realizing
+/// Position and its Jacobian operators).
 ///
 /// Reference: De Sapio V, Warren J, Khatib O, Delp S (2005) Simulating the task-level
 /// control of human motion: a methodology and framework for implementation. The Visual
@@ -83,8 +85,6 @@ class MusclePaths {
   /// Precomputes the tree topology the paths use and allocates all workspace. Keeps a
   /// reference to `skeleton` (which must outlive this object). Muscles are in
   /// Model::muscles() order.
-  /// @throws InputError if a via or moving point's coordinate is not a scalar coordinate
-  ///         of the Skeleton (a ball or free joint's rotation).
   explicit MusclePaths(const Skeleton& skeleton);
 
   const Skeleton& skeleton() const { return *m_skeleton; }
@@ -92,7 +92,7 @@ class MusclePaths {
   int nu() const { return m_nu; }
 
   /// Recomputes l(q) and L(q) (and the active points) at the Skeleton's working q, then
-  /// l_dot. Requires nothing but a set state. Allocates nothing.
+  /// l_dot. Requires nothing but a set state. Allocates nothing itself.
   void updatePositions();
   /// Recomputes l_dot = L u (Eq 2 divided by dt) from the working u; valid after
   /// updatePositions() at the same q (Skeleton::setSpeeds keeps q). Allocates nothing.
@@ -118,6 +118,12 @@ class MusclePaths {
   const Vec3& getActivePoint(int muscle, int k) const;
   /// Model path-point index (into Muscle::path.points) of active point k.
   int getActivePointIndex(int muscle, int k) const;
+
+  /// The bodies whose angular and origin Jacobians updatePositions() asks the Skeleton
+  /// for (two queries each per state): the deepest path-carrying bodies whose joint
+  /// chains hold every crossed coordinate. Its cost per state is these queries, one
+  /// bodyPose() per path-carrying body, and O(points + crossed columns) per muscle.
+  const std::vector<int>& getJacobianProbeBodies() const { return m_probe_bodies; }
 
   /// Whether muscle i's length can depend on model coordinate c: c's joint lies on the
   /// tree path between two bodies that carry points of the path (it moves some of those

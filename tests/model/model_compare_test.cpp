@@ -2,7 +2,7 @@
 
 #include "model/model_compare.h"
 
-#include "tests/support/test_support.h"
+#include "support/test_support.h"
 
 using Catch::Matchers::Contains;
 using namespace myospace;

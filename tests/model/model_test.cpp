@@ -6,7 +6,7 @@
 #include <cmath>
 #include <functional>
 
-#include "tests/support/test_support.h"
+#include "support/test_support.h"
 
 using Catch::Matchers::Contains;
 using namespace myospace;

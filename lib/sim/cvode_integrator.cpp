@@ -121,6 +121,7 @@ struct CvodeIntegrator::Impl {
   std::exception_ptr pending_exception;
   int nonfinite_component = -1;
   double nonfinite_time = 0;
+  double unrecoverable_rhs_time = std::numeric_limits<double>::quiet_NaN();
 
   // counters
   CvodeStatistics folded;   // CVODE's counters of earlier segments (ReInit resets them)
@@ -175,6 +176,10 @@ void CvodeIntegrator::Impl::validateSettings() const {
     bad("max_order = " + std::to_string(settings.max_order) + "; must be in 1..5 (BDF)");
   if (settings.max_steps <= 0)
     bad("max_steps = " + std::to_string(settings.max_steps) + "; must be > 0");
+  if (settings.jacobian_update_interval <= 0 || settings.linear_setup_interval <= 0)
+    bad("jacobian_update_interval = " + std::to_string(settings.jacobian_update_interval) +
+        ", linear_setup_interval = " + std::to_string(settings.linear_setup_interval) +
+        "; both must be > 0");
   if (settings.initial_step < 0 || settings.max_step < 0 || settings.min_step < 0)
     bad("initial_step, max_step and min_step must be >= 0 (0 = CVODE's choice)");
   const bool sparse = settings.linear_solver == LinearSolverKind::SparseKlu;
@@ -286,6 +291,9 @@ void CvodeIntegrator::Impl::setUpLinearSolver() {
   check(CVodeSetLinearSolver(cvode, linear_solver, matrix), "CVodeSetLinearSolver");
   if (settings.jacobian != JacobianMethod::CvodeDifferenceQuotient)
     check(CVodeSetJacFn(cvode, &Impl::jacobian), "CVodeSetJacFn");
+  check(CVodeSetJacEvalFrequency(cvode, settings.jacobian_update_interval),
+        "CVodeSetJacEvalFrequency");
+  check(CVodeSetLSetupFrequency(cvode, settings.linear_setup_interval), "CVodeSetLSetupFrequency");
 }
 
 int CvodeIntegrator::Impl::rhs(realtype t, N_Vector y, N_Vector ydot, void* data) {
@@ -299,8 +307,11 @@ int CvodeIntegrator::Impl::rhs(realtype t, N_Vector y, N_Vector ydot, void* data
   } catch (...) {
     // exceptions must not unwind through CVODE's C frames: keep it, stop CVODE
     if (!self->pending_exception) self->pending_exception = std::current_exception();
+    if (std::isnan(self->unrecoverable_rhs_time)) self->unrecoverable_rhs_time = t;
     return -1;
   }
+  if (status == OdeStatus::Unrecoverable && std::isnan(self->unrecoverable_rhs_time))
+    self->unrecoverable_rhs_time = t;
   if (status != OdeStatus::Ok) return toCvodeStatus(status);
   // a non-finite derivative is a recoverable failure: CVODE retries with a smaller step
   for (int i = 0; i < n; ++i)
@@ -434,6 +445,8 @@ void CvodeIntegrator::Impl::fail(int flag, double t_fail) {
                         cvodeFlagName(flag);
   if (!cvode_message.empty()) message += " (" + cvode_message + ")";
 
+  if (!std::isnan(unrecoverable_rhs_time))
+    message += "; f(t, y) failed for good at t = " + detail::formatNumber(unrecoverable_rhs_time) + " s";
   // the system's own exception, if it threw
   if (pending_exception) {
     std::exception_ptr pending = pending_exception;
@@ -459,10 +472,12 @@ void CvodeIntegrator::Impl::fail(int flag, double t_fail) {
     std::partial_sort(order.begin(), order.begin() + shown, order.end(), [&](int a, int b) {
       return weighted[a] > weighted[b] || (std::isnan(weighted[a]) && !std::isnan(weighted[b]));
     });
-    if (shown > 0) message += "; largest weighted local errors:";
+    int listed = 0;
     for (int k = 0; k < shown; ++k) {
       const int i = order[static_cast<size_t>(k)];
-      message += std::string(k ? "," : "") + " " + system.getComponentName(i) + " = " +
+      if (!(weighted[i] != 0)) continue;  // zero: no estimate, or not this component
+      message += listed++ ? "," : "; largest weighted local errors:";
+      message += " " + system.getComponentName(i) + " = " +
                  detail::formatNumber(state[i]) + " (error " +
                  detail::formatNumber(local_errors[i]) + ", weighted " +
                  detail::formatNumber(weighted[i]) + ")";
@@ -510,6 +525,7 @@ void CvodeIntegrator::reinitialize(double t, const ConstVectorRef& y) {
   impl.failed = false;
   impl.pending_exception = nullptr;
   impl.nonfinite_component = -1;
+  impl.unrecoverable_rhs_time = std::numeric_limits<double>::quiet_NaN();
   impl.cvode_message.clear();
   ++impl.reinitializations;
 }

@@ -68,6 +68,13 @@ struct CvodeSettings {
   long max_steps = 20000;   ///< max internal steps to reach one output or stop time.
   int max_error_test_failures = 7;    ///< per step (CVODE default).
   int max_convergence_failures = 10;  ///< per step (CVODE default).
+  /// Max steps between Jacobian evaluations (CVodeSetJacEvalFrequency; CVODE's default
+  /// 51). The Newton matrix is refactored with the current gamma in between. A larger
+  /// value saves Jacobians where they are expensive and the dynamics change slowly.
+  long jacobian_update_interval = 51;
+  /// Max steps between refactorisations of I - gamma J (CVodeSetLSetupFrequency;
+  /// CVODE's default 20).
+  long linear_setup_interval = 20;
   JacobianMethod jacobian = JacobianMethod::CvodeDifferenceQuotient;
   LinearSolverKind linear_solver = LinearSolverKind::Dense;
   /// Also project the local error estimate onto the manifold (CVodeSetProjErrEst).

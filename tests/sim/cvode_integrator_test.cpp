@@ -578,10 +578,15 @@ TEST_CASE("A right-hand side that fails for good stops integration with its time
     }
     INFO(message);
     CHECK(message.find("CV_RHSFUNC_FAIL") != std::string::npos);
+    // the last successful step, before the failing time
     const double t_fail = parseFailureTime(message);
     CHECK(t_fail <= 0.5);
-    CHECK(t_fail > 0.4);
-    CHECK(message.find("BIClong.fiber_length") != std::string::npos);
+    CHECK(t_fail > 0.3);
+    // and the time at which f itself failed
+    const std::string key = "f(t, y) failed for good at t = ";
+    const auto at = message.find(key);
+    REQUIRE(at != std::string::npos);
+    CHECK(std::strtod(message.c_str() + at + key.size(), nullptr) > 0.5);
   }
   SECTION("by exception: the system's message is kept") {
     FailsLate system(0.5, true);

@@ -1,4 +1,5 @@
-add_executable(myospace_cli myospace_main.cpp inspect_command.cpp model_loading.cpp)
+add_executable(myospace_cli myospace_main.cpp inspect_command.cpp model_loading.cpp run_command.cpp)
 set_target_properties(myospace_cli PROPERTIES OUTPUT_NAME myospace)
 target_include_directories(myospace_cli PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(myospace_cli PRIVATE myospace_io myospace_skeleton CLI11::CLI11 myospace_warnings)
+# myospace_sim first and alone: it puts the static SUNDIALS archives ahead of SimTK (DESIGN.md)
+target_link_libraries(myospace_cli PRIVATE myospace_sim CLI11::CLI11 myospace_warnings)

@@ -11,5 +11,6 @@ class App;
 namespace myospace::tools {
 
 void registerInspectCommand(CLI::App& app, std::function<int()>& action);
+void registerRunCommand(CLI::App& app, std::function<int()>& action);
 
 }  // namespace myospace::tools

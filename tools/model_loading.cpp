@@ -20,9 +20,20 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 }  // namespace
 
-Model loadModel(const std::string& path) {
-  if (endsWith(path, ".xml")) return readModelXml(path);
-  throw InputError(path + ": unknown model file type; myospace reads native models (.xml)");
+Model loadModel(const std::string& path, const SourceLocation& named_at) {
+  if (!endsWith(path, ".xml"))
+    throw InputError(named_at, "<model file=\"" + path + "\">",
+                     "unknown model file type; myospace reads native models (.xml)");
+  try {
+    return readModelXml(path);
+  } catch (const InputError& e) {
+    if (named_at.file.empty()) throw;
+    // a missing model file is the scenario's error: name the scenario line too
+    const std::string message = e.what();
+    if (message.find("cannot open") != std::string::npos)
+      throw InputError(named_at, "<model file=\"" + path + "\">", message);
+    throw;
+  }
 }
 
 int writeMomentArmTable(const Model& model, const std::string& coordinate_name,

@@ -10,7 +10,8 @@
 namespace myospace::tools {
 
 /// Reads a model: native .xml. @throws InputError for an unknown file type or bad model.
-Model loadModel(const std::string& path);
+/// `named_at` is where the path was given (a scenario's <model> line), for messages.
+Model loadModel(const std::string& path, const SourceLocation& named_at = {});
 
 /// Writes the CSV of `inspect --moment-arms`: column `COORD`, then `M.length` and
 /// `M.moment_arm` for every muscle M crossing it. `at` holds "coord=value" settings for

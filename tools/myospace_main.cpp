@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
 
   std::function<int()> action;
   myospace::tools::registerInspectCommand(app, action);
+  myospace::tools::registerRunCommand(app, action);
 
   try {
     app.parse(argc, argv);

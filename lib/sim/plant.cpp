@@ -213,6 +213,7 @@ OdeStatus MusculoskeletalPlant::calcJacobian(double t, const ConstVectorRef& y, 
     const double h = increment(y[j], m_atol_scale[j]);
     m_y_perturbed[j] = y[j] + h;
     computeDerivative(t, m_y_perturbed, m_f_perturbed);
+    ++m_jacobian_rhs_evaluations;
     jacobian.col(j) = (m_f_perturbed - fy) / h;
     m_y_perturbed[j] = y[j];
   }

@@ -111,6 +111,8 @@ class MusculoskeletalPlant : public OdeSystem {
   /// Relative scale of each state for absolute tolerances: 1 (rad, m), 10 (rad/s, m/s),
   /// 1 (activation), l_M^o (fibre length). Multiply by the scalar atol.
   const VectorX& toleranceScale() const { return m_atol_scale; }
+  /// Right-hand sides evaluated inside calcJacobian() so far (the integrator does not see them).
+  long jacobianRhsEvaluations() const { return m_jacobian_rhs_evaluations; }
 
  private:
   void computeExcitations(double t);
@@ -144,6 +146,7 @@ class MusculoskeletalPlant : public OdeSystem {
   // Jacobian scratch
   VectorX m_y_perturbed, m_f_perturbed, m_unit_torque, m_udot0, m_column;
   MatrixX m_accel_gain;  // G = d u' / d Gamma
+  long m_jacobian_rhs_evaluations = 0;
 };
 
 }  // namespace myospace

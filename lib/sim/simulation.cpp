@@ -1,0 +1,232 @@
+#include "sim/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/cvode_integrator.h"
+#include "sim/plant.h"
+
+namespace myospace {
+
+std::string RunStatistics::summary() const {
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "steps %ld, right-hand sides %ld (+%ld in %ld Jacobians), Newton iterations %ld "
+                "(%ld convergence failures), error-test failures %ld, restarts %ld, wall %.3f s "
+                "for %.3f s simulated (%.2fx real time)",
+                steps, rhs_evaluations, jacobian_rhs_evaluations, jacobian_evaluations, newton_iterations,
+                newton_convergence_failures, error_test_failures, restarts, wall_seconds, simulated_seconds,
+                wall_seconds > 0 ? simulated_seconds / wall_seconds : 0.0);
+  return line;
+}
+
+namespace {
+
+std::string element(const char* tag, const char* attribute, const std::string& value) {
+  return std::string("<") + tag + " " + attribute + "=\"" + value + "\">";
+}
+
+// every name the scenario uses must exist in the model
+void checkScenarioAgainstModel(const Model& model, const Scenario& s) {
+  const std::string model_name = " (model " + model.data().source.file + ")";
+  for (const auto& [muscle, signal] : s.excitations)
+    if (model.findMuscleIndex(muscle) < 0)
+      throw InputError(signal.source, element("excitation", "muscle", muscle),
+                       "muscle = \"" + muscle + "\" is not a muscle of the model" + model_name);
+  auto sourceOf = [&](const std::string& name) {
+    const auto it = s.initial_sources.find(name);
+    return it == s.initial_sources.end() ? s.source : it->second;
+  };
+  for (const auto* values : {&s.initial_values, &s.initial_speeds})
+    for (const auto& [name, value] : *values) {
+      const int c = model.findCoordinateIndex(name);
+      if (c < 0)
+        throw InputError(sourceOf(name), element("coordinate", "name", name),
+                         "name = \"" + name + "\" is not a coordinate of the model" + model_name);
+      (void)value;
+    }
+  for (const auto& [name, value] : s.initial_activations) {
+    (void)value;
+    if (model.findMuscleIndex(name) < 0)
+      throw InputError(sourceOf(name), element("activation", "muscle", name),
+                       "muscle = \"" + name + "\" is not a muscle of the model" + model_name);
+  }
+  if (!(s.end_time > s.start_time))
+    throw InputError(s.source, "<time>",
+                     "end = " + detail::formatNumber(s.end_time) + "; must be > start = " +
+                         detail::formatNumber(s.start_time));
+}
+
+}  // namespace
+
+struct Simulation::Impl {
+  Model model;
+  Scenario scenario;
+  MusculoskeletalPlant plant;
+  RunStatistics statistics;
+  std::vector<const Signal*> signals;  // per muscle
+  std::vector<std::string> columns;
+  // output column sources
+  struct CoordinateColumn {
+    int q = -1, u = -1;
+  };
+  std::vector<CoordinateColumn> coordinate_columns;
+
+  Impl(const Model& m, const Scenario& s) : model(m), scenario(s), plant(model) {
+    checkScenarioAgainstModel(model, scenario);
+    plant.setExternalForces(scenario.forces);
+    const int r = static_cast<int>(model.muscles().size());
+    signals.resize(r, &scenario.default_excitation);
+    for (const auto& [name, signal] : scenario.excitations) signals[model.findMuscleIndex(name)] = &signal;
+    plant.setExcitationFunction([this](double t, VectorX& e) {
+      for (size_t i = 0; i < signals.size(); ++i) e[static_cast<int>(i)] = signals[i]->calcValue(t);
+    });
+    buildColumns();
+  }
+
+  void buildColumns() {
+    const Skeleton& sk = plant.skeleton();
+    const OutputSettings& o = scenario.output;
+    if (o.coordinates)
+      for (int c = 0; c < model.numCoordinates(); ++c) {
+        const std::string& name = model.coordinateNames()[c];
+        CoordinateColumn cc{sk.coordinateQIndex(c), sk.coordinateUIndex(c)};
+        if (cc.q >= 0) columns.push_back(name + ".q");
+        columns.push_back(name + ".u");
+        coordinate_columns.push_back(cc);
+      }
+    if (o.muscles)
+      for (const Muscle& m : model.muscles())
+        for (const char* q : {"excitation", "activation", "fiber_length", "tendon_force"})
+          columns.push_back(m.name + "." + q);
+    if (o.stations)
+      for (const Station& st : model.stations())
+        for (const char* axis : {"x", "y", "z"}) columns.push_back(st.name + "." + axis);
+  }
+
+  void appendRow(double t, const VectorX& y, Trajectory& out) {
+    plant.evaluate(t, y);
+    const PlantLayout& L = plant.layout();
+    out.times.push_back(t);
+    const OutputSettings& o = scenario.output;
+    if (o.coordinates)
+      for (const CoordinateColumn& cc : coordinate_columns) {
+        if (cc.q >= 0) out.values.push_back(y[L.q_begin() + cc.q]);
+        out.values.push_back(y[L.u_begin() + cc.u]);
+      }
+    if (o.muscles) {
+      const MuscleSetOutputs& m = plant.muscleOutputs();
+      for (int i = 0; i < L.num_muscles; ++i) {
+        out.values.push_back(plant.excitations()[i]);
+        out.values.push_back(y[L.a_begin() + i]);
+        out.values.push_back(m.fiber_length[i]);
+        out.values.push_back(m.tendon_force[i]);
+      }
+    }
+    if (o.stations)
+      for (const Station& st : model.stations()) {
+        const Vec3 p = plant.skeleton().calcStationPosition(model.findBodyIndex(st.body), st.location);
+        for (int k = 0; k < 3; ++k) out.values.push_back(p[k]);
+      }
+  }
+
+  VectorX initialState() {
+    const Skeleton& sk = plant.skeleton();
+    VectorX q = sk.defaultQ(), u = sk.defaultU();
+    for (const auto& [name, value] : scenario.initial_values) {
+      const int c = model.findCoordinateIndex(name);
+      const int qi = sk.coordinateQIndex(c);
+      if (qi < 0)
+        throw InputError(scenario.initial_sources.at(name), element("coordinate", "name", name),
+                         "\"" + name + "\" is a rotation of a ball or free joint; its value cannot be set");
+      q[qi] = value;
+    }
+    for (const auto& [name, value] : scenario.initial_speeds)
+      u[sk.coordinateUIndex(model.findCoordinateIndex(name))] = value;
+    const int r = static_cast<int>(model.muscles().size());
+    VectorX a(r);
+    for (int i = 0; i < r; ++i) {
+      const auto it = scenario.initial_activations.find(model.muscles()[i].name);
+      a[i] = it != scenario.initial_activations.end() ? it->second : signals[i]->calcValue(scenario.start_time);
+    }
+    return plant.makeInitialState(q, u, a);
+  }
+
+  std::vector<double> boundaries() const {
+    std::vector<double> b;
+    auto add = [&](double t) {
+      if (t > scenario.start_time && t < scenario.end_time) b.push_back(t);
+    };
+    for (const Signal* s : signals)
+      for (double t : s->breakpoints()) add(t);
+    for (const ExternalForce& f : scenario.forces) {
+      add(f.start);
+      add(f.end);
+    }
+    std::sort(b.begin(), b.end());
+    b.erase(std::unique(b.begin(), b.end()), b.end());
+    return b;
+  }
+
+  CvodeSettings settings() const {
+    const IntegratorSettings& s = scenario.integrator;
+    CvodeSettings c;
+    c.relative_tolerance = s.relative_tolerance;
+    c.absolute_tolerance = s.absolute_tolerance;
+    c.absolute_tolerances = s.absolute_tolerance * plant.toleranceScale();
+    c.max_step = s.max_step;
+    c.max_steps = 100000;
+    c.jacobian = s.jacobian == "dense" ? JacobianMethod::CvodeDifferenceQuotient : JacobianMethod::Analytic;
+    return c;
+  }
+};
+
+Simulation::Simulation(const Model& model, const Scenario& scenario)
+    : m_impl(std::make_unique<Impl>(model, scenario)) {}
+Simulation::~Simulation() = default;
+
+const RunStatistics& Simulation::statistics() const { return m_impl->statistics; }
+const Model& Simulation::model() const { return m_impl->model; }
+const Scenario& Simulation::scenario() const { return m_impl->scenario; }
+
+Trajectory Simulation::run(const ProgressCallback& progress) {
+  Impl& im = *m_impl;
+  const Scenario& s = im.scenario;
+  Trajectory out;
+  out.columns = im.columns;
+  const VectorX y0 = im.initialState();
+  CvodeIntegrator integrator(im.plant, im.settings());
+  const std::vector<double> output_times =
+      CvodeIntegrator::makeUniformTimes(s.start_time, s.end_time, s.output.rate);
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  try {
+    integrator.integrate(s.start_time, y0, s.end_time, output_times, im.boundaries(),
+                         [&](double t, const VectorX& y) {
+                           im.appendRow(t, y, out);
+                           if (progress) progress(t, s.end_time, wall());
+                         });
+  } catch (const SimulationError& e) {
+    out.complete = false;
+    out.failure = e.what();
+  }
+  const CvodeStatistics c = integrator.getStatistics();
+  RunStatistics& r = im.statistics;
+  r.steps = c.steps;
+  r.rhs_evaluations = c.rhs_evaluations;
+  r.jacobian_evaluations = c.jacobian_evaluations;
+  r.jacobian_rhs_evaluations = c.jacobian_rhs_evaluations + im.plant.jacobianRhsEvaluations();
+  r.newton_iterations = c.newton_iterations;
+  r.newton_convergence_failures = c.newton_convergence_failures;
+  r.error_test_failures = c.error_test_failures;
+  r.restarts = c.reinitializations;
+  r.wall_seconds = c.wall_time;
+  r.simulated_seconds = (out.times.empty() ? s.start_time : out.times.back()) - s.start_time;
+  return out;
+}
+
+}  // namespace myospace

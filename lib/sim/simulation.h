@@ -1,0 +1,73 @@
+#pragma once
+/// @file simulation.h
+/// The embedding API for running a scenario: build a Simulation from a Model and a
+/// Scenario (read from XML or built in code), run it, and read the trajectory and the
+/// integrator's counters from memory. This header exposes no Simbody or SUNDIALS type.
+///
+/// Run:
+///  1. the initial state: coordinates and speeds from the scenario (else the model's
+///     defaults), projected onto the constraints; activations from the scenario (else the
+///     excitation at the start time); fibre lengths by static fibre-tendon equilibrium;
+///  2. CVODE (BDF, Newton) from start to end, stopping and restarting at every input
+///     discontinuity (excitation steps and corners, force windows);
+///  3. rows at the output rate from CVODE's dense output.
+/// A CVODE failure ends the run: the rows up to the failure are kept, the result is
+/// marked incomplete and the failure message (time, CVODE flag, worst state components)
+/// is in Trajectory::failure; run() then throws SimulationError only if asked to.
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "io/trajectory.h"
+#include "model/model.h"
+#include "model/scenario.h"
+
+namespace myospace {
+
+/// Work counters of one run.
+struct RunStatistics {
+  long steps = 0;                        ///< internal integrator steps
+  long rhs_evaluations = 0;              ///< right-hand sides for steps and Newton iterations
+  long jacobian_evaluations = 0;         ///< Jacobians formed
+  long jacobian_rhs_evaluations = 0;     ///< right-hand sides spent on Jacobians
+  long newton_iterations = 0;
+  long newton_convergence_failures = 0;
+  long error_test_failures = 0;
+  long restarts = 0;                     ///< integration boundaries (restarts), the first included
+  double wall_seconds = 0;               ///< wall time of the integration
+  double simulated_seconds = 0;          ///< end - start reached
+
+  /// One line for people: "steps 812, rhs 1650 (+ 240 for 12 Jacobians), ...".
+  std::string summary() const;
+};
+
+/// Called after each output row: simulated time reached, end time, wall seconds so far.
+using ProgressCallback = std::function<void(double t, double t_end, double wall_seconds)>;
+
+class Simulation {
+ public:
+  /// Checks the scenario against the model (every muscle, coordinate, body and station
+  /// it names must exist) and builds the plant and integrator.
+  /// @throws InputError naming the scenario's file, line and element for a name the model
+  ///   lacks or a value out of range.
+  Simulation(const Model& model, const Scenario& scenario);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Runs the scenario. On a numerical failure the trajectory holds the rows up to it and
+  /// is marked incomplete (complete == false, failure set); no exception.
+  /// @throws SimulationError only if the initial state cannot be built (equilibrium).
+  Trajectory run(const ProgressCallback& progress = nullptr);
+
+  const RunStatistics& statistics() const;
+  const Model& model() const;
+  const Scenario& scenario() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace myospace

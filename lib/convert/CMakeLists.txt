@@ -1,0 +1,1 @@
+myospace_module(convert SOURCES convert.cpp DEPS myospace_io)

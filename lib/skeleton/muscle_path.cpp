@@ -54,6 +54,30 @@ void segmentControlPoints(const Vec3* p, int n, int k, Vec3& q0, Vec3& q1, Vec3&
   q3 = k + 2 < n ? p[k + 2] : Vec3(2.0 * p[n - 1] - p[n - 2]);
 }
 
+// The composite rule on [0, 1]: nodes t_q and weights w_q, built at compile time.
+constexpr int kRuleSize = kCatmullRomPanels * kCatmullRomNodesPerPanel;
+struct QuadratureRule {
+  double t[kRuleSize];
+  double w[kRuleSize];
+};
+
+constexpr QuadratureRule makeRule() {
+  QuadratureRule rule{};
+  const double panel_width = 1.0 / kCatmullRomPanels;
+  for (int panel = 0; panel < kCatmullRomPanels; ++panel) {
+    const double mid = (panel + 0.5) * panel_width;
+    for (int node = 0; node < kCatmullRomNodesPerPanel; ++node) {
+      const bool lower = node < kGaussHalf;
+      const int h = lower ? kGaussHalf - 1 - node : node - kGaussHalf;
+      const double x = lower ? -kGaussNodes[h] : kGaussNodes[h];
+      rule.t[panel * kCatmullRomNodesPerPanel + node] = mid + 0.5 * panel_width * x;
+      rule.w[panel * kCatmullRomNodesPerPanel + node] = 0.5 * panel_width * kGaussWeights[h];
+    }
+  }
+  return rule;
+}
+constexpr QuadratureRule kRule = makeRule();
+
 // Sum of (w / |C'|) t^m over the quadrature nodes, m = 0..4, and the length.
 struct SegmentSums {
   double length = 0;
@@ -61,29 +85,34 @@ struct SegmentSums {
 };
 
 SegmentSums integrateSegment(const SegmentTangent& tan) {
-  SegmentSums out;
-  const double panel_width = 1.0 / kCatmullRomPanels;
-  for (int panel = 0; panel < kCatmullRomPanels; ++panel) {
-    const double mid = (panel + 0.5) * panel_width;
-    for (int node = 0; node < kCatmullRomNodesPerPanel; ++node) {
-      const int h = node < kGaussHalf ? kGaussHalf - 1 - node : node - kGaussHalf;
-      const double x = node < kGaussHalf ? -kGaussNodes[h] : kGaussNodes[h];
-      const double t = mid + 0.5 * panel_width * x;
-      const double w = 0.5 * panel_width * kGaussWeights[h];
-      const Vec3 v = tan.a + t * (tan.b + t * tan.c);
-      const double speed = v.norm();
-      out.length += w * speed;
-      // a node exactly at a cusp (C' = 0) has no direction: it contributes no gradient
-      if (speed > 0) {
-        const double f = w / speed;
-        out.s[0] += f;
-        out.s[1] += f * t;
-        out.s[2] += f * t * t;
-        out.s[3] += f * t * t * t;
-        out.s[4] += f * t * t * t * t;
-      }
-    }
+  const double ax = tan.a.x(), ay = tan.a.y(), az = tan.a.z();
+  const double bx = tan.b.x(), by = tan.b.y(), bz = tan.b.z();
+  const double cx = tan.c.x(), cy = tan.c.y(), cz = tan.c.z();
+  double length = 0, s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+  for (int q = 0; q < kRuleSize; ++q) {
+    const double t = kRule.t[q], w = kRule.w[q];
+    // C'(t) = a + t (b + t c), evaluated per component (no cancellation of squares)
+    const double vx = ax + t * (bx + t * cx);
+    const double vy = ay + t * (by + t * cy);
+    const double vz = az + t * (bz + t * cz);
+    const double speed = std::sqrt(vx * vx + vy * vy + vz * vz);
+    length += w * speed;
+    // a node exactly at a cusp (C' = 0) has no direction: it contributes no gradient
+    const double f = speed > 0 ? w / speed : 0.0;
+    const double t2 = t * t;
+    s0 += f;
+    s1 += f * t;
+    s2 += f * t2;
+    s3 += f * t2 * t;
+    s4 += f * t2 * t2;
   }
+  SegmentSums out;
+  out.length = length;
+  out.s[0] = s0;
+  out.s[1] = s1;
+  out.s[2] = s2;
+  out.s[3] = s3;
+  out.s[4] = s4;
   return out;
 }
 

@@ -89,27 +89,29 @@ double QuinticBezierSegment::calcU(double x) const {
   double u = (2 * t3 - 3 * t2 + 1) * lo + (t3 - 2 * t2 + t) * h * m_table_dudx[k] +
              (-2 * t3 + 3 * t2) * hi + (t3 - t2) * h * m_table_dudx[k + 1];
   u = std::max(lo, std::min(hi, u));
-  // Newton on x(u) - x, kept inside the bracket [lo, hi]; bisect when a step leaves it
-  const double tol = 4e-16 * (std::abs(x) + (m_x_end - m_x_begin));
-  for (int it = 0; it < 40; ++it) {
-    const double f = calcX(u) - x;
-    if (std::abs(f) <= tol) break;
+  // Halley's method on x(u) - x (cubic convergence): from a guess within ~1e-5 one step
+  // lands at ~1e-15; a step below 1e-5 is therefore final. Steps leaving the bracket
+  // [lo, hi] become bisections.
+  for (int it = 0; it < 60; ++it) {
+    double dxdu, d2xdu2;
+    const double f = calcXAndDerivatives(u, &dxdu, &d2xdu2) - x;
+    if (f == 0) break;
     (f < 0 ? lo : hi) = u;
-    const double dfdu = calcDxDu(u);
-    double next = dfdu > 0 ? u - f / dfdu : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - u) <= 1e-16) {
-      u = next;
-      break;
-    }
+    const double den = 2 * dxdu * dxdu - f * d2xdu2;
+    double next = dxdu > 0 && den > 0 ? u - 2 * f * dxdu / den : 0.5 * (lo + hi);
+    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);
+    const double step = next - u;
     u = next;
+    if (std::abs(step) < 1e-5 || hi - lo < 1e-15) break;
   }
   return u;
 }
 
 CurveValue QuinticBezierSegment::calcValueAtU(double u) const {
   const double dxdu = calcDxDu(u);
-  return {calcY(u), dxdu > 0 ? calcDyDu(u) / dxdu : 0.0};
+  double dydu;
+  const double y = calcYAndDyDu(u, &dydu);
+  return {y, dxdu > 0 ? dydu / dxdu : 0.0};
 }
 
 QuinticBezierCurve::QuinticBezierCurve(const std::vector<QuinticBezierControlPoints>& segments,

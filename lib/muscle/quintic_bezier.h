@@ -6,9 +6,9 @@
 /// A segment is a planar quintic Bezier curve (x(u), y(u)), u in [0, 1]. To evaluate y at
 /// a given x the parameter u must first be found from x(u) = x (x(u) is monotone for every
 /// corner segment built here, because the control polygon is). We invert with a cubic
-/// Hermite guess of u(x) from a small table precomputed per segment, refined by a
-/// Newton iteration safeguarded by the table bracket; this reaches |x(u) - x| at the
-/// rounding level in one or two steps. Each segment stores its power-basis coefficients,
+/// Hermite guess of u(x) from a small table precomputed per segment, refined by Halley
+/// iterations safeguarded by the table bracket; this reaches |x(u) - x| at the rounding
+/// level in one step (two where x'(u) nearly vanishes). Each segment stores its power-basis coefficients,
 /// so x(u), y(u) and their u-derivatives are Horner evaluations.
 ///
 /// References:
@@ -17,7 +17,7 @@
 /// - OpenSim 4.x, OpenSim/Common/SegmentedQuinticBezierToolkit.cpp and
 ///   SmoothSegmentedFunction.cpp (algorithm read, code written here).
 /// Deviations from OpenSim: none in value; OpenSim inverts x(u) with a spline guess plus
-/// Newton to 100 eps; we use the table guess plus safeguarded Newton to the same level.
+/// Newton to 100 eps; we use the table guess plus safeguarded Halley steps to the same level.
 
 #include <array>
 #include <vector>
@@ -48,7 +48,7 @@ QuinticBezierControlPoints calcCornerControlPoints(double x0, double y0, double 
 class QuinticBezierSegment {
  public:
   /// Number of intervals of the u(x) inversion table.
-  static constexpr int kTableIntervals = 8;
+  static constexpr int kTableIntervals = 32;
 
   QuinticBezierSegment() = default;
   /// @pre x(u) is non-decreasing on [0, 1] (a monotone control polygon in x).
@@ -72,6 +72,23 @@ class QuinticBezierSegment {
     return (((5 * m_cy[5] * u + 4 * m_cy[4]) * u + 3 * m_cy[3]) * u + 2 * m_cy[2]) * u + m_cy[1];
   }
 
+  /// x(u) and, in *dxdu, x'(u) (one fused Horner pass).
+  double calcXAndDxDu(double u, double* dxdu) const { return horner(m_cx, u, dxdu); }
+  /// x(u), x'(u) and x''(u) in one fused Horner pass.
+  double calcXAndDerivatives(double u, double* dxdu, double* d2xdu2) const {
+    double value = m_cx[5], slope = 0.0, curvature = 0.0;
+    for (int k = 4; k >= 0; --k) {
+      curvature = curvature * u + slope;
+      slope = slope * u + value;
+      value = value * u + m_cx[k];
+    }
+    *dxdu = slope;
+    *d2xdu2 = 2.0 * curvature;
+    return value;
+  }
+  /// y(u) and, in *dydu, y'(u).
+  double calcYAndDyDu(double u, double* dydu) const { return horner(m_cy, u, dydu); }
+
   /// The parameter u in [0, 1] with x(u) = x.
   /// @pre getXBegin() <= x <= getXEnd().
   double calcU(double x) const;
@@ -80,6 +97,16 @@ class QuinticBezierSegment {
   CurveValue calcValueAtU(double u) const;
 
  private:
+  static double horner(const std::array<double, 6>& c, double u, double* derivative) {
+    double value = c[5], slope = 0.0;
+    for (int k = 4; k >= 0; --k) {
+      slope = slope * u + value;
+      value = value * u + c[k];
+    }
+    *derivative = slope;
+    return value;
+  }
+
   std::array<double, 6> m_cx{}, m_cy{};
   double m_x_begin = 0, m_x_end = 0, m_y_begin = 0, m_y_end = 0;
   double m_table_inv_dx = 0;  // 1 / table spacing in x

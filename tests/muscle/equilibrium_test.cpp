@@ -65,8 +65,10 @@ TEST_CASE("Static equilibrium matches OpenSim 4.6 for Thelen elastic, Millard el
     worst_force = std::max(worst_force, std::abs(r.tendon_force / force - 1));
     worst_length = std::max(worst_length, std::abs(r.fiber_length / fiber - 1));
   }
-  WARN("worst relative difference to OpenSim 4.6: tendon force " << worst_force << ", fibre length "
-                                                                 << worst_length);
+  // observed: 1.3e-6 in tendon force, 7.9e-8 in fibre length (the file prints 8 digits)
+  INFO("worst relative difference to OpenSim 4.6: tendon force " << worst_force
+                                                                 << ", fibre length " << worst_length);
+  CHECK(worst_force < kOpenSimRelative);
 }
 
 TEST_CASE("At equilibrium the fibre is at rest and balances the tendon") {

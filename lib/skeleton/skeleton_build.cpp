@@ -9,12 +9,11 @@
 /// in Joint::coordinates order). Couplers are Constraint::CoordinateCoupler with
 /// c = q_dependent - f(q_independent) (OpenSim CoordinateCouplerConstraint), welds
 /// Constraint::Weld, points Constraint::Ball. A locked coordinate is held at its default
-/// value by Constraint::PrescribedMotion (as OpenSim locks coordinates). A clamped
+/// value by Constraint::PrescribedMotion (as OpenSim locks coordinates); a locked ball or
+/// free rotation (all three together) by Constraint::ConstantOrientation of M relative to
+/// F at the default rotation. A clamped
 /// coordinate's range is not enforced in dynamics (as in OpenSim, where clamping limits
 /// what a user or an assembly sets, not what the dynamics does).
-///
-/// Deviation from OpenSim: a custom joint whose every axis is constant becomes a weld at
-/// the constant transform (OpenSim rejects a CustomJoint without coordinates).
 
 #include <array>
 #include <cmath>
@@ -34,6 +33,13 @@ SimTK::Vec3 toSimTK(const Vec3& v) { return SimTK::Vec3(v[0], v[1], v[2]); }
 
 std::string elementName(const char* kind, const std::string& name) {
   return std::string("<") + kind + " name=\"" + name + "\">";
+}
+
+FrameOffset frame(const Vec3& position, const Vec3& orientation) {
+  FrameOffset offset;
+  offset.position = position;
+  offset.orientation = orientation;
+  return offset;
 }
 
 /// A frame's transform in its body: position, body-fixed X-Y-Z rotation.
@@ -216,26 +222,12 @@ Skeleton::Impl::Impl(const Model& model_in)
                              elementName("coordinate", joint.coordinates[c].name),
                              "no spatial axis of custom joint \"" + joint.name +
                                  "\" uses it (its mass matrix column would vanish)");
-        if (count == 0) {
-          // nothing moves: a weld at the constant transform X_FM
-          const SimTK::Vector no_arguments;
-          auto rotation = [&](int i) {
-            return SimTK::Rotation(functions[i]->calcValue(no_arguments), SimTK::UnitVec3(axes[i]));
-          };
-          const SimTK::Rotation R_FM = rotation(0) * rotation(1) * rotation(2);
-          SimTK::Vec3 p_FM(0);
-          for (int i = 3; i < 6; ++i) p_FM += functions[i]->calcValue(no_arguments) * axes[i];
-          for (const SimTK::Function* function : functions) delete function;
-          index = SimTK::MobilizedBody::Weld(parent_mobod, X_PF * SimTK::Transform(R_FM, p_FM),
-                                             body_info, X_BM)
-                      .getMobilizedBodyIndex();
-        } else {
-          // the mobilizer takes ownership of the functions
-          index = SimTK::MobilizedBody::FunctionBased(
-                      parent_mobod, X_PF, body_info, X_BM, count, functions, coordinate_indices,
-                      std::vector<SimTK::Vec3>(axes.begin(), axes.end()))
-                      .getMobilizedBodyIndex();
-        }
+        // the model gives a custom joint 1 to 6 coordinates; the mobilizer owns the functions
+        MYO_DEMAND(count >= 1 && count <= 6, "custom joint coordinate count not validated");
+        index = SimTK::MobilizedBody::FunctionBased(
+                    parent_mobod, X_PF, body_info, X_BM, count, functions, coordinate_indices,
+                    std::vector<SimTK::Vec3>(axes.begin(), axes.end()))
+                    .getMobilizedBodyIndex();
         break;
       }
     }
@@ -299,6 +291,22 @@ Skeleton::Impl::Impl(const Model& model_in)
   for (int c = 0; c < model.numCoordinates(); ++c) {
     const Coordinate& coordinate = model.coordinate(c);
     if (!coordinate.locked) continue;
+    if (coordinates[c].mobilizer_q < 0) {
+      // a ball or free rotation is locked as a whole (the model checks all three agree):
+      // F rotated by the default R_FM keeps the orientation of M
+      if (coordinates[c].rotation_axis != 0) continue;
+      const Joint& joint = data.joints[coordinates[c].joint];
+      const Vec3 angles(joint.coordinates[0].default_value, joint.coordinates[1].default_value,
+                        joint.coordinates[2].default_value);
+      const SimTK::Rotation R_FM0 = toTransform(frame(Vec3::Zero(), angles)).R();
+      SimTK::MobilizedBody& parent =
+          matter.updMobilizedBody(body_mobods[model.findBodyIndex(joint.parent_body)]);
+      SimTK::MobilizedBody& child = matter.updMobilizedBody(coordinates[c].mobod);
+      constraints.push_back(SimTK::Constraint::ConstantOrientation(
+          parent, toTransform(joint.frame_in_parent).R() * R_FM0, child,
+          toTransform(joint.frame_in_child).R()));
+      continue;
+    }
     const CoordinateSlot& slot =
         scalarSlot(coordinate.name, coordinate.source, elementName("coordinate", coordinate.name));
     constraints.push_back(SimTK::Constraint::PrescribedMotion(

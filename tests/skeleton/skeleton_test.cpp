@@ -8,6 +8,8 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Simbody.h>
 
 #include <cmath>
@@ -405,4 +407,455 @@ TEST_CASE("station, angular and mass-centre bias accelerations match differences
   const Vec3 com_b = skeleton.calcCenterOfMass();
   CHECK(((com_a - com_b) / 2e-6 - C * u).norm() < 1e-8);
   CHECK(skeleton.totalMass() == Approx(10 + 7 + 3 + 1 + 0.2 + 2 + 0.5 + 4).epsilon(1e-15));
+}
+
+namespace {
+
+/// Integrates the skeleton's Simbody system from its working state to t_end with
+/// Runge-Kutta-Merson (error control and constraint projection by Simbody), calling
+/// `check(state)` at every reporting time step.
+template <class Check>
+SimTK::State integrateWithSimbody(const Skeleton& skeleton, double t_end, double accuracy,
+                                  double report_interval, Check check) {
+  const SimTK::MultibodySystem& system = SkeletonSimbodyAccess::getSystem(skeleton);
+  SimTK::RungeKuttaMersonIntegrator integrator(system);
+  integrator.setAccuracy(accuracy);
+  integrator.setConstraintTolerance(accuracy);
+  SimTK::TimeStepper stepper(system, integrator);
+  SimTK::State state = SkeletonSimbodyAccess::getState(skeleton);
+  state.setTime(0);
+  stepper.initialize(state);
+  for (double t = report_interval; t <= t_end + 1e-12; t += report_interval) {
+    stepper.stepTo(t);
+    check(integrator.getState());
+  }
+  return integrator.getState();
+}
+
+VectorX toEigen(const SimTK::Vector& v) {
+  VectorX out(v.size());
+  for (int i = 0; i < v.size(); ++i) out[i] = v[i];
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a passive double pendulum conserves energy under Simbody's integrator", "[skeleton]") {
+  const PlanarChain chain{{1.0, 0.8}, {1.5, 1.0}, {0.5, 0.4}, {0.1, 0.05}};
+  Skeleton skeleton(buildPlanarChain(chain));
+  skeleton.setState((VectorX(2) << 1.2, -0.5).finished(), (VectorX(2) << 0.0, 2.0).finished());
+  const double energy0 = skeleton.calcEnergy();
+  // the closed form: kinetic u^T A u / 2 plus potential g sum m_i y_i
+  MatrixX A;
+  skeleton.calcMassMatrix(A);
+  const VectorX u0 = skeleton.u();
+  const double y1 = 0.5 * std::sin(1.2), y2 = std::sin(1.2) + 0.4 * std::sin(0.7);
+  CHECK(energy0 == Approx(0.5 * u0.dot(A * u0) + kGravity * (1.5 * y1 + 1.0 * y2)).epsilon(1e-12));
+
+  // RK-Merson at accuracy 1e-10 over 10 s (about 5 periods of chaotic-range motion)
+  // keeps the energy error near 1e-9 relative; 1e-6 is the stated requirement
+  constexpr double kEnergyDrift = 1e-6;
+  double worst = 0;
+  Skeleton probe(buildPlanarChain(chain));
+  integrateWithSimbody(skeleton, 10.0, 1e-10, 0.5, [&](const SimTK::State& state) {
+    probe.setState(toEigen(state.getQ()), toEigen(state.getU()));
+    worst = std::max(worst, std::fabs(probe.calcEnergy() - energy0) / std::fabs(energy0));
+  });
+  CHECK(worst < kEnergyDrift);
+  // and the motion was not trivial
+  CHECK(std::fabs(probe.q()[0] - 1.2) > 1e-2);
+}
+
+namespace {
+
+/// Two pins on one body chain (ground -pin q1-> a -pin q2-> b) and a slider on ground
+/// (ground -slider s-> c); coupler s = f(q1) with a nonlinear spline, q2 locked.
+ModelData buildCoupledData() {
+  ModelData data;
+  data.name = "coupled";
+  data.bodies = {makeBody("a", 2, Vec3(0.3, 0, 0), Vec3(0.01, 0.02, 0.03)),
+                 makeBody("b", 1, Vec3(0.2, 0, 0), Vec3(0.01, 0.01, 0.01)),
+                 makeBody("c", 0.7, Vec3(0, 0, 0), Vec3(0.001, 0.001, 0.001))};
+  using M = MotionType;
+  data.joints.push_back(makeJoint("j1", JointKind::Pin, "ground", "a", frame(Vec3::Zero()), frame(Vec3::Zero()),
+                                  {makeCoordinate("q1", M::Rotational, 0.3, 1.5)}));
+  data.joints.push_back(makeJoint("j2", JointKind::Pin, "a", "b", frame(Vec3(0.6, 0, 0)), frame(Vec3::Zero()),
+                                  {makeCoordinate("q2", M::Rotational, -0.4)}));
+  data.joints.push_back(makeJoint("j3", JointKind::Slider, "ground", "c", frame(Vec3(0, 0, 0.5)), frame(Vec3::Zero()),
+                                  {makeCoordinate("s", M::Translational, 0.0)}));
+  CoordinateCouplerConstraint coupler;
+  coupler.name = "s_of_q1";
+  coupler.dependent = "s";
+  coupler.independent = "q1";
+  coupler.function = Function::naturalCubicSpline({-2, -1, 0, 1, 2}, {0.3, -0.1, 0.05, 0.2, -0.25});
+  data.couplers.push_back(coupler);
+  data.joints[1].coordinates[0].locked = true;
+  return data;
+}
+
+}  // namespace
+
+TEST_CASE("a coordinate coupler and a lock hold to 1e-9 during a Simbody simulation", "[skeleton]") {
+  const ModelData data = buildCoupledData();
+  const Function& f = data.couplers[0].function;
+  Skeleton skeleton{Model(data)};
+  REQUIRE(skeleton.numConstraintEquations() == 2);  // the coupler and the lock
+  // the defaults violate the coupler (s = 0, f(0.3) != 0): project first
+  CHECK(std::fabs(skeleton.calcConstraintErrors()[0]) > 1e-3);
+  CHECK(skeleton.project(1e-12));
+  const int q1 = skeleton.coordinateQIndex(0), q2 = skeleton.coordinateQIndex(1),
+            s = skeleton.coordinateQIndex(2);
+  CHECK(std::fabs(skeleton.q()[s] - f.calcValue(skeleton.q()[q1])) < 1e-11);
+  CHECK(skeleton.q()[q2] == Approx(-0.4).margin(1e-12));
+  CHECK(skeleton.calcConstraintErrors().cwiseAbs().maxCoeff() < 1e-11);
+  CHECK_FALSE(skeleton.project(1e-12));  // already on the manifold
+
+  // the forward dynamics respects the constraints at the acceleration level:
+  // s_ddot = f'(q1) q1_ddot + f''(q1) q1_dot^2, q2_ddot = 0
+  VectorX udot;
+  skeleton.calcAccelerations(VectorX::Zero(3), {}, udot);
+  const FunctionValue fv = f.calcDerivatives(skeleton.q()[q1]);
+  const double q1dot = skeleton.u()[skeleton.coordinateUIndex(0)];
+  CHECK(udot[skeleton.coordinateUIndex(2)] ==
+        Approx(fv.d1 * udot[skeleton.coordinateUIndex(0)] + fv.d2 * q1dot * q1dot).margin(1e-9));
+  CHECK(std::fabs(udot[skeleton.coordinateUIndex(1)]) < 1e-9);
+
+  // a tight integration keeps both on the manifold (constraint tolerance 1e-10)
+  constexpr double kConstraintHold = 1e-9;
+  double worst = 0;
+  integrateWithSimbody(skeleton, 2.0, 1e-10, 0.05, [&](const SimTK::State& state) {
+    worst = std::max(worst, std::fabs(state.getQ()[s] - f.calcValue(state.getQ()[q1])));
+    worst = std::max(worst, std::fabs(state.getQ()[q2] + 0.4));
+  });
+  CHECK(worst < kConstraintHold);
+}
+
+TEST_CASE("weld and point constraints close loops and project onto their manifold", "[skeleton]") {
+  // a four-bar-like loop: two pendulums whose tips are joined by a point constraint,
+  // and a third body welded to the second pendulum
+  ModelData data;
+  data.name = "loops";
+  data.bodies = {makeBody("left", 1, Vec3(0, -0.5, 0), Vec3(0.02, 0.001, 0.02)),
+                 makeBody("right", 1, Vec3(0, -0.5, 0), Vec3(0.02, 0.001, 0.02)),
+                 makeBody("free", 0.5, Vec3::Zero(), Vec3(0.001, 0.001, 0.001))};
+  using M = MotionType;
+  data.joints.push_back(makeJoint("jl", JointKind::Ball, "ground", "left", frame(Vec3(-0.3, 0, 0)), frame(Vec3::Zero()),
+                                  {makeCoordinate("l_x", M::Rotational, 0.0), makeCoordinate("l_y", M::Rotational, 0.0),
+                                   makeCoordinate("l_z", M::Rotational, 0.3)}));
+  data.joints.push_back(makeJoint("jr", JointKind::Pin, "ground", "right", frame(Vec3(0.3, 0, 0)), frame(Vec3::Zero()),
+                                  {makeCoordinate("r_z", M::Rotational, 0.2)}));
+  data.joints.push_back(makeJoint("jf", JointKind::Free, "ground", "free", frame(Vec3::Zero()), frame(Vec3::Zero()),
+                                  {makeCoordinate("f_rx", M::Rotational), makeCoordinate("f_ry", M::Rotational),
+                                   makeCoordinate("f_rz", M::Rotational), makeCoordinate("f_x", M::Translational),
+                                   makeCoordinate("f_y", M::Translational), makeCoordinate("f_z", M::Translational)}));
+  PointConstraint point;
+  point.name = "tips";
+  point.body1 = "left";
+  point.point1 = Vec3(0.3, -1.0, 0);
+  point.body2 = "right";
+  point.point2 = Vec3(-0.3, -1.0, 0);
+  data.points.push_back(point);
+  WeldConstraint weld;
+  weld.name = "glue";
+  weld.body1 = "right";
+  weld.frame1 = frame(Vec3(0, -0.3, 0.1), Vec3(0.2, 0, 0));
+  weld.body2 = "free";
+  weld.frame2 = frame(Vec3::Zero());
+  data.welds.push_back(weld);
+  Skeleton skeleton{Model(data)};
+  REQUIRE(skeleton.numConstraintEquations() == 3 + 6);
+  CHECK(skeleton.calcConstraintErrors().cwiseAbs().maxCoeff() > 1e-2);
+  CHECK(skeleton.project(1e-12));
+  CHECK(skeleton.calcConstraintErrors().cwiseAbs().maxCoeff() < 1e-11);
+  const Vec3 tip_left = skeleton.calcStationPosition(1, point.point1);
+  const Vec3 tip_right = skeleton.calcStationPosition(2, point.point2);
+  CHECK((tip_left - tip_right).norm() < 1e-11);
+  const BodyPose glued = skeleton.bodyPose(3);
+  CHECK((glued.p_GB - skeleton.calcStationPosition(2, weld.frame1.position)).norm() < 1e-11);
+  VectorX udot;
+  skeleton.calcAccelerations(VectorX::Zero(skeleton.nu()), {}, udot);
+  // the tips' relative acceleration vanishes: J_rel udot + bias_rel = 0
+  MatrixX J_left, J_right;
+  skeleton.calcStationJacobian(1, point.point1, J_left);
+  skeleton.calcStationJacobian(2, point.point2, J_right);
+  const Vec3 relative = (J_left - J_right) * udot + skeleton.calcStationBiasAcceleration(1, point.point1) -
+                        skeleton.calcStationBiasAcceleration(2, point.point2);
+  CHECK(relative.norm() < 1e-9);
+}
+
+namespace {
+
+Eigen::Matrix3d rotationAbout(const Vec3& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
+
+/// R = Rx(a) Ry(b) Rz(c), the model's body-fixed X-Y-Z convention.
+Eigen::Matrix3d bodyFixedXYZ(const Vec3& angles) {
+  return rotationAbout(Vec3::UnitX(), angles[0]) * rotationAbout(Vec3::UnitY(), angles[1]) *
+         rotationAbout(Vec3::UnitZ(), angles[2]);
+}
+
+/// Ground -joint-> body "b"; F on ground rotated and offset, M on b offset and rotated.
+struct OneJoint {
+  FrameOffset F = frame(Vec3(0.1, 0.2, -0.3), Vec3(0.3, -0.2, 0.5));
+  FrameOffset M = frame(Vec3(-0.05, 0.02, 0.04), Vec3(-0.1, 0.4, 0.2));
+  /// X_GB = X_GF X_FM X_MB with X_MB = X_BM^-1.
+  BodyPose expectedPose(const Eigen::Matrix3d& R_FM, const Vec3& p_FM) const {
+    const Eigen::Matrix3d R_GF = bodyFixedXYZ(F.orientation), R_BM = bodyFixedXYZ(M.orientation);
+    BodyPose pose;
+    pose.R_GB = R_GF * R_FM * R_BM.transpose();
+    pose.p_GB = F.position + R_GF * (p_FM - R_FM * R_BM.transpose() * M.position);
+    return pose;
+  }
+  Skeleton build(JointKind kind, std::vector<Coordinate> coordinates,
+                 const std::array<SpatialAxis, 6>* spatial = nullptr) const {
+    ModelData data;
+    data.name = "one_joint";
+    data.bodies = {makeBody("b", 1.0, Vec3(0.01, 0.02, 0.03), Vec3(0.01, 0.012, 0.014))};
+    Joint joint = makeJoint("j", kind, "ground", "b", F, M, std::move(coordinates));
+    if (spatial) joint.spatial = *spatial;
+    data.joints.push_back(joint);
+    return Skeleton{Model(data)};
+  }
+};
+
+// the pose is built from products of a few rotations: round-off only
+constexpr double kPoseTolerance = 1e-14;
+
+void checkPose(const BodyPose& actual, const BodyPose& expected) {
+  CHECK((actual.R_GB - expected.R_GB).cwiseAbs().maxCoeff() < kPoseTolerance);
+  CHECK((actual.p_GB - expected.p_GB).cwiseAbs().maxCoeff() < kPoseTolerance);
+}
+
+}  // namespace
+
+TEST_CASE("every joint kind builds and maps its coordinates as documented", "[skeleton]") {
+  using M = MotionType;
+  const OneJoint setup;
+  SECTION("weld: no coordinates, M coincides with F") {
+    Skeleton s = setup.build(JointKind::Weld, {});
+    CHECK(s.nq() == 0);
+    checkPose(s.bodyPose(1), setup.expectedPose(Eigen::Matrix3d::Identity(), Vec3::Zero()));
+  }
+  SECTION("pin: rotation by q about F's z") {
+    Skeleton s = setup.build(JointKind::Pin, {makeCoordinate("a", M::Rotational, 0.8, 0.3)});
+    REQUIRE(s.nq() == 1);
+    CHECK(s.coordinateQIndex(0) == 0);
+    CHECK(s.coordinateValue(0) == 0.8);
+    CHECK(s.coordinateSpeed(0) == 0.3);
+    checkPose(s.bodyPose(1), setup.expectedPose(rotationAbout(Vec3::UnitZ(), 0.8), Vec3::Zero()));
+    // angular velocity u along F's z, in ground
+    CHECK((s.calcBodyAngularVelocity(1) - 0.3 * bodyFixedXYZ(setup.F.orientation).col(2)).norm() < 1e-14);
+  }
+  SECTION("slider: translation by exactly q along F's x") {
+    Skeleton s = setup.build(JointKind::Slider, {makeCoordinate("x", M::Translational, 0.37)});
+    checkPose(s.bodyPose(1), setup.expectedPose(Eigen::Matrix3d::Identity(), Vec3(0.37, 0, 0)));
+    const Vec3 origin0 = s.bodyPose(1).p_GB;
+    s.setState((VectorX(1) << 0.37 + 0.25).finished(), VectorX::Zero(1));
+    CHECK((s.bodyPose(1).p_GB - origin0 - 0.25 * bodyFixedXYZ(setup.F.orientation).col(0)).norm() < 1e-15);
+  }
+  SECTION("universal: rotation about F's x, then about the new y") {
+    Skeleton s = setup.build(JointKind::Universal,
+                             {makeCoordinate("a", M::Rotational, 0.4), makeCoordinate("b", M::Rotational, -0.7)});
+    checkPose(s.bodyPose(1), setup.expectedPose(rotationAbout(Vec3::UnitX(), 0.4) * rotationAbout(Vec3::UnitY(), -0.7),
+                                                Vec3::Zero()));
+  }
+  SECTION("planar: rotation about F's z, translation along F's x and y") {
+    Skeleton s = setup.build(JointKind::Planar, {makeCoordinate("a", M::Rotational, 0.6),
+                                                 makeCoordinate("x", M::Translational, 0.2),
+                                                 makeCoordinate("y", M::Translational, -0.3)});
+    checkPose(s.bodyPose(1), setup.expectedPose(rotationAbout(Vec3::UnitZ(), 0.6), Vec3(0.2, -0.3, 0)));
+  }
+  SECTION("ball: the X-Y-Z defaults become a unit quaternion, u is w_FM in F") {
+    const Vec3 angles(0.3, -0.5, 1.1);
+    Skeleton s = setup.build(JointKind::Ball, {makeCoordinate("rx", M::Rotational, angles[0], 0.2),
+                                               makeCoordinate("ry", M::Rotational, angles[1], -0.1),
+                                               makeCoordinate("rz", M::Rotational, angles[2], 0.4)});
+    REQUIRE(s.nq() == 4);
+    REQUIRE(s.nu() == 3);
+    for (int c = 0; c < 3; ++c) {
+      CHECK(s.coordinateQIndex(c) == -1);
+      CHECK(s.coordinateUIndex(c) == c);
+      CHECK(s.coordinateValue(c) == Approx(angles[c]).margin(1e-14));
+    }
+    const Eigen::Quaterniond quaternion(bodyFixedXYZ(angles));
+    const VectorX q = s.defaultQ();
+    const Eigen::Vector4d expected_q(quaternion.w(), quaternion.x(), quaternion.y(), quaternion.z());
+    const double sign = q[0] * quaternion.w() >= 0 ? 1.0 : -1.0;  // q and -q: one rotation
+    CHECK((q - sign * expected_q).cwiseAbs().maxCoeff() < 1e-15);
+    checkPose(s.bodyPose(1), setup.expectedPose(bodyFixedXYZ(angles), Vec3::Zero()));
+    const Vec3 w_F(0.2, -0.1, 0.4);
+    CHECK((s.calcBodyAngularVelocity(1) - bodyFixedXYZ(setup.F.orientation) * w_F).norm() < 1e-14);
+  }
+  SECTION("free: quaternion then translation in F; u is w_FM then v_FM, both in F") {
+    const Vec3 angles(-0.2, 0.3, 0.1);
+    Skeleton s = setup.build(JointKind::Free, {makeCoordinate("rx", M::Rotational, angles[0]),
+                                               makeCoordinate("ry", M::Rotational, angles[1]),
+                                               makeCoordinate("rz", M::Rotational, angles[2]),
+                                               makeCoordinate("x", M::Translational, 0.5, 1.0),
+                                               makeCoordinate("y", M::Translational, -0.6, 2.0),
+                                               makeCoordinate("z", M::Translational, 0.7, 3.0)});
+    REQUIRE(s.nq() == 7);
+    REQUIRE(s.nu() == 6);
+    for (int c = 3; c < 6; ++c) {
+      CHECK(s.coordinateQIndex(c) == c + 1);
+      CHECK(s.coordinateUIndex(c) == c);
+    }
+    checkPose(s.bodyPose(1), setup.expectedPose(bodyFixedXYZ(angles), Vec3(0.5, -0.6, 0.7)));
+    // M's origin moves with v_FM = (1, 2, 3) in F
+    const Vec3 m_origin_in_b = -bodyFixedXYZ(setup.M.orientation).transpose() * Vec3::Zero() + setup.M.position;
+    CHECK((s.calcStationVelocity(1, m_origin_in_b) - bodyFixedXYZ(setup.F.orientation) * Vec3(1, 2, 3)).norm() < 1e-14);
+  }
+  SECTION("custom: OpenSim spatial transform, later rotation axes turn with earlier ones") {
+    std::array<SpatialAxis, 6> spatial;
+    spatial[0].axis = Vec3(0, 0, 1);
+    spatial[0].coordinate = "flex";
+    spatial[0].function = Function::linear(2.0, 0.1);
+    spatial[1].axis = Vec3(1, 0, 0);
+    spatial[1].coordinate = "abd";
+    spatial[1].function = Function::linear(1.0, 0.0);
+    spatial[2].axis = Vec3(0, 1, 0);
+    spatial[2].function = Function::constant(0.25);  // a constant, live rotation
+    spatial[3].axis = Vec3(1, 0, 0);
+    spatial[3].coordinate = "flex";
+    spatial[3].function = Function::polynomial({0.1, -0.2, 0.03});  // 0.1 x^2 - 0.2 x + 0.03
+    spatial[4].axis = Vec3(0, 1, 0);
+    spatial[4].function = Function::constant(-0.4);
+    spatial[5].axis = Vec3(0, 1, 0);  // dead and parallel to translation2: replaced
+    spatial[5].function = Function::constant(0.0);
+    Skeleton s = setup.build(JointKind::Custom,
+                             {makeCoordinate("flex", M::Rotational, 0.5), makeCoordinate("abd", M::Rotational, -0.2)},
+                             &spatial);
+    REQUIRE(s.nq() == 2);
+    const double flex = 0.5, abd = -0.2;
+    const Eigen::Matrix3d R_FM = rotationAbout(Vec3::UnitZ(), 2 * flex + 0.1) * rotationAbout(Vec3::UnitX(), abd) *
+                                 rotationAbout(Vec3::UnitY(), 0.25);
+    const Vec3 p_FM(0.1 * flex * flex - 0.2 * flex + 0.03, -0.4, 0);
+    checkPose(s.bodyPose(1), setup.expectedPose(R_FM, p_FM));
+  }
+}
+
+TEST_CASE("a 34-dof tree builds, realizes and gives a finite symmetric positive definite A",
+          "[skeleton]") {
+  // the NDEBUG header-layout crash (DESIGN.md) hit realizeTopology() on a 34-DOF tree
+  ModelData data;
+  data.name = "tree34";
+  using M = MotionType;
+  auto add = [&](const std::string& name, const std::string& parent, JointKind kind, Vec3 where,
+                 std::vector<Coordinate> coordinates) {
+    data.bodies.push_back(makeBody(name, 2.0, Vec3(0, -0.1, 0), Vec3(0.02, 0.01, 0.02)));
+    data.joints.push_back(makeJoint(name + "_joint", kind, parent, name, frame(where, Vec3(0.1, 0.0, 0.2)),
+                                    frame(Vec3::Zero()), std::move(coordinates)));
+  };
+  auto coords = [&](const std::string& prefix, std::vector<M> motions) {
+    std::vector<Coordinate> out;
+    for (std::size_t i = 0; i < motions.size(); ++i)
+      out.push_back(makeCoordinate(prefix + std::to_string(i), motions[i], 0.1 * (i + 1)));
+    return out;
+  };
+  const M R = M::Rotational, T = M::Translational;
+  add("pelvis", "ground", JointKind::Free, Vec3(0, 1, 0), coords("pelvis", {R, R, R, T, T, T}));
+  for (const std::string side : {"l", "r"}) {
+    add("thigh_" + side, "pelvis", JointKind::Ball, Vec3(0, -0.1, side == "l" ? -0.1 : 0.1), coords("hip_" + side, {R, R, R}));
+    add("shank_" + side, "thigh_" + side, JointKind::Pin, Vec3(0, -0.4, 0), coords("knee_" + side, {R}));
+    add("foot_" + side, "shank_" + side, JointKind::Universal, Vec3(0, -0.4, 0), coords("ankle_" + side, {R, R}));
+    add("upper_" + side, "torso", JointKind::Ball, Vec3(0, 0.3, side == "l" ? -0.2 : 0.2), coords("shoulder_" + side, {R, R, R}));
+    add("fore_" + side, "upper_" + side, JointKind::Pin, Vec3(0, -0.3, 0), coords("elbow_" + side, {R}));
+    add("hand_" + side, "fore_" + side, JointKind::Universal, Vec3(0, -0.25, 0), coords("wrist_" + side, {R, R}));
+    if (side == "l") add("torso", "pelvis", JointKind::Ball, Vec3(0, 0.2, 0), coords("lumbar", {R, R, R}));
+  }
+  add("head", "torso", JointKind::Pin, Vec3(0, 0.4, 0), coords("neck", {R}));
+  Skeleton skeleton{Model(data)};
+  REQUIRE(skeleton.nu() == 34);
+  REQUIRE(skeleton.nq() == 34 + 6);  // five ball quaternions and the free one: one extra q each
+  VectorX u(34);
+  for (int i = 0; i < 34; ++i) u[i] = 0.3 * std::cos(i);
+  skeleton.setState(skeleton.defaultQ(), u);
+  MatrixX A;
+  skeleton.calcMassMatrix(A);
+  REQUIRE(A.allFinite());
+  CHECK((A - A.transpose()).cwiseAbs().maxCoeff() < 1e-12 * A.cwiseAbs().maxCoeff());
+  const Eigen::SelfAdjointEigenSolver<MatrixX> eigen(A);
+  CHECK(eigen.eigenvalues().minCoeff() > 0);
+  // the O(n) inverse agrees with the explicit matrix
+  VectorX v = VectorX::LinSpaced(34, -1, 1), x;
+  skeleton.multiplyByMassMatrixInverse(v, x);
+  CHECK((A * x - v).norm() < 1e-10 * v.norm());
+  // and forward dynamics is consistent with A, b, g
+  VectorX b, g, udot;
+  skeleton.calcCoriolis(b);
+  skeleton.calcGravity(g);
+  skeleton.calcAccelerations(VectorX::Zero(34), {}, udot);
+  CHECK((A * udot + b + g).norm() < 1e-9 * (b.norm() + g.norm()));
+}
+
+TEST_CASE("point forces act through J^T in forward dynamics and as generalized forces",
+          "[skeleton]") {
+  Skeleton skeleton(buildEveryJointTree());
+  const int nu = skeleton.nu();
+  VectorX u(nu);
+  for (int i = 0; i < nu; ++i) u[i] = 0.5 * std::cos(0.9 * i);
+  skeleton.setState(skeleton.defaultQ(), u);
+  const std::vector<PointForce> forces{{3, Vec3(0.02, -0.1, 0.0), Vec3(10, -5, 3)},
+                                       {7, Vec3(0.01, 0, 0.02), Vec3(-2, 4, 1)},
+                                       {3, Vec3(-0.02, 0.05, 0.01), Vec3(0, 0, -6)}};
+  VectorX tau_points;
+  skeleton.calcGeneralizedForces(forces, tau_points);
+  VectorX expected = VectorX::Zero(nu);
+  for (const PointForce& force : forces) {
+    MatrixX J;
+    skeleton.calcStationJacobian(force.body, force.point_in_body, J);
+    expected += J.transpose() * force.force_in_ground;
+  }
+  CHECK((tau_points - expected).norm() < 1e-12 * expected.norm());
+
+  // A u_dot + b + g = tau + J^T F (no constraints in this tree)
+  MatrixX A;
+  VectorX b, g, udot;
+  skeleton.calcMassMatrix(A);
+  skeleton.calcCoriolis(b);
+  skeleton.calcGravity(g);
+  const VectorX tau = VectorX::LinSpaced(nu, -2, 3);
+  skeleton.calcAccelerations(tau, forces, udot);
+  CHECK((A * udot + b + g - tau - tau_points).norm() < 1e-10 * (tau + tau_points - g).norm());
+  // a second call with no point forces does not keep the old ones
+  VectorX udot_free;
+  skeleton.calcAccelerations(tau, {}, udot_free);
+  CHECK((A * udot_free + b + g - tau).norm() < 1e-10 * (tau - g).norm());
+}
+
+TEST_CASE("what Simbody cannot represent is an InputError naming the element", "[skeleton]") {
+  using M = MotionType;
+  const OneJoint setup;
+  SECTION("parallel live rotation axes of a custom joint") {
+    std::array<SpatialAxis, 6> spatial;
+    spatial[0].axis = Vec3(0, 0, 1);
+    spatial[0].coordinate = "a";
+    spatial[1].axis = Vec3(0, 0, 1);
+    spatial[1].function = Function::constant(0.2);  // constant but non-zero: live
+    for (int i = 2; i < 6; ++i) spatial[i].function = Function::constant(0.0);
+    CHECK_THROWS_WITH(setup.build(JointKind::Custom, {makeCoordinate("a", M::Rotational)}, &spatial),
+                      Catch::Contains("<joint name=\"j\">") && Catch::Contains("parallel"));
+  }
+}
+
+TEST_CASE("a locked ball joint keeps its default rotation", "[skeleton]") {
+  using M = MotionType;
+  const OneJoint setup;
+  std::vector<Coordinate> coordinates{makeCoordinate("rx", M::Rotational, 0.3), makeCoordinate("ry", M::Rotational, -0.2),
+                                      makeCoordinate("rz", M::Rotational, 0.5)};
+  for (Coordinate& c : coordinates) c.locked = true;
+  Skeleton s = setup.build(JointKind::Ball, coordinates);
+  REQUIRE(s.numConstraintEquations() == 3);
+  CHECK(s.calcConstraintErrors().cwiseAbs().maxCoeff() < 1e-14);
+  VectorX udot;
+  s.calcAccelerations(VectorX::Constant(3, 2.0), {}, udot);  // torques and gravity
+  CHECK(udot.cwiseAbs().maxCoeff() < 1e-10);
+  // moved off the lock, projection brings it back
+  VectorX q = s.defaultQ();
+  q[1] += 0.01;
+  s.setState(q, VectorX::Zero(3));
+  CHECK(s.calcConstraintErrors().cwiseAbs().maxCoeff() > 1e-3);
+  CHECK(s.project(1e-12));
+  for (int c = 0; c < 3; ++c) CHECK(s.coordinateValue(c) == Approx(coordinates[c].default_value).margin(1e-10));
 }

@@ -275,14 +275,17 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
   requirePositive(w, e, "thelen passive_force_length_shape", t.passive_force_length_shape, "");
   requirePositive(w, e, "thelen force_velocity_shape", t.force_velocity_shape, "");
   requireGreater(w, e, "thelen max_lengthening_force", t.max_lengthening_force, 1.0, "1");
-  requireFinite(w, e, "thelen fv_linear_extrapolation_threshold", t.fv_linear_extrapolation_threshold);
-  if (!(t.fv_linear_extrapolation_threshold > 0 && t.fv_linear_extrapolation_threshold <= 1))
+  // the curve is extended linearly above threshold * Flen, which must lie above isometric (1)
+  requireGreater(w, e, "thelen fv_linear_extrapolation_threshold", t.fv_linear_extrapolation_threshold,
+                 1.0 / t.max_lengthening_force, "1 / max_lengthening_force");
+  if (!(t.fv_linear_extrapolation_threshold < 1))
     fail(w, e, "thelen fv_linear_extrapolation_threshold = " + num(t.fv_linear_extrapolation_threshold) +
-                   "; must be in (0, 1]");
+                   "; must be < 1");
 
   // Millard (2012) curves (OpenSim curve classes' property checks)
   const MillardCurveParameters& m = p.millard;
-  requirePositive(w, e, "millard active_min_norm_fiber_length", m.active_min_norm_fiber_length, "");
+  // curve preconditions as in OpenSim's SmoothSegmentedFunctionFactory
+  requireNonNegative(w, e, "millard active_min_norm_fiber_length", m.active_min_norm_fiber_length, "");
   requireGreater(w, e, "millard active_transition_norm_fiber_length", m.active_transition_norm_fiber_length,
                  m.active_min_norm_fiber_length, "active_min_norm_fiber_length");
   if (!(m.active_transition_norm_fiber_length < 1))
@@ -290,6 +293,10 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
                    "; must be < 1");
   requireGreater(w, e, "millard active_max_norm_fiber_length", m.active_max_norm_fiber_length, 1.0, "1");
   requireNonNegative(w, e, "millard active_shallow_ascending_slope", m.active_shallow_ascending_slope, "");
+  if (!(m.active_shallow_ascending_slope < 1.0 / (1.0 - m.active_transition_norm_fiber_length)))
+    fail(w, e, "millard active_shallow_ascending_slope = " + num(m.active_shallow_ascending_slope) +
+                   "; must be < 1 / (1 - active_transition_norm_fiber_length) = " +
+                   num(1.0 / (1.0 - m.active_transition_norm_fiber_length)));
   requireInRange(w, e, "millard active_minimum_value", m.active_minimum_value, 0.0, 1.0, false, "", "[0, 1)");
   requireFinite(w, e, "millard passive_strain_at_zero_force", m.passive_strain_at_zero_force);
   requireGreater(w, e, "millard passive_strain_at_one_norm_force", m.passive_strain_at_one_norm_force,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -63,6 +64,13 @@ VectorX lengthsAt(Skeleton& skeleton, MusclePaths& paths, const VectorX& q) {
   skeleton.project(1e-14);
   paths.updatePositions();
   return paths.getLengths();
+}
+
+// Thread CPU time, us: timings that a loaded machine (other builds) distorts less.
+double cpuMicroseconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
 }
 
 // ---- path geometry -------------------------------------------------------------------
@@ -462,37 +470,59 @@ TEST_CASE("Updating lengths, Jacobian and speeds allocates nothing beyond the Sk
   CHECK(test::allocationCount() - speeds_start == 0);
 }
 
-// A 30-link chain with 87 muscles: update() time per muscle (the brief's target is about
-// 1 us per muscle). Hidden: run with  test_muscle_path "[.benchmark]".
+// A 30-link chain with 87 muscles (29 straight, 28 straight with a via point, 27
+// Catmull-Rom over 4 points): where update() spends its time, in thread CPU time (the
+// brief's target is about 1 us per muscle). Hidden: run  test_muscle_path "[.benchmark]".
 TEST_CASE("Timing of muscle path updates on a 30-link chain", "[.benchmark]") {
   const Model model = test::buildChainModel(30);
   Skeleton skeleton(model);
   MusclePaths paths(skeleton);
   VectorX q = skeleton.defaultQ();
   const VectorX u = VectorX::Constant(skeleton.nu(), 0.1);
+  MatrixX scratch(3, skeleton.nu());
   constexpr int kRepeats = 2000;
-  double checksum = 0;
-  auto t0 = std::chrono::steady_clock::now();
+  double realize = 0, probes = 0, update = 0, sink = 0;
   for (int r = 0; r < kRepeats; ++r) {
     q[r % q.size()] += 1e-4;
     skeleton.setState(q, u);
+    const double t0 = cpuMicroseconds();
+    sink += skeleton.bodyPose(1).p_GB[0];  // realizes Position
+    const double t1 = cpuMicroseconds();
+    for (int body : paths.getJacobianProbeBodies()) {
+      skeleton.calcBodyAngularJacobian(body, scratch);
+      skeleton.calcStationJacobian(body, Vec3::Zero(), scratch);
+    }
+    const double t2 = cpuMicroseconds();
     paths.update();
-    checksum += paths.getLengths()[0];
+    const double t3 = cpuMicroseconds();
+    realize += t1 - t0;
+    probes += t2 - t1;
+    update += t3 - t2;
+    sink += paths.getLengths()[0];
   }
-  auto t1 = std::chrono::steady_clock::now();
-  for (int r = 0; r < kRepeats; ++r) {
-    q[r % q.size()] += 1e-4;
-    skeleton.setState(q, u);
-    skeleton.calcStationPosition(30, Vec3::Zero());  // realize position only
-    checksum += q[0];
+  realize /= kRepeats;
+  probes /= kRepeats;
+  update /= kRepeats;
+  std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(0.04, -0.05, 0.02), Vec3(0.06, -0.12, -0.03), Vec3(0.0, -0.2, -0.05)};
+  std::vector<Vec3> g(4);
+  constexpr int kCalls = 100000;
+  const double s0 = cpuMicroseconds();
+  for (int r = 0; r < kCalls; ++r) {
+    p[1][0] += 1e-12;
+    sink += calcCatmullRomLength(p.data(), 4, g.data());
   }
-  auto t2 = std::chrono::steady_clock::now();
-  const double total = std::chrono::duration<double, std::micro>(t1 - t0).count() / kRepeats;
-  const double state = std::chrono::duration<double, std::micro>(t2 - t1).count() / kRepeats;
-  std::printf("30-link chain, %d muscles: update() %.2f us per state incl. setState+realize (%.2f us), "
-              "%.3f us per muscle excluding it (checksum %g)\n",
-              paths.numMuscles(), total, state, (total - state) / paths.numMuscles(), checksum);
-  CHECK(total > 0);
+  const double s1 = cpuMicroseconds();
+  for (int r = 0; r < kCalls; ++r) {
+    p[1][0] += 1e-12;
+    sink += calcPolylineLength(p.data(), 4, g.data());
+  }
+  const double s2 = cpuMicroseconds();
+  std::printf("30-link chain, %d muscles, %zu Jacobian probe(s): realize Position %.2f us; update() %.2f us "
+              "of which probe Jacobians %.2f us; the rest %.3f us per muscle\n"
+              "4-point path: Catmull-Rom %.3f us, polyline %.3f us (checksum %g)\n",
+              paths.numMuscles(), paths.getJacobianProbeBodies().size(), realize, update, probes,
+              (update - probes) / paths.numMuscles(), (s1 - s0) / kCalls, (s2 - s1) / kCalls, sink);
+  CHECK(update > 0);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@ myospace_test(test_muscle
     millard2012_curves_test.cpp
     thelen2003_curves_test.cpp
     fixed_width_pennation_test.cpp
+    musculotendon_test.cpp
     contraction_dynamics_test.cpp
     stiff_tendon_test.cpp
     equilibrium_test.cpp

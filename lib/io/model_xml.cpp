@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "common/atomic_file.h"
+#include "io/wrap_xml.h"
 #include "io/xml_reader.h"
 
 namespace myospace {
@@ -387,8 +388,12 @@ Muscle readMuscle(const Element& e) {
   path->allowAttributes({"interpolation"});
   m.path.interpolation = path->word("interpolation", "a path interpolation", kInterpolations,
                                     PathInterpolation::Straight);
-  for (const Element& point : path->children({"fixed_point", "via_point", "moving_point"}))
-    m.path.points.push_back(readPathPoint(point));
+  for (const Element& point : path->children({"fixed_point", "via_point", "moving_point", "wrap"})) {
+    if (std::strcmp(point.tag(), "wrap") == 0)
+      m.path.wraps.push_back(readPathWrap(point));  // io/wrap_xml.cpp
+    else
+      m.path.points.push_back(readPathPoint(point));
+  }
   return m;
 }
 
@@ -402,7 +407,7 @@ ModelData readModelData(const xml::Document& document) {
   ModelData d;
   d.source = root.where();
   d.name = root.string("name", "");
-  root.children({"gravity", "bodies", "joints", "constraints", "stations", "muscles"});
+  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles"});
   if (const std::optional<Element> gravity = root.optionalChild("gravity")) {
     gravity->allowAttributes({"value"});
     gravity->children({});
@@ -429,6 +434,8 @@ ModelData readModelData(const xml::Document& document) {
     stations->allowAttributes({});
     for (const Element& e : stations->children({"station"})) d.stations.push_back(readStation(e));
   }
+  if (const std::optional<Element> wraps = root.optionalChild("wrap_objects"))
+    readWrapObjects(*wraps, d.wrap_objects);  // io/wrap_xml.cpp
   if (const std::optional<Element> muscles = root.optionalChild("muscles")) {
     muscles->allowAttributes({});
     for (const Element& e : muscles->children({"muscle"})) d.muscles.push_back(readMuscle(e));
@@ -459,6 +466,7 @@ class Writer {
   void attribute(const char* name, bool value) { attribute(name, std::string(value ? "true" : "false")); }
   void comment(const std::string& text) { m_printer.PushComment(text.c_str()); }
   std::string text() const { return m_printer.CStr(); }
+  tinyxml2::XMLPrinter& printer() { return m_printer; }
 
   void function(const Function& f) {
     open(functionKindName(f.kind()));
@@ -543,6 +551,7 @@ class Writer {
     open("path");
     attribute("interpolation", std::string(wordOf(kInterpolations, m.path.interpolation)));
     for (const PathPoint& point : m.path.points) pathPoint(point);
+    for (const PathWrap& wrap : m.path.wraps) writePathWrap(m_printer, wrap);  // io/wrap_xml.cpp
     close();
     close();
   }
@@ -651,6 +660,7 @@ std::string modelDataToXml(const ModelData& d) {
     }
     w.close();
   }
+  writeWrapObjects(w.printer(), d.wrap_objects);  // io/wrap_xml.cpp
   if (!d.muscles.empty()) {
     w.open("muscles");
     for (const Muscle& m : d.muscles) w.muscle(m);

@@ -147,15 +147,46 @@ enum class PathInterpolation {
   CatmullRom,  ///< centripetal-free uniform Catmull-Rom spline through the points (paper Fig 11)
 };
 
+/// A muscle path's use of a wrap object (OpenSim PathWrap): the path wraps over
+/// `wrap_object` between path points range_begin..range_end (1-based, inclusive, OpenSim's
+/// `range`; -1 -1 = the whole path). Kept in the model; simulation does not wrap yet
+/// (requireNoWrapping() in convert/convert.h).
+struct PathWrap {
+  std::string wrap_object;
+  std::string method = "hybrid";  ///< OpenSim wrapping method: hybrid, midpoint, axial.
+  int range_begin = -1, range_end = -1;
+  SourceLocation source;
+};
+
 struct MusclePath {
   PathInterpolation interpolation = PathInterpolation::Straight;
   std::vector<PathPoint> points;  ///< origin first, insertion last; >= 2 fixed ends.
+  std::vector<PathWrap> wraps;    ///< wrap objects the path wraps over, in order.
 };
 
 struct Muscle {
   std::string name;
   MuscleParameters parameters;
   MusclePath path;
+  SourceLocation source;
+};
+
+enum class WrapKind { Cylinder, Sphere, Ellipsoid, Torus };
+
+/// A wrapping surface fixed on a body (OpenSim WrapCylinder, WrapSphere, WrapEllipsoid,
+/// WrapTorus), in the frame `frame` on the body (OpenSim translation and
+/// xyz_body_rotation). `dimensions`, m: cylinder (radius, length, 0); sphere (radius, 0, 0);
+/// ellipsoid (three semi-axes along the frame's x, y, z); torus (inner radius, outer
+/// radius, 0). `quadrant`: OpenSim's quadrant word ("all", "+x", "-x", "+y", "-y", "+z",
+/// "-z"): the side of the surface the path may wrap on.
+struct WrapObject {
+  std::string name;
+  std::string body;
+  WrapKind kind = WrapKind::Cylinder;
+  Vec3 dimensions = Vec3::Zero();
+  FrameOffset frame;
+  std::string quadrant = "all";
+  bool active = true;
   SourceLocation source;
 };
 
@@ -171,6 +202,7 @@ struct ModelData {
   std::vector<Station> stations;
   std::vector<Muscle> muscles;
   SourceLocation source;  ///< the file (line of the root element)
+  std::vector<WrapObject> wrap_objects;  ///< referenced by MusclePath::wraps by name
 };
 
 /// Where a coordinate lives: joint index and index within that joint.

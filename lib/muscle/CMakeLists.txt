@@ -4,6 +4,7 @@ myospace_module(muscle
     quintic_bezier.cpp
     millard2012_curves.cpp
     thelen2003_curves.cpp
+    degroote_fregly2016_curves.cpp
     fixed_width_pennation.cpp
     musculotendon.cpp
     contraction_dynamics.cpp

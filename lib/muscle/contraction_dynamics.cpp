@@ -19,6 +19,33 @@ double solveLinearPiece(double afl, double beta, double target, double x0, doubl
   return x0 + (target - afl * y0 - beta * x0) / (afl * s + beta);
 }
 
+// De Groote damped velocity: a f_L f_V(v~) + beta v~ = target with the closed-form f_V, by a
+// Newton iteration safeguarded by a bracket that is widened until it holds the root
+DampedVelocity solveDeGrooteDampedVelocity(const DeGrooteFregly2016Curves& curves, double afl,
+                                           double beta, double target) {
+  auto residual = [&](double v, double* slope) {
+    const CurveValue fv = curves.calcForceVelocity(v);
+    *slope = afl * fv.slope + beta;
+    return afl * fv.value + beta * v - target;
+  };
+  double slope;
+  double lo = -1, hi = 1;
+  for (int k = 0; k < 200 && residual(lo, &slope) > 0; ++k) lo *= 2;
+  for (int k = 0; k < 200 && residual(hi, &slope) < 0; ++k) hi *= 2;
+  double v = 0.5 * (lo + hi);
+  for (int it = 0; it < 100; ++it) {
+    const double g = residual(v, &slope);
+    if (g == 0) break;
+    (g < 0 ? lo : hi) = v;
+    double next = slope > 0 ? v - g / slope : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const bool done = std::abs(next - v) <= 1e-15 * (1 + std::abs(v));
+    v = next;
+    if (done) break;
+  }
+  return {v, curves.calcForceVelocity(v).value};
+}
+
 }  // namespace
 
 DampedVelocity solveDampedNormFiberVelocity(const QuinticBezierCurve& fv, double afl, double beta,
@@ -96,10 +123,12 @@ ContractionInfo calcElasticTendonContraction(const Musculotendon& muscle, double
   const double target = fse / pen.cos - fpe;  // normalised active (+ damping) force
   const double beta = muscle.getFiberDamping();
   double v_norm = 0, fv = 1;
-  if (p.family == MuscleFamily::Millard2012 && beta > 0) {
+  if (beta > 0) {
     // Millard (2013) Eq 8: damped equilibrium, defined at zero activation
-    const DampedVelocity solution = solveDampedNormFiberVelocity(
-        muscle.getMillardCurves().getForceVelocity(), a * fal, beta, target);
+    const DampedVelocity solution =
+        p.family == MuscleFamily::Millard2012
+            ? solveDampedNormFiberVelocity(muscle.getMillardCurves().getForceVelocity(), a * fal, beta, target)
+            : solveDeGrooteDampedVelocity(muscle.getDeGrooteCurves(), a * fal, beta, target);
     v_norm = solution.norm_fiber_velocity;
     fv = solution.force_velocity;
   } else {
@@ -107,6 +136,8 @@ ContractionInfo calcElasticTendonContraction(const Musculotendon& muscle, double
     fv = target / std::max(a * fal, kMinActiveForceLengthScale);
     if (p.family == MuscleFamily::Millard2012)
       v_norm = muscle.getMillardCurves().getForceVelocityInverse().calcValue(fv);
+    else if (p.family == MuscleFamily::DeGrooteFregly2016)
+      v_norm = muscle.getDeGrooteCurves().calcForceVelocityInverse(fv).value;
     else
       v_norm = muscle.getThelenCurves().calcNormFiberVelocity(fv, a).value;
   }

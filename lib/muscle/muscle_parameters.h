@@ -72,6 +72,15 @@ struct MillardCurveParameters {
   double fiber_damping = 0.1;  ///< [fiber_damping] normalised damping coefficient, dimensionless.
 };
 
+/// De Groote et al. (2016) curve parameters (OpenSim DeGrooteFregly2016Muscle property
+/// names in brackets; OpenSim 4.x defaults).
+struct DeGrooteFreglyCurveParameters {
+  double active_force_width_scale = 1.0;  ///< [active_force_width_scale] f_L width factor, >= 1, dimensionless.
+  double passive_fiber_strain_at_one_norm_force = 0.6;  ///< [passive_fiber_strain_at_one_norm_force] dimensionless.
+  double tendon_strain_at_one_norm_force = 0.049;       ///< [tendon_strain_at_one_norm_force] dimensionless.
+  double fiber_damping = 0.0;  ///< [fiber_damping] normalised damping coefficient, dimensionless, >= 0.
+};
+
 /// Everything that defines one musculotendon actuator's dynamics (not its path).
 struct MuscleParameters {
   MuscleFamily family = MuscleFamily::Thelen2003;
@@ -91,6 +100,7 @@ struct MuscleParameters {
 
   ThelenCurveParameters thelen;
   MillardCurveParameters millard;
+  DeGrooteFreglyCurveParameters degroote;
 };
 
 }  // namespace myospace

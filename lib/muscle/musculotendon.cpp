@@ -37,7 +37,31 @@ ThelenCurveParameters checkedThelen(const MuscleParameters& p, const std::string
 double minimumFiberLengthFloor(const MuscleParameters& p) {
   if (p.family == MuscleFamily::Millard2012)
     return p.millard.active_min_norm_fiber_length * p.optimal_fiber_length;
+  if (p.family == MuscleFamily::DeGrooteFregly2016)
+    return DeGrooteFregly2016Curves::kMinNormFiberLength * p.optimal_fiber_length;
   return 0.01 * p.optimal_fiber_length;
+}
+
+// the De Groote parameters, checked (defaults for other families)
+DeGrooteFreglyCurveParameters checkedDeGroote(const MuscleParameters& p, const std::string& name) {
+  if (p.family != MuscleFamily::DeGrooteFregly2016) return DeGrooteFreglyCurveParameters{};
+  const DeGrooteFreglyCurveParameters& d = p.degroote;
+  if (!(d.active_force_width_scale >= 1))
+    fail(name, "degroote active_force_width_scale = " + detail::formatNumber(d.active_force_width_scale) +
+                   "; must be >= 1");
+  if (!(d.passive_fiber_strain_at_one_norm_force > 0))
+    fail(name, "degroote passive_fiber_strain_at_one_norm_force = " +
+                   detail::formatNumber(d.passive_fiber_strain_at_one_norm_force) + "; must be > 0");
+  if (!(d.tendon_strain_at_one_norm_force > 0))
+    fail(name, "degroote tendon_strain_at_one_norm_force = " +
+                   detail::formatNumber(d.tendon_strain_at_one_norm_force) + "; must be > 0");
+  if (!(d.fiber_damping >= 0))
+    fail(name, "degroote fiber_damping = " + detail::formatNumber(d.fiber_damping) + "; must be >= 0");
+  if (p.tendon == TendonModel::Elastic && d.fiber_damping == 0 && !(p.minimum_activation >= 0.01))
+    fail(name, "minimum_activation = " + detail::formatNumber(p.minimum_activation) +
+                   "; an elastic-tendon DeGrooteFregly2016 muscle without fibre damping needs >= 0.01 "
+                   "(its fibre velocity is singular at zero activation)");
+  return d;
 }
 
 }  // namespace
@@ -56,6 +80,7 @@ Musculotendon::Musculotendon(const MuscleParameters& p, std::string name,
       m_pennation(p.optimal_fiber_length, p.pennation_angle_at_optimal, p.max_pennation_angle,
                   minimumFiberLengthFloor(p)),
       m_thelen(checkedThelen(p, m_name)),
+      m_degroote(checkedDeGroote(p, m_name)),
       m_max_fiber_velocity(p.max_contraction_velocity * p.optimal_fiber_length) {
   switch (p.family) {
     case MuscleFamily::Thelen2003:
@@ -78,28 +103,32 @@ Musculotendon::Musculotendon(const MuscleParameters& p, std::string name,
       break;
     }
     case MuscleFamily::DeGrooteFregly2016:
-      fail(m_name, "family DeGrooteFregly2016 is not supported by the muscle numerics yet; use "
-                   "Thelen2003 or Millard2012");
+      m_damping = p.degroote.fiber_damping;
+      break;
   }
 }
 
 CurveValue Musculotendon::calcActiveForceLength(double l) const {
   if (m_p.family == MuscleFamily::Millard2012) return m_millard->getActiveForceLength().calcValueAndSlope(l);
+  if (m_p.family == MuscleFamily::DeGrooteFregly2016) return m_degroote.calcActiveForceLength(l);
   return m_thelen.calcActiveForceLength(l);
 }
 
 CurveValue Musculotendon::calcPassiveForceLength(double l) const {
   if (m_p.family == MuscleFamily::Millard2012) return m_millard->getFiberForceLength().calcValueAndSlope(l);
+  if (m_p.family == MuscleFamily::DeGrooteFregly2016) return m_degroote.calcPassiveForceLength(l);
   return m_thelen.calcPassiveForceLength(l);
 }
 
 CurveValue Musculotendon::calcTendonForceLength(double l) const {
   if (m_p.family == MuscleFamily::Millard2012) return m_millard->getTendonForceLength().calcValueAndSlope(l);
+  if (m_p.family == MuscleFamily::DeGrooteFregly2016) return m_degroote.calcTendonForceLength(l);
   return m_thelen.calcTendonForceLength(l);
 }
 
 CurveValue Musculotendon::calcForceVelocity(double v, double activation) const {
   if (m_p.family == MuscleFamily::Millard2012) return m_millard->getForceVelocity().calcValueAndSlope(v);
+  if (m_p.family == MuscleFamily::DeGrooteFregly2016) return m_degroote.calcForceVelocity(v);
   return m_thelen.calcForceVelocity(v, activation);
 }
 

@@ -14,17 +14,24 @@
 ///   at zero activation, as OpenSim's Millard2012EquilibriumMuscle.
 /// - Millard2012 with fiber_damping < 0.001: classic Hill, v from the inverse force-velocity
 ///   curve (Millard 2013 Eq 6). Requires a_min >= 0.01 (OpenSim's rule).
+/// - DeGrooteFregly2016 with fiber_damping > 0: the same damped equilibrium, solved by a
+///   bracketed Newton iteration on the closed-form f_V; with fiber_damping = 0: the closed-form
+///   inverse f_V^-1 (OpenSim's explicit mode). Undamped requires a_min >= 0.01 (our rule, as
+///   for the other undamped models). OpenSim's De Groote muscle uses the normalised tendon
+///   force as its state; here, as for every family, the state is l_M.
 ///
 /// Minimum fibre length (the fibre-length clamp), as OpenSim:
 /// - Thelen2003: h / sin(alpha_max), with a floor of 0.01 l_M^o for unpennated muscles
 ///   (OpenSim has 0 there; the floor only keeps lengths positive).
 /// - Millard2012: max(h / sin(alpha_max), min_norm_active_fiber_length l_M^o).
+/// - DeGrooteFregly2016: max(h / sin(alpha_max), 0.2 l_M^o) (the curves' lower domain end).
 
 #include <memory>
 #include <string>
 
 #include "muscle/activation_dynamics.h"
 #include "muscle/curve_value.h"
+#include "muscle/degroote_fregly2016_curves.h"
 #include "muscle/fixed_width_pennation.h"
 #include "muscle/millard2012_curves.h"
 #include "muscle/muscle_parameters.h"
@@ -65,11 +72,12 @@ class Musculotendon {
   CurveValue calcPassiveForceLength(double norm_fiber_length) const;
   /// f_T(l~_T), tendon force-length multiplier, and its slope.
   CurveValue calcTendonForceLength(double norm_tendon_length) const;
-  /// f_V(v~) and its slope. Millard: the force-velocity curve. Thelen: the curve at
-  /// activation a (Thelen's f_V depends on a).
+  /// f_V(v~) and its slope. Millard, De Groote: the force-velocity curve. Thelen: the curve
+  /// at activation a (Thelen's f_V depends on a).
   CurveValue calcForceVelocity(double norm_fiber_velocity, double activation) const;
 
   const Thelen2003Curves& getThelenCurves() const { return m_thelen; }
+  const DeGrooteFregly2016Curves& getDeGrooteCurves() const { return m_degroote; }
   /// @pre getFamily() == MuscleFamily::Millard2012.
   const Millard2012Curves& getMillardCurves() const { return *m_millard; }
 
@@ -82,6 +90,7 @@ class Musculotendon {
   ActivationDynamics m_activation;
   FixedWidthPennation m_pennation;
   Thelen2003Curves m_thelen;
+  DeGrooteFregly2016Curves m_degroote;
   std::shared_ptr<const Millard2012Curves> m_millard;
   MillardFormulation m_millard_formulation = MillardFormulation::Damped;
   double m_damping = 0.0;

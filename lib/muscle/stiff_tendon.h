@@ -10,10 +10,11 @@
 ///   f_T = f_P + K_f a                                            paper Eq 13
 ///
 /// Family details:
-/// - Millard2012 (OpenSim Millard2012EquilibriumMuscle with ignore_tendon_compliance): the
-///   damping term beta v~ belongs to f_P; f_T is clamped at >= 0 as OpenSim does (the fibre
-///   cannot push), so in that corner Eq 13 gives a negative value that is not applied;
-///   the reported gains are the unclamped f_P and K_f.
+/// - Millard2012 (OpenSim Millard2012EquilibriumMuscle with ignore_tendon_compliance) and
+///   DeGrooteFregly2016: the damping term beta v~ belongs to f_P. For every family f_T is
+///   clamped at >= 0 as OpenSim's Millard muscle does (the fibre cannot push), so in that
+///   corner Eq 13 gives a negative value that is not applied; the reported gains are the
+///   unclamped f_P and K_f.
 /// - Thelen2003: OpenSim has no rigid-tendon Thelen muscle. Thelen's f_V depends on
 ///   activation; to keep Eq 13 exact we use the a = 1 curve for f_V (exact in isometric
 ///   conditions, where f_V = 1 for every a). Documented deviation.

@@ -4,6 +4,7 @@ myospace_test(test_muscle
     quintic_bezier_test.cpp
     millard2012_curves_test.cpp
     thelen2003_curves_test.cpp
+    degroote_fregly2016_curves_test.cpp
     fixed_width_pennation_test.cpp
     musculotendon_test.cpp
     contraction_dynamics_test.cpp

@@ -35,11 +35,15 @@ bool allFinite(const ContractionInfo& c) {
   return true;
 }
 
-// the three elastic formulations
+// the elastic formulations
 std::vector<Musculotendon> elasticMuscles() {
+  MuscleParameters degroote_damped = muscle(MuscleFamily::DeGrooteFregly2016);
+  degroote_damped.degroote.fiber_damping = 0.01;
   return {Musculotendon(muscle(MuscleFamily::Thelen2003), "thelen"),
           Musculotendon(muscle(MuscleFamily::Millard2012), "millard damped"),
-          Musculotendon(muscle(MuscleFamily::Millard2012, 0.0), "millard classic")};
+          Musculotendon(muscle(MuscleFamily::Millard2012, 0.0), "millard classic"),
+          Musculotendon(muscle(MuscleFamily::DeGrooteFregly2016), "degroote"),
+          Musculotendon(degroote_damped, "degroote damped")};
 }
 
 }  // namespace
@@ -89,6 +93,20 @@ TEST_CASE("Thelen's fibre velocity is Thelen Eq 6-7 at the force-balance multipl
         Approx(m.getThelenCurves().calcNormFiberVelocity(fv, a).value).epsilon(1e-13));
 }
 
+TEST_CASE("De Groote's damped fibre velocity satisfies the damped force balance") {
+  MuscleParameters p = muscle(MuscleFamily::DeGrooteFregly2016);
+  p.degroote.fiber_damping = 0.02;
+  const Musculotendon m(p, "d");
+  for (double l : {0.3, 0.31, 0.33}) {
+    const ContractionInfo c = calcElasticTendonContraction(m, 0.4, l, 0.0, 0.1);
+    REQUIRE(c.norm_tendon_force > 0);
+    const double f_v = m.getDeGrooteCurves().calcForceVelocity(c.norm_fiber_velocity).value;
+    CHECK(c.force_velocity == Approx(f_v).epsilon(1e-14));
+    CHECK((0.4 * c.active_force_length * f_v + c.passive_force_length + 0.02 * c.norm_fiber_velocity) *
+              c.cos_pennation == Approx(c.norm_tendon_force).epsilon(1e-12).margin(1e-14));
+  }
+}
+
 TEST_CASE("Classic Millard's fibre velocity inverts the force-velocity curve") {
   const Musculotendon m(muscle(MuscleFamily::Millard2012, 0.0), "classic");
   REQUIRE(m.getMillardFormulation() == MillardFormulation::ClassicHill);
@@ -109,6 +127,8 @@ TEST_CASE("Elastic contraction stays finite at zero activation, tiny fibres and 
   MuscleParameters zero_min = muscle(MuscleFamily::Millard2012);
   zero_min.minimum_activation = 0.0;  // allowed for the damped model
   muscles.emplace_back(zero_min, "millard a_min 0");
+  steep.family = MuscleFamily::DeGrooteFregly2016;
+  muscles.emplace_back(steep, "steep degroote");
   for (const Musculotendon& m : muscles)
     for (double a : {-1.0, 0.0, 1e-9, 0.5, 1.0, 3.0})
       for (double l : {0.0, 0.1, 0.2, 0.3, 0.5, 5.0})

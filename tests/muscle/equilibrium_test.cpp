@@ -80,6 +80,17 @@ TEST_CASE("At equilibrium the fibre is at rest and balances the tendon") {
   CHECK(c.fiber_force_along_tendon == Approx(c.tendon_force).epsilon(1e-9));
 }
 
+TEST_CASE("De Groote equilibrium balances fibre and tendon at rest") {
+  const Musculotendon m(referenceMuscle(MuscleFamily::DeGrooteFregly2016, TendonModel::Elastic), "d");
+  for (double a : {0.01, 0.5, 1.0})
+    for (double l : {0.27, 0.3, 0.34}) {
+      const EquilibriumResult r = calcEquilibriumFiberLength(m, a, l);
+      const ContractionInfo c = calcElasticTendonContraction(m, a, l, 0.0, r.fiber_length);
+      CHECK(std::abs(c.norm_fiber_velocity) < 1e-9);
+      CHECK(r.tendon_force > 0);
+    }
+}
+
 TEST_CASE("Equilibrium with a slack tendon puts the fibre at its lower bound with no force") {
   const Musculotendon m(referenceMuscle(MuscleFamily::Thelen2003, TendonModel::Elastic), "short");
   // path shorter than the slack tendon plus the shortest fibre along it

@@ -74,7 +74,8 @@ std::vector<MuscleParameters> mixedSet() {
           make(MuscleFamily::Millard2012, TendonModel::Elastic, 0.0),
           make(MuscleFamily::Thelen2003, TendonModel::Stiff),
           make(MuscleFamily::Millard2012, TendonModel::Stiff),
-          make(MuscleFamily::Millard2012, TendonModel::Elastic)};
+          make(MuscleFamily::Millard2012, TendonModel::Elastic),
+          make(MuscleFamily::DeGrooteFregly2016, TendonModel::Elastic)};
 }
 
 struct Inputs {
@@ -112,7 +113,7 @@ TEST_CASE("MuscleSet evaluates every muscle exactly as the per-muscle functions"
     CHECK(out.pennation_angle[i] == c.pennation_angle);
     CHECK(out.fiber_clamped[i] == (c.fiber_clamped ? 1 : 0));
   }
-  CHECK(set.getElasticMuscleIndices() == std::vector<int>{0, 1, 2, 5});
+  CHECK(set.getElasticMuscleIndices() == std::vector<int>{0, 1, 2, 5, 6});
 }
 
 TEST_CASE("MuscleSet's stiff-tendon evaluation treats every muscle as stiff (for the controller)") {
@@ -135,7 +136,7 @@ TEST_CASE("MuscleSet shares one Millard curve set between muscles with equal cur
 }
 
 TEST_CASE("MuscleSet equilibrium initialisation balances every elastic muscle") {
-  const MuscleSet set(mixedSet(), {"a", "b", "c", "d", "e", "f"});
+  const MuscleSet set(mixedSet(), {"a", "b", "c", "d", "e", "f", "g"});
   const Inputs in(set.size());
   const VectorX zero = VectorX::Zero(set.size());
   VectorX l_m(set.size());
@@ -148,7 +149,7 @@ TEST_CASE("MuscleSet equilibrium initialisation balances every elastic muscle") 
 
 TEST_CASE("MuscleSet evaluation allocates nothing, for hundreds of muscles") {
   std::vector<MuscleParameters> params;
-  for (int i = 0; i < 300; ++i) params.push_back(mixedSet()[i % 6]);
+  for (int i = 0; i < 300; ++i) params.push_back(mixedSet()[i % 7]);
   const MuscleSet set(params);
   const Inputs in(set.size());
   MuscleSetOutputs out = set.makeOutputs();
@@ -174,7 +175,8 @@ TEST_CASE("MuscleSet evaluation allocates nothing, for hundreds of muscles") {
 TEST_CASE("MuscleSet right-hand side cost per muscle", "[.benchmark]") {
   for (const MuscleParameters& p : {make(MuscleFamily::Thelen2003, TendonModel::Elastic),
                                     make(MuscleFamily::Millard2012, TendonModel::Elastic),
-                                    make(MuscleFamily::Millard2012, TendonModel::Stiff)}) {
+                                    make(MuscleFamily::Millard2012, TendonModel::Stiff),
+                                    make(MuscleFamily::DeGrooteFregly2016, TendonModel::Elastic)}) {
     const MuscleSet set(std::vector<MuscleParameters>(300, p));
     const Inputs in(set.size());
     MuscleSetOutputs out = set.makeOutputs();
@@ -182,7 +184,7 @@ TEST_CASE("MuscleSet right-hand side cost per muscle", "[.benchmark]") {
     const auto start = std::chrono::steady_clock::now();
     for (int r = 0; r < repeats; ++r) set.calcDynamics(in.a, in.u, in.l, in.l_dot, in.l_m, out);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    WARN((p.family == MuscleFamily::Thelen2003 ? "Thelen" : "Millard")
+    WARN((p.family == MuscleFamily::Thelen2003 ? "Thelen" : p.family == MuscleFamily::Millard2012 ? "Millard" : "DeGroote")
          << (p.tendon == TendonModel::Elastic ? " elastic" : " stiff") << ": "
          << seconds / (repeats * set.size()) * 1e6 << " us per muscle");
   }

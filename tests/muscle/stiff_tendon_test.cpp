@@ -24,7 +24,7 @@ MuscleParameters stiffMuscle(MuscleFamily family) {
 }  // namespace
 
 TEST_CASE("Stiff-tendon force is affine in activation: f_T = f_P + K_f a (paper Eq 11-14)") {
-  for (MuscleFamily family : {MuscleFamily::Thelen2003, MuscleFamily::Millard2012}) {
+  for (MuscleFamily family : {MuscleFamily::Thelen2003, MuscleFamily::Millard2012, MuscleFamily::DeGrooteFregly2016}) {
     const Musculotendon m(stiffMuscle(family), "m");
     for (double l : {0.32, 0.36, 0.40})
       for (double l_dot : {-0.3, 0.0, 0.4}) {
@@ -75,7 +75,7 @@ TEST_CASE("Stiff-tendon Thelen uses the full-activation force-velocity curve") {
 }
 
 TEST_CASE("A path too short for the fibre leaves it at its minimum length, slack and force-free") {
-  for (MuscleFamily family : {MuscleFamily::Thelen2003, MuscleFamily::Millard2012}) {
+  for (MuscleFamily family : {MuscleFamily::Thelen2003, MuscleFamily::Millard2012, MuscleFamily::DeGrooteFregly2016}) {
     const Musculotendon m(stiffMuscle(family), "m");
     for (double l_dot : {-1.0, 0.0, 1.0}) {
       const ContractionInfo c = calcStiffTendonContraction(m, 1.0, 0.2, l_dot);

@@ -332,6 +332,291 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
   requireNonNegative(w, e, "millard fiber_damping", m.fiber_damping, "");
 }
 
+
+// Lookup tables a valid model answers from.
+struct ModelIndex {
+  std::vector<std::string> coordinate_names;
+  std::vector<CoordinateRef> coordinate_refs;
+  std::map<std::string, int> coordinate_index, body_index, joint_index, muscle_index, station_index,
+      joint_of_body;
+  std::vector<int> joint_order;
+};
+
+// Checks a ModelData section by section and fills the index; throws at the first error.
+class Validator {
+ public:
+  Validator(const ModelData& data, ModelIndex& index) : m_data(data), m_index(index) {}
+
+  void run() {
+    requireFinite(m_data.source, element("myospace_model", m_data.name), "gravity", m_data.gravity);
+    checkBodies();
+    checkJoints();
+    checkTopology();
+    checkConstraints();
+    checkStations();
+    checkMuscles();
+  }
+
+ private:
+  bool bodyExists(const std::string& name) const { return m_index.body_index.count(name) > 0; }
+
+  // names unique, physical mass properties
+  void checkBodies() {
+    m_index.body_index["ground"] = 0;
+    for (size_t i = 0; i < m_data.bodies.size(); ++i) {
+      const Body& b = m_data.bodies[i];
+      if (b.name.empty()) fail(b.source, "<body>", "name is empty");
+      if (b.name == "ground")
+        fail(b.source, element("body", b.name), "\"ground\" is implicit and cannot be defined");
+      if (!m_index.body_index.emplace(b.name, static_cast<int>(i) + 1).second)
+        fail(b.source, element("body", b.name), "a body with this name is already defined");
+      checkBody(b);
+    }
+  }
+
+  // names, bodies, coordinates
+  void checkJoints() {
+    for (size_t ji = 0; ji < m_data.joints.size(); ++ji) {
+      const Joint& j = m_data.joints[ji];
+      const std::string e = element("joint", j.name);
+      if (j.name.empty()) fail(j.source, "<joint>", "name is empty");
+      if (!m_index.joint_index.emplace(j.name, static_cast<int>(ji)).second)
+        fail(j.source, e, "a joint with this name is already defined");
+      if (!bodyExists(j.parent_body))
+        fail(j.source, e, "parent_body = " + quote(j.parent_body) + " is not a body");
+      if (!bodyExists(j.child_body))
+        fail(j.source, e, "child_body = " + quote(j.child_body) + " is not a body");
+      if (j.child_body == "ground")
+        fail(j.source, e, "child_body = \"ground\": ground is fixed and cannot be moved by a joint");
+      if (j.parent_body == j.child_body)
+        fail(j.source, e, "parent_body = child_body = " + quote(j.child_body) + ": a body cannot be jointed to itself");
+      checkFrame(j.source, e, "frame_in_parent", j.frame_in_parent);
+      checkFrame(j.source, e, "frame_in_child", j.frame_in_child);
+      const int count = static_cast<int>(j.coordinates.size());
+      const int expected = jointKindCoordinateCount(j.kind);
+      if (expected >= 0 && count != expected)
+        fail(j.source, e,
+             std::string("a ") + jointKindName(j.kind) + " joint has " + std::to_string(expected) +
+                 " coordinate(s), but " + std::to_string(count) + " are given");
+      if (j.kind == JointKind::Custom && (count < 1 || count > 6))
+        fail(j.source, e, "a custom joint has 1 to 6 coordinates, but " + std::to_string(count) + " are given");
+      for (int ci = 0; ci < count; ++ci) {
+        const Coordinate& c = j.coordinates[ci];
+        if (c.name.empty()) fail(c.source, "<coordinate>", "name is empty (in joint " + quote(j.name) + ")");
+        if (!m_coordinate_by_name.emplace(c.name, &c).second)
+          fail(c.source, element("coordinate", c.name), "a coordinate with this name is already defined");
+        m_coordinate_owner[c.name] = {&j, ci};
+        checkCoordinate(j, ci);
+        m_index.coordinate_index[c.name] = static_cast<int>(m_index.coordinate_names.size());
+        m_index.coordinate_names.push_back(c.name);
+        m_index.coordinate_refs.push_back({static_cast<int>(ji), ci});
+      }
+      if (j.kind == JointKind::Ball || j.kind == JointKind::Free) {
+        const bool first = j.coordinates[0].locked;
+        for (int ci = 1; ci < 3; ++ci)
+          if (j.coordinates[ci].locked != first)
+            fail(j.coordinates[ci].source, element("coordinate", j.coordinates[ci].name),
+                 std::string("locked = ") + (j.coordinates[ci].locked ? "true" : "false") +
+                     ", but the joint's first rotational coordinate has locked = " +
+                     (first ? "true" : "false") + ": a " + jointKindName(j.kind) +
+                     " joint's rotation is locked as a whole");
+      }
+      if (j.kind == JointKind::Custom) checkCustomAxes(j, e);
+    }
+
+  }
+
+  // every body moved by exactly one joint, a tree rooted at ground
+  void checkTopology() {
+    for (size_t ji = 0; ji < m_data.joints.size(); ++ji) {
+      const Joint& j = m_data.joints[ji];
+      const auto inserted = m_index.joint_of_body.emplace(j.child_body, static_cast<int>(ji));
+      if (!inserted.second) {
+        const Joint& first = m_data.joints[inserted.first->second];
+        fail(j.source, element("joint", j.name),
+             "child_body = " + quote(j.child_body) + " is already moved by joint " + quote(first.name) +
+                 " (" + first.source.prefix() +
+                 "...); every body has exactly one joint to its parent. To close a kinematic "
+                 "loop use a <weld> or <point> constraint instead of a second joint");
+      }
+    }
+    for (const Body& b : m_data.bodies)
+      if (!m_index.joint_of_body.count(b.name))
+        fail(b.source, element("body", b.name),
+             "is not moved by any joint; every body needs exactly one joint to its parent (use a "
+             "weld joint to fix it)");
+    for (const Body& b : m_data.bodies) {
+      // follow parents toward ground; more steps than bodies means a loop
+      std::string current = b.name;
+      for (size_t steps = 0; current != "ground"; ++steps) {
+        const Joint& j = m_data.joints[m_index.joint_of_body.at(current)];
+        if (steps > m_data.bodies.size())
+          fail(j.source, element("joint", j.name),
+               "joints form a loop that does not reach ground (through body " + quote(current) +
+                   "); the joints must form a tree rooted at ground. To close a kinematic loop "
+                   "use a <weld> or <point> constraint instead of a joint");
+        current = j.parent_body;
+      }
+    }
+    // parent before child: breadth-first from ground
+    {
+      std::vector<std::string> frontier{"ground"};
+      while (!frontier.empty()) {
+        std::vector<std::string> next;
+        for (const std::string& parent : frontier)
+          for (size_t ji = 0; ji < m_data.joints.size(); ++ji)
+            if (m_data.joints[ji].parent_body == parent) {
+              m_index.joint_order.push_back(static_cast<int>(ji));
+              next.push_back(m_data.joints[ji].child_body);
+            }
+        frontier.swap(next);
+      }
+      MYO_DEMAND(m_index.joint_order.size() == m_data.joints.size(), "tree check missed a joint");
+    }
+
+  }
+
+  void addConstraintName(const std::string& tag, const std::string& name, const SourceLocation& w) {
+    if (name.empty()) fail(w, "<" + tag + ">", "name is empty");
+    if (!m_constraint_names.insert(name).second)
+      fail(w, element(tag, name), "a constraint with this name is already defined");
+  }
+
+  void checkConstraints() {
+    std::map<std::string, std::string> coupled_by;  // dependent -> coupler name
+    for (const CoordinateCouplerConstraint& k : m_data.couplers) {
+      const std::string e = element("coupler", k.name);
+      addConstraintName("coupler", k.name, k.source);
+      for (const auto& [field, coordinate] :
+           {std::pair<const char*, const std::string&>{"dependent", k.dependent},
+            std::pair<const char*, const std::string&>{"independent", k.independent}}) {
+        if (!m_coordinate_by_name.count(coordinate))
+          fail(k.source, e, std::string(field) + " = " + quote(coordinate) + " is not a coordinate");
+        const auto& owner = m_coordinate_owner.at(coordinate);
+        if (isQuaternionCoordinate(*owner.first, owner.second))
+          fail(k.source, e,
+               std::string(field) + " = " + quote(coordinate) + " is a rotational coordinate of " +
+                   jointKindName(owner.first->kind) + " joint " + quote(owner.first->name) +
+                   " (a quaternion), which cannot be coupled");
+      }
+      if (k.dependent == k.independent)
+        fail(k.source, e, "dependent = independent = " + quote(k.dependent) + ": a coordinate cannot be coupled to itself");
+      if (m_coordinate_by_name.at(k.dependent)->locked)
+        fail(k.source, e, "dependent = " + quote(k.dependent) + " is locked; a locked coordinate cannot also be coupled");
+      if (!coupled_by.emplace(k.dependent, k.name).second)
+        fail(k.source, e,
+             "dependent = " + quote(k.dependent) + " is already the dependent of coupler " +
+                 quote(coupled_by.at(k.dependent)) + "; a coordinate can be driven by one coupler only");
+      checkFunction(k.source, e, "function", k.function);
+    }
+    for (const CoordinateCouplerConstraint& k : m_data.couplers) {
+      // follow independent -> its own coupler; returning to the start is a cycle
+      std::string current = k.independent;
+      for (size_t steps = 0; coupled_by.count(current); ++steps) {
+        if (current == k.dependent || steps > m_data.couplers.size())
+          fail(k.source, element("coupler", k.name),
+               "dependent = " + quote(k.dependent) +
+                   " is part of a cycle of couplers (it depends on itself through " + quote(current) + ")");
+        const std::string& via = coupled_by.at(current);
+        for (const CoordinateCouplerConstraint& other : m_data.couplers)
+          if (other.name == via) current = other.independent;
+      }
+    }
+    for (const WeldConstraint& w : m_data.welds) {
+      const std::string e = element("weld", w.name);
+      addConstraintName("weld", w.name, w.source);
+      if (!bodyExists(w.body1)) fail(w.source, e, "body1 = " + quote(w.body1) + " is not a body");
+      if (!bodyExists(w.body2)) fail(w.source, e, "body2 = " + quote(w.body2) + " is not a body");
+      if (w.body1 == w.body2) fail(w.source, e, "body1 = body2 = " + quote(w.body1) + ": a body cannot be welded to itself");
+      checkFrame(w.source, e, "frame1", w.frame1);
+      checkFrame(w.source, e, "frame2", w.frame2);
+    }
+    for (const PointConstraint& p : m_data.points) {
+      const std::string e = element("point", p.name);
+      addConstraintName("point", p.name, p.source);
+      if (!bodyExists(p.body1)) fail(p.source, e, "body1 = " + quote(p.body1) + " is not a body");
+      if (!bodyExists(p.body2)) fail(p.source, e, "body2 = " + quote(p.body2) + " is not a body");
+      if (p.body1 == p.body2) fail(p.source, e, "body1 = body2 = " + quote(p.body1) + ": a body cannot be constrained to itself");
+      requireFinite(p.source, e, "point1", p.point1);
+      requireFinite(p.source, e, "point2", p.point2);
+    }
+
+  }
+
+  void checkStations() {
+    for (size_t i = 0; i < m_data.stations.size(); ++i) {
+      const Station& s = m_data.stations[i];
+      const std::string e = element("station", s.name);
+      if (s.name.empty()) fail(s.source, "<station>", "name is empty");
+      if (!m_index.station_index.emplace(s.name, static_cast<int>(i)).second)
+        fail(s.source, e, "a station with this name is already defined");
+      if (!bodyExists(s.body)) fail(s.source, e, "body = " + quote(s.body) + " is not a body");
+      requireFinite(s.source, e, "location", s.location);
+    }
+
+  }
+
+  // a coordinate that exists and has a scalar value (not a ball or free rotation)
+  void requireScalarCoordinate(const SourceLocation& w, const std::string& e, const std::string& field,
+                               const std::string& name) const {
+    if (!m_coordinate_by_name.count(name)) fail(w, e, field + " = " + quote(name) + " is not a coordinate");
+    const auto& owner = m_coordinate_owner.at(name);
+    if (isQuaternionCoordinate(*owner.first, owner.second))
+      fail(w, e,
+           field + " = " + quote(name) + " is a rotational coordinate of " +
+               jointKindName(owner.first->kind) + " joint " + quote(owner.first->name) +
+               " (a quaternion), which has no scalar value to depend on");
+  }
+
+  void checkMuscles() {
+    for (size_t i = 0; i < m_data.muscles.size(); ++i) {
+      const Muscle& m = m_data.muscles[i];
+      const std::string e = element("muscle", m.name);
+      if (m.name.empty()) fail(m.source, "<muscle>", "name is empty");
+      if (!m_index.muscle_index.emplace(m.name, static_cast<int>(i)).second)
+        fail(m.source, e, "a muscle with this name is already defined");
+      checkMuscleParameters(m.parameters, m.source, e);
+      const std::vector<PathPoint>& points = m.path.points;
+      if (points.size() < 2)
+        fail(m.source, e, "path has " + std::to_string(points.size()) + " point(s); needs at least 2 (origin and insertion)");
+      for (size_t pi = 0; pi < points.size(); ++pi) {
+        const PathPoint& p = points[pi];
+        const char* tag = p.kind == PathPointKind::Fixed ? "fixed_point"
+                          : p.kind == PathPointKind::Via ? "via_point" : "moving_point";
+        const std::string pe = p.name.empty() ? std::string("<") + tag + ">" : element(tag, p.name);
+        const SourceLocation& w = p.source.line > 0 || !p.source.file.empty() ? p.source : m.source;
+        if (!bodyExists(p.body)) fail(w, pe, "body = " + quote(p.body) + " is not a body");
+        requireFinite(w, pe, "location", p.location);
+        if (p.kind == PathPointKind::Via) {
+          if (pi == 0 || pi + 1 == points.size())
+            fail(w, pe, std::string("a via point cannot be the ") + (pi == 0 ? "origin" : "insertion") +
+                            " of muscle " + quote(m.name) + "; the path ends must always be active");
+          requireScalarCoordinate(w, pe, "coordinate", p.coordinate);
+          requireFinite(w, pe, "range min", p.range_min);
+          requireFinite(w, pe, "range max", p.range_max);
+          if (p.range_min > p.range_max)
+            fail(w, pe, "range = " + quote(num(p.range_min) + " " + num(p.range_max)) + ": min must be <= max");
+        }
+        if (p.kind == PathPointKind::Moving) {
+          static const char* kAxis[3] = {"x", "y", "z"};
+          for (int a = 0; a < 3; ++a) {
+            if (p.moving_coordinate[a].empty()) continue;
+            requireScalarCoordinate(w, pe, std::string(kAxis[a]) + " coordinate", p.moving_coordinate[a]);
+            checkFunction(w, pe, std::string(kAxis[a]), p.moving_function[a]);
+          }
+        }
+      }
+    }
+
+  }
+
+  const ModelData& m_data;
+  ModelIndex& m_index;
+  std::map<std::string, const Coordinate*> m_coordinate_by_name;
+  std::map<std::string, std::pair<const Joint*, int>> m_coordinate_owner;
+  std::set<std::string> m_constraint_names;
+};
+
 }  // namespace
 
 const char* jointKindName(JointKind kind) {
@@ -363,247 +648,17 @@ int jointKindCoordinateCount(JointKind kind) {
 }
 
 Model::Model(ModelData data) {
-  const ModelData& d = data;
-  const std::string model_element = element("myospace_model", d.name);
-  requireFinite(d.source, model_element, "gravity", d.gravity);
-
-  // ---- bodies: names unique, physical mass properties ----
-  m_body_index["ground"] = 0;
-  for (size_t i = 0; i < d.bodies.size(); ++i) {
-    const Body& b = d.bodies[i];
-    if (b.name.empty()) fail(b.source, "<body>", "name is empty");
-    if (b.name == "ground")
-      fail(b.source, element("body", b.name), "\"ground\" is implicit and cannot be defined");
-    if (!m_body_index.emplace(b.name, static_cast<int>(i) + 1).second)
-      fail(b.source, element("body", b.name), "a body with this name is already defined");
-    checkBody(b);
-  }
-  auto bodyExists = [&](const std::string& name) { return m_body_index.count(name) > 0; };
-
-  // ---- joints: names, bodies, coordinates ----
-  std::map<std::string, const Coordinate*> coordinate_by_name;
-  std::map<std::string, std::pair<const Joint*, int>> coordinate_owner;
-  for (size_t ji = 0; ji < d.joints.size(); ++ji) {
-    const Joint& j = d.joints[ji];
-    const std::string e = element("joint", j.name);
-    if (j.name.empty()) fail(j.source, "<joint>", "name is empty");
-    if (!m_joint_index.emplace(j.name, static_cast<int>(ji)).second)
-      fail(j.source, e, "a joint with this name is already defined");
-    if (!bodyExists(j.parent_body))
-      fail(j.source, e, "parent_body = " + quote(j.parent_body) + " is not a body");
-    if (!bodyExists(j.child_body))
-      fail(j.source, e, "child_body = " + quote(j.child_body) + " is not a body");
-    if (j.child_body == "ground")
-      fail(j.source, e, "child_body = \"ground\": ground is fixed and cannot be moved by a joint");
-    if (j.parent_body == j.child_body)
-      fail(j.source, e, "parent_body = child_body = " + quote(j.child_body) + ": a body cannot be jointed to itself");
-    checkFrame(j.source, e, "frame_in_parent", j.frame_in_parent);
-    checkFrame(j.source, e, "frame_in_child", j.frame_in_child);
-    const int count = static_cast<int>(j.coordinates.size());
-    const int expected = jointKindCoordinateCount(j.kind);
-    if (expected >= 0 && count != expected)
-      fail(j.source, e,
-           std::string("a ") + jointKindName(j.kind) + " joint has " + std::to_string(expected) +
-               " coordinate(s), but " + std::to_string(count) + " are given");
-    if (j.kind == JointKind::Custom && (count < 1 || count > 6))
-      fail(j.source, e, "a custom joint has 1 to 6 coordinates, but " + std::to_string(count) + " are given");
-    for (int ci = 0; ci < count; ++ci) {
-      const Coordinate& c = j.coordinates[ci];
-      if (c.name.empty()) fail(c.source, "<coordinate>", "name is empty (in joint " + quote(j.name) + ")");
-      if (!coordinate_by_name.emplace(c.name, &c).second)
-        fail(c.source, element("coordinate", c.name), "a coordinate with this name is already defined");
-      coordinate_owner[c.name] = {&j, ci};
-      checkCoordinate(j, ci);
-      m_coordinate_index[c.name] = static_cast<int>(m_coordinate_names.size());
-      m_coordinate_names.push_back(c.name);
-      m_coordinate_refs.push_back({static_cast<int>(ji), ci});
-    }
-    if (j.kind == JointKind::Ball || j.kind == JointKind::Free) {
-      const bool first = j.coordinates[0].locked;
-      for (int ci = 1; ci < 3; ++ci)
-        if (j.coordinates[ci].locked != first)
-          fail(j.coordinates[ci].source, element("coordinate", j.coordinates[ci].name),
-               std::string("locked = ") + (j.coordinates[ci].locked ? "true" : "false") +
-                   ", but the joint's first rotational coordinate has locked = " +
-                   (first ? "true" : "false") + ": a " + jointKindName(j.kind) +
-                   " joint's rotation is locked as a whole");
-    }
-    if (j.kind == JointKind::Custom) checkCustomAxes(j, e);
-  }
-
-  // ---- topology: every body moved by exactly one joint, a tree rooted at ground ----
-  for (size_t ji = 0; ji < d.joints.size(); ++ji) {
-    const Joint& j = d.joints[ji];
-    const auto inserted = m_joint_of_body.emplace(j.child_body, static_cast<int>(ji));
-    if (!inserted.second) {
-      const Joint& first = d.joints[inserted.first->second];
-      fail(j.source, element("joint", j.name),
-           "child_body = " + quote(j.child_body) + " is already moved by joint " + quote(first.name) +
-               " (" + first.source.prefix() +
-               "...); every body has exactly one joint to its parent. To close a kinematic "
-               "loop use a <weld> or <point> constraint instead of a second joint");
-    }
-  }
-  for (const Body& b : d.bodies)
-    if (!m_joint_of_body.count(b.name))
-      fail(b.source, element("body", b.name),
-           "is not moved by any joint; every body needs exactly one joint to its parent (use a "
-           "weld joint to fix it)");
-  for (const Body& b : d.bodies) {
-    // follow parents toward ground; more steps than bodies means a loop
-    std::string current = b.name;
-    for (size_t steps = 0; current != "ground"; ++steps) {
-      const Joint& j = d.joints[m_joint_of_body.at(current)];
-      if (steps > d.bodies.size())
-        fail(j.source, element("joint", j.name),
-             "joints form a loop that does not reach ground (through body " + quote(current) +
-                 "); the joints must form a tree rooted at ground. To close a kinematic loop "
-                 "use a <weld> or <point> constraint instead of a joint");
-      current = j.parent_body;
-    }
-  }
-  // parent before child: breadth-first from ground
-  {
-    std::vector<std::string> frontier{"ground"};
-    while (!frontier.empty()) {
-      std::vector<std::string> next;
-      for (const std::string& parent : frontier)
-        for (size_t ji = 0; ji < d.joints.size(); ++ji)
-          if (d.joints[ji].parent_body == parent) {
-            m_joint_order.push_back(static_cast<int>(ji));
-            next.push_back(d.joints[ji].child_body);
-          }
-      frontier.swap(next);
-    }
-    MYO_DEMAND(m_joint_order.size() == d.joints.size(), "tree check missed a joint");
-  }
-
-  // ---- constraints ----
-  std::set<std::string> constraint_names;
-  auto addConstraintName = [&](const std::string& tag, const std::string& name, const SourceLocation& w) {
-    if (name.empty()) fail(w, "<" + tag + ">", "name is empty");
-    if (!constraint_names.insert(name).second)
-      fail(w, element(tag, name), "a constraint with this name is already defined");
-  };
-  std::map<std::string, std::string> coupled_by;  // dependent -> coupler name
-  for (const CoordinateCouplerConstraint& k : d.couplers) {
-    const std::string e = element("coupler", k.name);
-    addConstraintName("coupler", k.name, k.source);
-    for (const auto& [field, coordinate] :
-         {std::pair<const char*, const std::string&>{"dependent", k.dependent},
-          std::pair<const char*, const std::string&>{"independent", k.independent}}) {
-      if (!coordinate_by_name.count(coordinate))
-        fail(k.source, e, std::string(field) + " = " + quote(coordinate) + " is not a coordinate");
-      const auto& owner = coordinate_owner.at(coordinate);
-      if (isQuaternionCoordinate(*owner.first, owner.second))
-        fail(k.source, e,
-             std::string(field) + " = " + quote(coordinate) + " is a rotational coordinate of " +
-                 jointKindName(owner.first->kind) + " joint " + quote(owner.first->name) +
-                 " (a quaternion), which cannot be coupled");
-    }
-    if (k.dependent == k.independent)
-      fail(k.source, e, "dependent = independent = " + quote(k.dependent) + ": a coordinate cannot be coupled to itself");
-    if (coordinate_by_name.at(k.dependent)->locked)
-      fail(k.source, e, "dependent = " + quote(k.dependent) + " is locked; a locked coordinate cannot also be coupled");
-    if (!coupled_by.emplace(k.dependent, k.name).second)
-      fail(k.source, e,
-           "dependent = " + quote(k.dependent) + " is already the dependent of coupler " +
-               quote(coupled_by.at(k.dependent)) + "; a coordinate can be driven by one coupler only");
-    checkFunction(k.source, e, "function", k.function);
-  }
-  for (const CoordinateCouplerConstraint& k : d.couplers) {
-    // follow independent -> its own coupler; returning to the start is a cycle
-    std::string current = k.independent;
-    for (size_t steps = 0; coupled_by.count(current); ++steps) {
-      if (current == k.dependent || steps > d.couplers.size())
-        fail(k.source, element("coupler", k.name),
-             "dependent = " + quote(k.dependent) +
-                 " is part of a cycle of couplers (it depends on itself through " + quote(current) + ")");
-      const std::string& via = coupled_by.at(current);
-      for (const CoordinateCouplerConstraint& other : d.couplers)
-        if (other.name == via) current = other.independent;
-    }
-  }
-  for (const WeldConstraint& w : d.welds) {
-    const std::string e = element("weld", w.name);
-    addConstraintName("weld", w.name, w.source);
-    if (!bodyExists(w.body1)) fail(w.source, e, "body1 = " + quote(w.body1) + " is not a body");
-    if (!bodyExists(w.body2)) fail(w.source, e, "body2 = " + quote(w.body2) + " is not a body");
-    if (w.body1 == w.body2) fail(w.source, e, "body1 = body2 = " + quote(w.body1) + ": a body cannot be welded to itself");
-    checkFrame(w.source, e, "frame1", w.frame1);
-    checkFrame(w.source, e, "frame2", w.frame2);
-  }
-  for (const PointConstraint& p : d.points) {
-    const std::string e = element("point", p.name);
-    addConstraintName("point", p.name, p.source);
-    if (!bodyExists(p.body1)) fail(p.source, e, "body1 = " + quote(p.body1) + " is not a body");
-    if (!bodyExists(p.body2)) fail(p.source, e, "body2 = " + quote(p.body2) + " is not a body");
-    if (p.body1 == p.body2) fail(p.source, e, "body1 = body2 = " + quote(p.body1) + ": a body cannot be constrained to itself");
-    requireFinite(p.source, e, "point1", p.point1);
-    requireFinite(p.source, e, "point2", p.point2);
-  }
-
-  // ---- stations ----
-  for (size_t i = 0; i < d.stations.size(); ++i) {
-    const Station& s = d.stations[i];
-    const std::string e = element("station", s.name);
-    if (s.name.empty()) fail(s.source, "<station>", "name is empty");
-    if (!m_station_index.emplace(s.name, static_cast<int>(i)).second)
-      fail(s.source, e, "a station with this name is already defined");
-    if (!bodyExists(s.body)) fail(s.source, e, "body = " + quote(s.body) + " is not a body");
-    requireFinite(s.source, e, "location", s.location);
-  }
-
-  // ---- muscles ----
-  auto scalarCoordinate = [&](const SourceLocation& w, const std::string& e, const std::string& field,
-                              const std::string& name) {
-    if (!coordinate_by_name.count(name)) fail(w, e, field + " = " + quote(name) + " is not a coordinate");
-    const auto& owner = coordinate_owner.at(name);
-    if (isQuaternionCoordinate(*owner.first, owner.second))
-      fail(w, e,
-           field + " = " + quote(name) + " is a rotational coordinate of " +
-               jointKindName(owner.first->kind) + " joint " + quote(owner.first->name) +
-               " (a quaternion), which has no scalar value to depend on");
-  };
-  for (size_t i = 0; i < d.muscles.size(); ++i) {
-    const Muscle& m = d.muscles[i];
-    const std::string e = element("muscle", m.name);
-    if (m.name.empty()) fail(m.source, "<muscle>", "name is empty");
-    if (!m_muscle_index.emplace(m.name, static_cast<int>(i)).second)
-      fail(m.source, e, "a muscle with this name is already defined");
-    checkMuscleParameters(m.parameters, m.source, e);
-    const std::vector<PathPoint>& points = m.path.points;
-    if (points.size() < 2)
-      fail(m.source, e, "path has " + std::to_string(points.size()) + " point(s); needs at least 2 (origin and insertion)");
-    for (size_t pi = 0; pi < points.size(); ++pi) {
-      const PathPoint& p = points[pi];
-      const char* tag = p.kind == PathPointKind::Fixed ? "fixed_point"
-                        : p.kind == PathPointKind::Via ? "via_point" : "moving_point";
-      const std::string pe = p.name.empty() ? std::string("<") + tag + ">" : element(tag, p.name);
-      const SourceLocation& w = p.source.line > 0 || !p.source.file.empty() ? p.source : m.source;
-      if (!bodyExists(p.body)) fail(w, pe, "body = " + quote(p.body) + " is not a body");
-      requireFinite(w, pe, "location", p.location);
-      if (p.kind == PathPointKind::Via) {
-        if (pi == 0 || pi + 1 == points.size())
-          fail(w, pe, std::string("a via point cannot be the ") + (pi == 0 ? "origin" : "insertion") +
-                          " of muscle " + quote(m.name) + "; the path ends must always be active");
-        scalarCoordinate(w, pe, "coordinate", p.coordinate);
-        requireFinite(w, pe, "range min", p.range_min);
-        requireFinite(w, pe, "range max", p.range_max);
-        if (p.range_min > p.range_max)
-          fail(w, pe, "range = " + quote(num(p.range_min) + " " + num(p.range_max)) + ": min must be <= max");
-      }
-      if (p.kind == PathPointKind::Moving) {
-        static const char* kAxis[3] = {"x", "y", "z"};
-        for (int a = 0; a < 3; ++a) {
-          if (p.moving_coordinate[a].empty()) continue;
-          scalarCoordinate(w, pe, std::string(kAxis[a]) + " coordinate", p.moving_coordinate[a]);
-          checkFunction(w, pe, std::string(kAxis[a]), p.moving_function[a]);
-        }
-      }
-    }
-  }
-
+  ModelIndex index;
+  Validator(data, index).run();
+  m_coordinate_names = std::move(index.coordinate_names);
+  m_coordinate_refs = std::move(index.coordinate_refs);
+  m_coordinate_index = std::move(index.coordinate_index);
+  m_body_index = std::move(index.body_index);
+  m_joint_index = std::move(index.joint_index);
+  m_muscle_index = std::move(index.muscle_index);
+  m_station_index = std::move(index.station_index);
+  m_joint_of_body = std::move(index.joint_of_body);
+  m_joint_order = std::move(index.joint_order);
   m_data = std::make_shared<const ModelData>(std::move(data));
 }
 

@@ -106,10 +106,22 @@ TEST_CASE("the showcase model's defaults satisfy its coupler and its weld") {
   const double patella = model.coordinate(model.findCoordinateIndex(coupler.dependent)).default_value;
   // the default is written with round-trip digits of the spline's value
   CHECK(patella == coupler.function.calcValue(knee));
-  // with the arm's coordinates at zero, the palm is at torso + shoulder + elbow + wrist + palm
-  // offsets (all translations along y, z): (0, 1.2 + 0.25 - 0.3 - 0.25 - 0.08, 0.17)
-  CHECK(model.coordinate(model.findCoordinateIndex("tool_ty")).default_value == Approx(0.82).margin(1e-15));
-  CHECK(model.coordinate(model.findCoordinateIndex("tool_tz")).default_value == Approx(0.17).margin(1e-15));
+  // with the arm's coordinates at zero and no joint-frame rotations on the way, the palm
+  // (the weld's frame1) is at the sum of the joint frame offsets from ground to the hand;
+  // the tool's free joint (F = ground frame) must start there
+  Vec3 palm = model.data().welds[0].frame1.position;
+  for (std::string body = model.data().welds[0].body1; body != "ground";) {
+    const Joint& joint = model.joints()[model.findJointOfBody(body)];
+    REQUIRE(joint.frame_in_parent.orientation.isZero(0));
+    palm += joint.frame_in_parent.position - joint.frame_in_child.position;
+    body = joint.parent_body;
+  }
+  // five additions of numbers below 2: a few ulps
+  constexpr double kOffsetSum = 1e-15;
+  const Joint& tool = model.joints()[model.findJointOfBody(model.data().welds[0].body2)];
+  CHECK(tool.coordinates[3].default_value == Approx(palm.x()).margin(kOffsetSum));
+  CHECK(tool.coordinates[4].default_value == Approx(palm.y()).margin(kOffsetSum));
+  CHECK(tool.coordinates[5].default_value == Approx(palm.z()).margin(kOffsetSum));
 }
 
 TEST_CASE("reading keeps the line of every element") {

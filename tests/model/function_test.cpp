@@ -23,6 +23,17 @@ constexpr double kRoundOff = 1e-12;
 // round-off ~ eps |f| / kStep ~ 1e-11 for the functions below (|f|, |f'''| < 100).
 constexpr double kStep = 1e-5;
 constexpr double kFiniteDifference = 1e-7;
+// Spline derivatives carry the coefficient solve's round-off divided by the knot spacing
+// (>= 0.5 here) once per derivative order.
+constexpr double kRoundOffD1 = 1e-11;
+constexpr double kRoundOffD2 = 1e-10;
+// Linear extrapolation up to 0.7 beyond the knots with an end slope that carries
+// kRoundOffD1: the value error is below 0.7 kRoundOffD1; checked with margin.
+constexpr double kExtrapolation = 1e-10;
+// One-sided limits 1e-9 either side of a knot differ by ~1e-9 |f''| (first derivative) and
+// ~1e-9 |f'''| (second); |f''| < 100 and |f'''| < 1e3 for the data below.
+constexpr double kKnotContinuityD1 = 1e-6;
+constexpr double kKnotContinuityD2 = 1e-5;
 
 double cubic(double x) { return x * x * x - 2 * x * x + 0.5 * x + 1; }
 double cubicD1(double x) { return 3 * x * x - 4 * x + 0.5; }
@@ -109,17 +120,17 @@ TEST_CASE("a SIMM spline reproduces a cubic exactly between its first and last k
     const auto v = f.calcDerivatives(x);
     INFO("x = " << x);
     CHECK(v.value == Approx(cubic(x)).margin(kRoundOff));
-    CHECK(v.d1 == Approx(cubicD1(x)).margin(kRoundOff * 10));
-    CHECK(v.d2 == Approx(cubicD2(x)).margin(kRoundOff * 100));
+    CHECK(v.d1 == Approx(cubicD1(x)).margin(kRoundOffD1));
+    CHECK(v.d2 == Approx(cubicD2(x)).margin(kRoundOffD2));
   }
 }
 
 TEST_CASE("a SIMM spline extrapolates linearly with the end slopes and zero curvature") {
   const Function f = Function::simmSpline(kKnots, sample(cubic, kKnots));
   const double below = -1.7, above = 3.3;
-  CHECK(f.calcValue(below) == Approx(cubic(-1.0) + (below + 1.0) * cubicD1(-1.0)).margin(1e-10));
-  CHECK(f.calcValue(above) == Approx(cubic(2.6) + (above - 2.6) * cubicD1(2.6)).margin(1e-10));
-  CHECK(f.calcDerivatives(below).d1 == Approx(cubicD1(-1.0)).margin(1e-10));
+  CHECK(f.calcValue(below) == Approx(cubic(-1.0) + (below + 1.0) * cubicD1(-1.0)).margin(kExtrapolation));
+  CHECK(f.calcValue(above) == Approx(cubic(2.6) + (above - 2.6) * cubicD1(2.6)).margin(kExtrapolation));
+  CHECK(f.calcDerivatives(below).d1 == Approx(cubicD1(-1.0)).margin(kExtrapolation));
   CHECK(f.calcDerivatives(above).d2 == 0.0);
 }
 
@@ -129,7 +140,7 @@ TEST_CASE("a SIMM spline through three points is the interpolating parabola") {
   // parabola through the points: p(x) = x^2 - 2x + 1 = (x - 1)^2
   for (double x : {0.25, 1.0, 2.0, 2.9}) {
     CHECK(f.calcValue(x) == Approx((x - 1) * (x - 1)).margin(kRoundOff));
-    CHECK(f.calcDerivatives(x).d2 == Approx(2.0).margin(kRoundOff * 10));
+    CHECK(f.calcDerivatives(x).d2 == Approx(2.0).margin(kRoundOffD2));
   }
 }
 
@@ -153,11 +164,10 @@ TEST_CASE("analytic first and second derivatives of every function kind match fi
 
 TEST_CASE("a natural cubic spline has continuous first and second derivatives at its knots") {
   const Function f = Function::naturalCubicSpline(kKnots, {0.3, -0.1, 0.8, 0.2, -0.4, 0.5});
-  // one-sided limits differ by O(kStep) times the third derivative (|f'''| < 1e3 here)
   for (size_t i = 1; i + 1 < kKnots.size(); ++i) {
     const auto left = f.calcDerivatives(kKnots[i] - 1e-9), right = f.calcDerivatives(kKnots[i] + 1e-9);
-    CHECK(left.d1 == Approx(right.d1).margin(1e-6));
-    CHECK(left.d2 == Approx(right.d2).margin(1e-5));
+    CHECK(left.d1 == Approx(right.d1).margin(kKnotContinuityD1));
+    CHECK(left.d2 == Approx(right.d2).margin(kKnotContinuityD2));
   }
 }
 
@@ -170,7 +180,7 @@ TEST_CASE("a scaled function is the factor times the function") {
     CHECK(g.kind() == f.kind());
     for (double x : {-1.4, 0.1, 0.95, 2.2, 3.0}) {
       CHECK(g.calcValue(x) == Approx(-2.5 * f.calcValue(x)).margin(kRoundOff));
-      CHECK(g.calcDerivatives(x).d2 == Approx(-2.5 * f.calcDerivatives(x).d2).margin(kRoundOff * 100));
+      CHECK(g.calcDerivatives(x).d2 == Approx(-2.5 * f.calcDerivatives(x).d2).margin(kRoundOffD2));
     }
   }
 }

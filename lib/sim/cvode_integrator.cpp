@@ -596,8 +596,9 @@ void CvodeIntegrator::integrate(double t0, const ConstVectorRef& y0, double t_en
   impl.deliverOutputs(it, output_times.end(), t0 + roundoff0, on_output);
 
   for (double boundary : boundary_times) {
+    // boundaries outside (t, t_end), and duplicates, are no boundaries
     const double roundoff = timeRoundoff(boundary, t_end);
-    if (boundary <= t0 + roundoff || boundary >= t_end - roundoff) continue;
+    if (boundary <= impl.t + roundoff || boundary >= t_end - roundoff) continue;
     advanceTo(boundary, output_times, on_output);
     impl.boundary_state = impl.state;
     if (on_boundary) on_boundary(boundary, impl.boundary_state);
@@ -648,6 +649,14 @@ int CvodeIntegrator::getJacobianGroupCount() const {
 }
 
 const CvodeSettings& CvodeIntegrator::getSettings() const { return m_impl->settings; }
+
+bool CvodeIntegrator::isSparseKluAvailable() {
+#ifdef MYOSPACE_HAVE_KLU
+  return true;
+#else
+  return false;
+#endif
+}
 
 std::vector<double> CvodeIntegrator::makeUniformTimes(double t0, double t_end, double rate) {
   MYO_DEMAND(rate > 0 && t_end >= t0, "makeUniformTimes: need rate > 0 and t_end >= t0");

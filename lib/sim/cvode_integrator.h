@@ -24,6 +24,21 @@
 /// fill-reducing ordering; requires a pattern and a Jacobian method other than
 /// CvodeDifferenceQuotient).
 ///
+/// Which to pick (measured with bench/cvode_bench.cpp on a plant-shaped system: 30
+/// degrees of freedom and 144 two-state muscles, n = 348, f ~ 60 us, rtol 1e-6, 1 s of
+/// motion, ~1100 steps, ~200 factorisations, ~20 Jacobians; a shared 2-core machine):
+///   CvodeDifferenceQuotient + Dense    10.1 s  (348 f per Jacobian)
+///   ColoredDifferenceQuotient + Dense  10.2 s  (348 groups: u' reads every muscle)
+///   ColoredDifferenceQuotient + KLU     1.7 s
+///   Analytic (structured) + Dense      11.9 s  (60 f + per-muscle work per Jacobian)
+///   Analytic (structured) + KLU         1.2 s  (0.95 s with jacobian_update_interval 200)
+/// SUNDIALS' dense LU is unblocked and costs ~50 ms per factorisation at n = 348 here
+/// (Eigen's blocked LU ~17 ms, KLU on the arrow pattern ~4 ms): at n ~ 100..500 the
+/// factorisations, not the Jacobians, dominate a dense solve. So for the plant: declare
+/// the pattern, supply the structured Jacobian (q, u columns by differences, muscle
+/// columns from each muscle alone and M^-1 L^T df_T), and use SparseKlu. At n = 100
+/// (10 dof, 40 muscles) KLU still wins 2.5x, at n = 500 14x.
+///
 /// The header exposes no SUNDIALS type. One integrator per simulation; not thread-safe.
 ///
 /// References:
@@ -162,6 +177,8 @@ class CvodeIntegrator {
   /// groups), or n for the other methods' difference quotients, 0 for Analytic.
   int getJacobianGroupCount() const;
   const CvodeSettings& getSettings() const;
+  /// True if this build has the KLU sparse solver (LinearSolverKind::SparseKlu).
+  static bool isSparseKluAvailable();
 
   /// Times t0, t0 + 1/rate, ... up to t_end (included when within 1e-9 of a sample),
   /// computed as t0 + k / rate (no accumulated round-off).

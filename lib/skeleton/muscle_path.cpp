@@ -189,159 +189,160 @@ double calcPolylineLength(const Vec3* points, int count, Vec3* gradient) {
 // ---------------------------------------------------------------------------------------
 
 MusclePaths::MusclePaths(const Skeleton& skeleton) : m_skeleton(&skeleton), m_nu(skeleton.nu()) {
-  buildTopology();
+  const int num_bodies = static_cast<int>(skeleton.model().bodies().size()) + 1;
+  buildTree();
+  std::vector<char> body_used(num_bodies, 0), column_needed(m_nu, 0);
+  m_muscles.resize(skeleton.model().muscles().size());
+  int offset = 0;
+  for (int i = 0; i < numMuscles(); ++i) {
+    m_muscles[i].offset = offset;
+    offset += static_cast<int>(skeleton.model().muscles()[i].path.points.size());
+    buildMuscle(i, body_used, column_needed);
+  }
+  buildProbes(body_used, column_needed);
+  allocateWorkspace(offset);
 }
 
-void MusclePaths::buildTopology() {
+bool MusclePaths::isOnChain(int ancestor, int body) const {
+  for (int b = body; b >= 0; b = m_parent_body[b])
+    if (b == ancestor) return true;
+  return false;
+}
+
+void MusclePaths::buildTree() {
+  // each body's parent and the u columns of the joint that moves it
   const Model& model = m_skeleton->model();
   const int num_bodies = static_cast<int>(model.bodies().size()) + 1;
-
-  // the tree: each body's parent and the u columns of the joint that moves it
   m_parent_body.assign(num_bodies, -1);
   m_body_own_columns.assign(num_bodies, {});
+  m_body_own_coordinates.assign(num_bodies, {});
   for (int b = 1; b < num_bodies; ++b) {
     const int j = model.findJointOfBody(model.bodies()[b - 1].name);
     MYO_DEMAND(j >= 0, "a validated model moves every body by a joint");
     const Joint& joint = model.joints()[j];
     m_parent_body[b] = model.findBodyIndex(joint.parent_body);
     for (const Coordinate& c : joint.coordinates) {
-      const int u = m_skeleton->coordinateUIndex(model.findCoordinateIndex(c.name));
+      const int coordinate = model.findCoordinateIndex(c.name);
+      m_body_own_coordinates[b].push_back(coordinate);
+      const int u = m_skeleton->coordinateUIndex(coordinate);
       if (u >= 0) m_body_own_columns[b].push_back(u);
     }
   }
-  auto isOnChain = [&](int ancestor, int body) {
-    for (int b = body; b >= 0; b = m_parent_body[b])
-      if (b == ancestor) return true;
-    return false;
-  };
+}
+
+void MusclePaths::buildMuscle(int i, std::vector<char>& body_used, std::vector<char>& column_needed) {
+  const Model& model = m_skeleton->model();
+  const Muscle& muscle = model.muscles()[i];
+  MuscleDef& def = m_muscles[i];
+  def.interpolation = muscle.path.interpolation;
   // Model validation accepts only scalar coordinates for via and moving points
   auto scalarCoordinate = [&](const std::string& name) {
     const int c = model.findCoordinateIndex(name);
     MYO_DEMAND(c >= 0 && m_skeleton->coordinateQIndex(c) >= 0,
                "a validated model's path points depend on scalar coordinates");
+    def.crossed_coordinates.push_back(c);
     return c;
   };
 
-  std::vector<char> body_used(num_bodies, 0);
-  std::vector<char> column_needed(m_nu, 0);
-  int offset = 0;
-  size_t max_bodies = 0;
-  m_muscles.resize(model.muscles().size());
-  for (size_t i = 0; i < model.muscles().size(); ++i) {
-    const Muscle& muscle = model.muscles()[i];
-    MuscleDef& def = m_muscles[i];
-    def.interpolation = muscle.path.interpolation;
-    def.offset = offset;
-    offset += static_cast<int>(muscle.path.points.size());
-    std::vector<int> coordinates;
-
-    // point definitions and the distinct bodies they lie on
-    for (size_t k = 0; k < muscle.path.points.size(); ++k) {
-      const PathPoint& p = muscle.path.points[k];
-      PointDef pd;
-      pd.model_index = static_cast<int>(k);
-      pd.body = model.findBodyIndex(p.body);
-      MYO_DEMAND(pd.body >= 0, "a validated model resolves path point bodies");
-      pd.kind = p.kind;
-      pd.location = p.location;
-      if (p.kind == PathPointKind::Via) {
-        pd.via_coordinate = scalarCoordinate(p.coordinate);
-        pd.range_min = p.range_min;
-        pd.range_max = p.range_max;
-        coordinates.push_back(pd.via_coordinate);
-      }
-      if (p.kind == PathPointKind::Moving) {
-        for (int a = 0; a < 3; ++a) {
-          if (p.moving_coordinate[a].empty()) continue;
-          pd.moving_coordinate[a] = scalarCoordinate(p.moving_coordinate[a]);
-          pd.moving_u[a] = m_skeleton->coordinateUIndex(pd.moving_coordinate[a]);
-          pd.moving_function[a] = p.moving_function[a];
-          coordinates.push_back(pd.moving_coordinate[a]);
-        }
-      }
-      auto it = std::find(def.bodies.begin(), def.bodies.end(), pd.body);
-      pd.body_slot = static_cast<int>(it - def.bodies.begin());
-      if (it == def.bodies.end()) def.bodies.push_back(pd.body);
-      body_used[pd.body] = 1;
-      def.points.push_back(std::move(pd));
+  // point definitions and the distinct bodies they lie on
+  for (size_t k = 0; k < muscle.path.points.size(); ++k) {
+    const PathPoint& p = muscle.path.points[k];
+    PointDef pd;
+    pd.model_index = static_cast<int>(k);
+    pd.body = model.findBodyIndex(p.body);
+    MYO_DEMAND(pd.body >= 0, "a validated model resolves path point bodies");
+    pd.kind = p.kind;
+    pd.location = p.location;
+    if (p.kind == PathPointKind::Via) {
+      pd.via_coordinate = scalarCoordinate(p.coordinate);
+      pd.range_min = p.range_min;
+      pd.range_max = p.range_max;
     }
-    max_bodies = std::max(max_bodies, def.bodies.size());
-
-    // crossed joints: on the chain of some, but not all, of the path's bodies
-    std::vector<char> crossed(num_bodies, 0);
-    for (int x = 1; x < num_bodies; ++x) {
-      size_t count = 0;
-      for (int b : def.bodies) count += isOnChain(x, b) ? 1 : 0;
-      crossed[x] = count > 0 && count < def.bodies.size();
+    for (int a = 0; a < 3 && p.kind == PathPointKind::Moving; ++a) {
+      if (p.moving_coordinate[a].empty()) continue;
+      pd.moving_coordinate[a] = scalarCoordinate(p.moving_coordinate[a]);
+      pd.moving_u[a] = m_skeleton->coordinateUIndex(pd.moving_coordinate[a]);
+      pd.moving_function[a] = p.moving_function[a];
+      def.columns.push_back(pd.moving_u[a]);
     }
-    def.body_columns.assign(def.bodies.size(), {});
-    for (size_t s = 0; s < def.bodies.size(); ++s) {
-      for (int x = def.bodies[s]; x > 0; x = m_parent_body[x]) {
-        if (!crossed[x]) continue;
-        for (int u : m_body_own_columns[x]) {
-          def.body_columns[s].push_back(u);
-          def.columns.push_back(u);
-          column_needed[u] = 1;
-        }
-      }
-    }
-    for (const PointDef& pd : def.points)
-      for (int a = 0; a < 3; ++a)
-        if (pd.moving_u[a] >= 0) def.columns.push_back(pd.moving_u[a]);
-    std::sort(def.columns.begin(), def.columns.end());
-    def.columns.erase(std::unique(def.columns.begin(), def.columns.end()), def.columns.end());
-
-    for (int x = 1; x < num_bodies; ++x) {
-      if (!crossed[x]) continue;
-      const Joint& joint = model.joints()[model.findJointOfBody(model.bodies()[x - 1].name)];
-      for (const Coordinate& c : joint.coordinates) coordinates.push_back(model.findCoordinateIndex(c.name));
-    }
-    std::sort(coordinates.begin(), coordinates.end());
-    coordinates.erase(std::unique(coordinates.begin(), coordinates.end()), coordinates.end());
-    def.crossed_coordinates = std::move(coordinates);
+    auto it = std::find(def.bodies.begin(), def.bodies.end(), pd.body);
+    pd.body_slot = static_cast<int>(it - def.bodies.begin());
+    if (it == def.bodies.end()) def.bodies.push_back(pd.body);
+    body_used[pd.body] = 1;
+    def.points.push_back(std::move(pd));
   }
 
+  // crossed joints: on the chain of some, but not all, of the path's bodies; each body
+  // gets the u columns of the crossed joints on its chain
+  const int num_bodies = static_cast<int>(m_parent_body.size());
+  std::vector<char> crossed(num_bodies, 0);
+  for (int x = 1; x < num_bodies; ++x) {
+    size_t count = 0;
+    for (int b : def.bodies) count += isOnChain(x, b) ? 1 : 0;
+    crossed[x] = count > 0 && count < def.bodies.size();
+    if (crossed[x])
+      for (int c : m_body_own_coordinates[x]) def.crossed_coordinates.push_back(c);
+  }
+  def.body_columns.assign(def.bodies.size(), {});
+  for (size_t s = 0; s < def.bodies.size(); ++s) {
+    for (int x = def.bodies[s]; x > 0; x = m_parent_body[x]) {
+      if (!crossed[x]) continue;
+      for (int u : m_body_own_columns[x]) {
+        def.body_columns[s].push_back(u);
+        def.columns.push_back(u);
+        column_needed[u] = 1;
+      }
+    }
+  }
+  auto sortUnique = [](std::vector<int>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  sortUnique(def.columns);
+  sortUnique(def.crossed_coordinates);
+}
+
+void MusclePaths::buildProbes(const std::vector<char>& body_used, const std::vector<char>& column_needed) {
   // probe bodies: used bodies that are not ancestors of another used body; each needed
   // column is taken from the first probe whose chain contains it
-  for (int b = 0; b < num_bodies; ++b) {
-    if (!body_used[b] || b == 0) continue;
-    bool is_ancestor = false;
-    for (int d = 0; d < num_bodies && !is_ancestor; ++d)
-      if (d != b && body_used[d] && isOnChain(b, d)) is_ancestor = true;
-    if (!is_ancestor) m_probe_bodies.push_back(b);
-  }
+  const int num_bodies = static_cast<int>(m_parent_body.size());
   std::vector<char> column_assigned(m_nu, 0);
-  m_probe_columns.assign(m_probe_bodies.size(), {});
-  for (size_t p = 0; p < m_probe_bodies.size(); ++p) {
-    for (int x = m_probe_bodies[p]; x > 0; x = m_parent_body[x]) {
+  for (int b = 1; b < num_bodies; ++b) {
+    if (!body_used[b]) continue;
+    bool is_ancestor = false;
+    for (int d = 1; d < num_bodies && !is_ancestor; ++d)
+      if (d != b && body_used[d] && isOnChain(b, d)) is_ancestor = true;
+    if (is_ancestor) continue;
+    std::vector<int> columns;
+    for (int x = b; x > 0; x = m_parent_body[x]) {
       for (int u : m_body_own_columns[x]) {
         if (!column_needed[u] || column_assigned[u]) continue;
-        m_probe_columns[p].push_back(u);
+        columns.push_back(u);
         column_assigned[u] = 1;
       }
     }
+    if (columns.empty()) continue;  // a probe that provides nothing is not queried
+    m_probe_bodies.push_back(b);
+    m_probe_columns.push_back(std::move(columns));
   }
   for (int u = 0; u < m_nu; ++u)
     MYO_DEMAND(!column_needed[u] || column_assigned[u], "every needed column has a probe");
-  // drop probes that provide nothing
-  for (size_t p = m_probe_bodies.size(); p-- > 0;) {
-    if (!m_probe_columns[p].empty()) continue;
-    m_probe_bodies.erase(m_probe_bodies.begin() + static_cast<long>(p));
-    m_probe_columns.erase(m_probe_columns.begin() + static_cast<long>(p));
-  }
   for (int b = 0; b < num_bodies; ++b)
     if (body_used[b]) m_used_bodies.push_back(b);
+}
 
-  // workspace
-  m_poses.assign(num_bodies, BodyPose{});
+void MusclePaths::allocateWorkspace(int num_points) {
+  size_t max_bodies = 0;
+  for (const MuscleDef& def : m_muscles) max_bodies = std::max(max_bodies, def.bodies.size());
+  m_poses.assign(m_parent_body.size(), BodyPose{});
   m_angular_columns = MatrixX::Zero(3, m_nu);
   m_linear_columns = MatrixX::Zero(3, m_nu);
   m_jacobian_scratch_angular = MatrixX::Zero(3, m_nu);
   m_jacobian_scratch_linear = MatrixX::Zero(3, m_nu);
-  m_points.assign(offset, Vec3::Zero());
-  m_gradients.assign(offset, Vec3::Zero());
-  m_active_defs.assign(offset, 0);
-  m_moving_terms.assign(3 * static_cast<size_t>(offset), Vec3::Zero());
+  m_points.assign(num_points, Vec3::Zero());
+  m_gradients.assign(num_points, Vec3::Zero());
+  m_active_defs.assign(num_points, 0);
+  m_moving_terms.assign(3 * static_cast<size_t>(num_points), Vec3::Zero());
   m_num_active.assign(m_muscles.size(), 0);
   m_body_moments.assign(max_bodies, Vec3::Zero());
   m_body_forces.assign(max_bodies, Vec3::Zero());

@@ -157,16 +157,21 @@ class MusclePaths {
     int offset = 0;                             // into the flat per-point workspace
   };
 
-  void buildTopology();
+  void buildTree();
+  void buildMuscle(int i, std::vector<char>& body_used, std::vector<char>& column_needed);
+  void buildProbes(const std::vector<char>& body_used, const std::vector<char>& column_needed);
+  void allocateWorkspace(int num_points);
+  bool isOnChain(int ancestor, int body) const;
   void updateSpatialColumns();
   void updateMuscle(int i);
 
   const Skeleton* m_skeleton;
   int m_nu = 0;
   std::vector<MuscleDef> m_muscles;
-  // tree: parent body of each body (-1 for ground), u columns of each body's own joint
+  // tree: parent body of each body (-1 for ground), the u columns and model coordinates
+  // of each body's own joint
   std::vector<int> m_parent_body;
-  std::vector<std::vector<int>> m_body_own_columns;
+  std::vector<std::vector<int>> m_body_own_columns, m_body_own_coordinates;
   // bodies whose Jacobians give every needed column, with the columns each provides
   std::vector<int> m_probe_bodies;
   std::vector<std::vector<int>> m_probe_columns;

@@ -438,6 +438,34 @@ TEST_CASE("the model rejects out-of-range muscle parameters, naming the value an
     requireRejected([&](ModelData& d) { edit(d.muscles[0].parameters); }, m + message);
 }
 
+TEST_CASE("an elastic-tendon Millard muscle needs minimum activation or fiber damping") {
+  const auto millard = [](ModelData& d) {
+    MuscleParameters& p = d.muscles[0].parameters;
+    p.family = MuscleFamily::Millard2012;
+    p.minimum_activation = 0;
+    p.millard.fiber_damping = 0;
+  };
+  requireRejected(millard, "arm.xml:40: <muscle name=\"biceps\">: minimum_activation = 0 with fiber_damping = 0");
+  ModelData d = makeArm();
+  millard(d);
+  d.muscles[0].parameters.tendon = TendonModel::Stiff;
+  CHECK_NOTHROW(Model(d));
+}
+
+TEST_CASE("every element needs a name") {
+  requireRejected([](ModelData& d) { d.bodies[1].name.clear(); }, "arm.xml:4: <body>: name is empty");
+  requireRejected([](ModelData& d) { d.joints[1].name.clear(); }, "arm.xml:12: <joint>: name is empty");
+  requireRejected([](ModelData& d) { coordinateOf(d, 1, 0).name.clear(); },
+                  "arm.xml:13: <coordinate>: name is empty (in joint \"elbow\")");
+  requireRejected([](ModelData& d) { d.stations[0].name.clear(); }, "arm.xml:30: <station>: name is empty");
+  requireRejected([](ModelData& d) { d.muscles[0].name.clear(); }, "arm.xml:40: <muscle>: name is empty");
+  requireRejected(
+      [](ModelData& d) {
+        d.couplers = {makeCoupler("", "elbow_flex", "shoulder_flex", 20)};
+      },
+      "arm.xml:20: <coupler>: name is empty");
+}
+
 TEST_CASE("the model rejects muscle paths that do not resolve") {
   requireRejected([](ModelData& d) { d.muscles[0].path.points.resize(1); },
                   "arm.xml:40: <muscle name=\"biceps\">: path has 1 point(s); needs at least 2");

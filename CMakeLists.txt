@@ -40,6 +40,11 @@ endfunction()
 add_subdirectory(lib)
 add_subdirectory(tools)
 
+option(MYOSPACE_BUILD_BENCH "Build the benchmark programs under bench/" ON)
+if(MYOSPACE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(Catch2 2 CONFIG REQUIRED)

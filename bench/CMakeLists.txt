@@ -1,0 +1,7 @@
+# Benchmark programs: they print figures and are never part of the pass/fail suite.
+add_executable(skeleton_bench skeleton_bench.cpp)
+target_link_libraries(skeleton_bench PRIVATE myospace_skeleton myospace_warnings)
+
+# CVODE strategies on a plant-shaped system (lib/sim; the link rule comes with myospace_sim)
+add_executable(cvode_bench cvode_bench.cpp)
+target_link_libraries(cvode_bench PRIVATE myospace_sim myospace_warnings)

@@ -114,9 +114,9 @@ ContractionInfo calcElasticTendonContraction(const Musculotendon& muscle, double
   out.tendon_length = musculotendon_length - l_m * pen.cos;
   out.tendon_strain = out.tendon_length / p.tendon_slack_length - 1.0;
   // force multipliers
-  const double fal = muscle.calcActiveForceLength(out.norm_fiber_length).value;
-  const double fpe = muscle.calcPassiveForceLength(out.norm_fiber_length).value;
-  const double fse = muscle.calcTendonForceLength(out.tendon_strain + 1.0).value;
+  const double fal = muscle.calcActiveForceLengthValue(out.norm_fiber_length);
+  const double fpe = muscle.calcPassiveForceLengthValue(out.norm_fiber_length);
+  const double fse = muscle.calcTendonForceLengthValue(out.tendon_strain + 1.0);
   out.active_force_length = fal;
   out.passive_force_length = fpe;
   // fibre velocity from the force balance f_T = (f_A + f_P) cos(alpha) (paper Eq 7-8)

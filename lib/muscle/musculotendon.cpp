@@ -126,6 +126,21 @@ CurveValue Musculotendon::calcTendonForceLength(double l) const {
   return m_thelen.calcTendonForceLength(l);
 }
 
+double Musculotendon::calcActiveForceLengthValue(double l) const {
+  if (m_p.family == MuscleFamily::Millard2012) return m_millard->getActiveForceLength().calcValue(l);
+  return calcActiveForceLength(l).value;
+}
+
+double Musculotendon::calcPassiveForceLengthValue(double l) const {
+  if (m_p.family == MuscleFamily::Millard2012) return m_millard->getFiberForceLength().calcValue(l);
+  return calcPassiveForceLength(l).value;
+}
+
+double Musculotendon::calcTendonForceLengthValue(double l) const {
+  if (m_p.family == MuscleFamily::Millard2012) return m_millard->getTendonForceLength().calcValue(l);
+  return calcTendonForceLength(l).value;
+}
+
 CurveValue Musculotendon::calcForceVelocity(double v, double activation) const {
   if (m_p.family == MuscleFamily::Millard2012) return m_millard->getForceVelocity().calcValueAndSlope(v);
   if (m_p.family == MuscleFamily::DeGrooteFregly2016) return m_degroote.calcForceVelocity(v);

@@ -72,6 +72,10 @@ class Musculotendon {
   CurveValue calcPassiveForceLength(double norm_fiber_length) const;
   /// f_T(l~_T), tendon force-length multiplier, and its slope.
   CurveValue calcTendonForceLength(double norm_tendon_length) const;
+  /// Values only of f_L, f_PE (at l~) and f_T (at l~_T): the right-hand side's fast path.
+  double calcActiveForceLengthValue(double norm_fiber_length) const;
+  double calcPassiveForceLengthValue(double norm_fiber_length) const;
+  double calcTendonForceLengthValue(double norm_tendon_length) const;
   /// f_V(v~) and its slope. Millard, De Groote: the force-velocity curve. Thelen: the curve
   /// at activation a (Thelen's f_V depends on a).
   CurveValue calcForceVelocity(double norm_fiber_velocity, double activation) const;

@@ -126,6 +126,18 @@ QuinticBezierCurve::QuinticBezierCurve(const std::vector<QuinticBezierControlPoi
                "Bezier segments must be consecutive");
 }
 
+double QuinticBezierCurve::calcValue(double x) const {
+  const QuinticBezierSegment& first = m_segments.front();
+  if (x < first.getXBegin()) return first.getYBegin() + m_left_slope * (x - first.getXBegin());
+  const QuinticBezierSegment& last = m_segments.back();
+  if (x > last.getXEnd()) return last.getYEnd() + m_right_slope * (x - last.getXEnd());
+  int i = 0;
+  const int n = static_cast<int>(m_segments.size());
+  while (i + 1 < n && x >= m_segments[i + 1].getXBegin()) ++i;
+  const QuinticBezierSegment& segment = m_segments[i];
+  return segment.calcY(segment.calcU(x));
+}
+
 CurveValue QuinticBezierCurve::calcValueAndSlope(double x) const {
   // linear extension outside the Bezier domain
   const QuinticBezierSegment& first = m_segments.front();

@@ -126,7 +126,8 @@ class QuinticBezierCurve {
 
   /// y(x) and dy/dx(x) for any finite x.
   CurveValue calcValueAndSlope(double x) const;
-  double calcValue(double x) const { return calcValueAndSlope(x).value; }
+  /// y(x) alone (skips the slope: one polynomial and a division fewer).
+  double calcValue(double x) const;
   double calcDerivative(double x) const { return calcValueAndSlope(x).slope; }
 
   double getXBegin() const { return m_segments.front().getXBegin(); }

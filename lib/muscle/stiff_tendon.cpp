@@ -29,8 +29,8 @@ ContractionInfo calcStiffTendonContraction(const Musculotendon& muscle, double a
   out.fiber_clamped = l_m <= muscle.getMinimumFiberLength() && v_norm <= 0;
   if (out.fiber_clamped) v_norm = 0.0;
   // multipliers (Thelen's f_V at a = 1, see file doc)
-  const double fal = muscle.calcActiveForceLength(out.norm_fiber_length).value;
-  const double fpe = muscle.calcPassiveForceLength(out.norm_fiber_length).value;
+  const double fal = muscle.calcActiveForceLengthValue(out.norm_fiber_length);
+  const double fpe = muscle.calcPassiveForceLengthValue(out.norm_fiber_length);
   const double fv = out.fiber_clamped ? 1.0 : muscle.calcForceVelocity(v_norm, 1.0).value;
   out.active_force_length = fal;
   out.passive_force_length = fpe;

@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
-#include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <new>
 
@@ -76,6 +76,12 @@ std::vector<MuscleParameters> mixedSet() {
           make(MuscleFamily::Millard2012, TendonModel::Stiff),
           make(MuscleFamily::Millard2012, TendonModel::Elastic),
           make(MuscleFamily::DeGrooteFregly2016, TendonModel::Elastic)};
+}
+
+double threadSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
 struct Inputs {
@@ -181,9 +187,10 @@ TEST_CASE("MuscleSet right-hand side cost per muscle", "[.benchmark]") {
     const Inputs in(set.size());
     MuscleSetOutputs out = set.makeOutputs();
     const int repeats = 2000;
-    const auto start = std::chrono::steady_clock::now();
+    // thread CPU time: the machine may be shared, wall-clock time would count other jobs
+    const double start = threadSeconds();
     for (int r = 0; r < repeats; ++r) set.calcDynamics(in.a, in.u, in.l, in.l_dot, in.l_m, out);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = threadSeconds() - start;
     WARN((p.family == MuscleFamily::Thelen2003 ? "Thelen" : p.family == MuscleFamily::Millard2012 ? "Millard" : "DeGroote")
          << (p.tendon == TendonModel::Elastic ? " elastic" : " stiff") << ": "
          << seconds / (repeats * set.size()) * 1e6 << " us per muscle");

@@ -316,6 +316,34 @@ TEST_CASE("The muscle Jacobian equals central differences of l along every gener
   for (int m = 0; m < paths.numMuscles(); ++m) CHECK(L.row(m).norm() > 1e-3);
 }
 
+TEST_CASE("On a 30-link chain the muscle Jacobian equals central differences of l") {
+  // one probe body serves all 30 columns; 87 muscles of one to three joints
+  const Model model = test::buildChainModel(30);
+  Skeleton skeleton(model);
+  MusclePaths paths(skeleton);
+  const VectorX q0 = skeleton.defaultQ();
+  skeleton.setState(q0, VectorX::Zero(skeleton.nu()));
+  paths.updatePositions();
+  CHECK(paths.getJacobianProbeBodies().size() == 1);
+  const MatrixX L = paths.getMuscleJacobian();
+  double worst = 0;
+  for (int c = 0; c < skeleton.nu(); ++c) {
+    VectorX plus = q0, minus = q0;
+    plus[c] += kFiniteDifferenceStep;
+    minus[c] -= kFiniteDifferenceStep;
+    const VectorX fd = (lengthsAt(skeleton, paths, plus) - lengthsAt(skeleton, paths, minus)) / (2 * kFiniteDifferenceStep);
+    worst = std::max(worst, (L.col(c) - fd).cwiseAbs().maxCoeff());
+  }
+  INFO("worst |L - finite difference| = " << worst << " m/rad");
+  CHECK(worst < kFiniteDifferenceTolerance);
+  // a muscle's row is non-zero only on the joints it crosses
+  const int two5 = model.findMuscleIndex("two5");  // link4 -> link5 -> link6: joints 5 and 6
+  for (int c = 0; c < skeleton.nu(); ++c) {
+    INFO("column " << c);
+    CHECK((L(two5, c) != 0.0) == (c == 5 || c == 6));
+  }
+}
+
 TEST_CASE("A coordinate that moves every body of a path alike has exactly zero moment arm") {
   const Model model = test::buildPathRigModel();
   Skeleton skeleton(model);

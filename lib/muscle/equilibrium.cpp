@@ -65,6 +65,57 @@ std::string describe(const Musculotendon& muscle, double a, double l, double l_d
          " m, musculotendon speed = " + detail::formatNumber(l_dot) + " m/s";
 }
 
+// Brent's method for f(x) = 0 on [a, b] with f(a) < 0 <= f(b); false if 200 steps do not
+// reach the x tolerance (then *root is the last iterate)
+template <class Function>
+bool solveBrent(const Function& f, double a_x, double b_x, double fa, double fb, double x_tol,
+                double* root, int* evaluations) {
+  double c_x = a_x, fc = fa, d = b_x - a_x, e = d;
+  for (int it = 0; it < 200; ++it) {
+    if ((fb > 0 && fc > 0) || (fb < 0 && fc < 0)) {
+      c_x = a_x, fc = fa, d = b_x - a_x, e = d;
+    }
+    if (std::abs(fc) < std::abs(fb)) {
+      a_x = b_x, b_x = c_x, c_x = a_x;
+      fa = fb, fb = fc, fc = fa;
+    }
+    const double tol = 2 * 4e-16 * std::abs(b_x) + 0.5 * x_tol;
+    const double m = 0.5 * (c_x - b_x);
+    if (std::abs(m) <= tol || fb == 0) {
+      *root = b_x;
+      return true;
+    }
+    if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
+      // inverse quadratic interpolation or secant
+      const double s = fb / fa;
+      double pq, q;
+      if (a_x == c_x) {
+        pq = 2 * m * s;
+        q = 1 - s;
+      } else {
+        const double qa = fa / fc, rb = fb / fc;
+        pq = s * (2 * m * qa * (qa - rb) - (b_x - a_x) * (rb - 1));
+        q = (qa - 1) * (rb - 1) * (s - 1);
+      }
+      if (pq > 0) q = -q; else pq = -pq;
+      if (2 * pq < std::min(3 * m * q - std::abs(tol * q), std::abs(e * q))) {
+        e = d;
+        d = pq / q;
+      } else {
+        d = m, e = m;
+      }
+    } else {
+      d = m, e = m;
+    }
+    a_x = b_x, fa = fb;
+    b_x += std::abs(d) > tol ? d : (m > 0 ? tol : -tol);
+    fb = f(b_x);
+    ++*evaluations;
+  }
+  *root = b_x;
+  return false;
+}
+
 }  // namespace
 
 EquilibriumResult calcEquilibriumFiberLength(const Musculotendon& muscle, double activation,
@@ -132,57 +183,19 @@ EquilibriumResult calcEquilibriumFiberLength(const Musculotendon& muscle, double
   }
   // Brent's method on the bracket
   const double x_tol = 1e-15 * p.optimal_fiber_length + 4e-16 * hi;
-  double a_x = lo, b_x = hi, fa = r_lo.value, fb = r_hi.value;
-  double c_x = a_x, fc = fa, d = b_x - a_x, e = d;
-  for (int it = 0; it < 200; ++it) {
-    if ((fb > 0 && fc > 0) || (fb < 0 && fc < 0)) {
-      c_x = a_x, fc = fa, d = b_x - a_x, e = d;
-    }
-    if (std::abs(fc) < std::abs(fb)) {
-      a_x = b_x, b_x = c_x, c_x = a_x;
-      fa = fb, fb = fc, fc = fa;
-    }
-    const double tol = 2 * 4e-16 * std::abs(b_x) + 0.5 * x_tol;
-    const double m = 0.5 * (c_x - b_x);
-    if (std::abs(m) <= tol || fb == 0) {
-      const Residual r = problem.evaluate(b_x);
-      result.fiber_length = b_x;
-      result.tendon_force = r.tendon_force;
-      result.fiber_velocity = r.fiber_velocity;
-      result.iterations = evaluations;
-      return result;
-    }
-    if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
-      // inverse quadratic interpolation or secant
-      const double s = fb / fa;
-      double pq, q;
-      if (a_x == c_x) {
-        pq = 2 * m * s;
-        q = 1 - s;
-      } else {
-        const double qa = fa / fc, rb = fb / fc;
-        pq = s * (2 * m * qa * (qa - rb) - (b_x - a_x) * (rb - 1));
-        q = (qa - 1) * (rb - 1) * (s - 1);
-      }
-      if (pq > 0) q = -q; else pq = -pq;
-      if (2 * pq < std::min(3 * m * q - std::abs(tol * q), std::abs(e * q))) {
-        e = d;
-        d = pq / q;
-      } else {
-        d = m, e = m;
-      }
-    } else {
-      d = m, e = m;
-    }
-    a_x = b_x, fa = fb;
-    b_x += std::abs(d) > tol ? d : (m > 0 ? tol : -tol);
-    fb = problem.evaluate(b_x).value;
-    ++evaluations;
-  }
-  throw SimulationError("fibre equilibrium did not converge in 200 iterations for " +
-                        describe(muscle, activation, l, l_dot) + "; last fibre length " +
-                        detail::formatNumber(b_x) + " m, force residual " +
-                        detail::formatNumber(fb) + " N");
+  double root = 0;
+  if (!solveBrent([&](double x) { return problem.evaluate(x).value; }, lo, hi, r_lo.value,
+                  r_hi.value, x_tol, &root, &evaluations))
+    throw SimulationError("fibre equilibrium did not converge in 200 iterations for " +
+                          describe(muscle, activation, l, l_dot) + "; last fibre length " +
+                          detail::formatNumber(root) + " m, force residual " +
+                          detail::formatNumber(problem.evaluate(root).value) + " N");
+  const Residual r = problem.evaluate(root);
+  result.fiber_length = root;
+  result.tendon_force = r.tendon_force;
+  result.fiber_velocity = r.fiber_velocity;
+  result.iterations = evaluations;
+  return result;
 }
 
 }  // namespace myospace

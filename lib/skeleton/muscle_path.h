@@ -17,10 +17,12 @@
 ///   Q_n = 2 P_{n-1} - P_{n-2}. The end tangents are therefore the end chords, and a
 ///   two-point spline is the straight segment. Its length is the sum over segments of
 ///   integral_0^1 |C_k'(t)| dt by composite Gauss-Legendre quadrature with a fixed rule
-///   (kCatmullRomPanels panels of kCatmullRomNodesPerPanel nodes; relative error below
-///   1e-13 for bends up to 115 degrees between consecutive chords with chord-length
-///   ratios up to 5, about 1e-8 at 145 degrees, measured). The derivative of the length is
-///   the exact derivative of that quadrature sum, so L is consistent with l to rounding.
+///   (kCatmullRomPanels panels of kCatmullRomNodesPerPanel nodes). Measured per segment
+///   against a converged reference: relative error below 1e-13 for turns of up to 115
+///   degrees at the segment's ends with neighbouring chords 0.2 to 5 times its own,
+///   below 1e-8 at 143 degrees, and growing towards a cusp (5e-6 at 160 degrees). The
+///   derivative of the length is the exact derivative of that quadrature sum, so L is
+///   consistent with l to rounding.
 ///
 /// The muscle Jacobian. With g_j = dl/dP_j (straight: g_j = e_{j-1} - e_j, e_k the unit
 /// vector from P_k to P_{k+1}, e_{-1} = e_{n-1} = 0; spline: chain rule through the

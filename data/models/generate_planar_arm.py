@@ -7,7 +7,8 @@ elbow muscles, two shoulder-elbow biarticular muscles, two wrist muscles and one
 elbow-wrist biarticular muscle. The segment and path geometry follows the planar
 "toy arm" of Stanev & Moustakas (2019, PLoS ONE 14(1):e0209171, after Tahara et al.
 2006); every muscle is a straight line between points on the link axes, so its length is
-the closed form given there. The muscle strengths are ten times those of the toy arm (so
+the closed form given there. The muscles are Millard (2013) elastic-tendon muscles (smooth
+curves, damped fibres: what a stiff BDF integrator handles best). The muscle strengths are ten times those of the toy arm (so
 that the muscles can hold the arm against gravity), and the Hill-type parameters are ours:
 at the reference pose (60, 70, 50 deg) each fibre is at its optimal length with the
 tendon at slack length (l_opt = 0.55 l_ref, l_ts = 0.45 l_ref).
@@ -91,7 +92,7 @@ def model_xml(name, description, scale_of, coupled):
     out.append("  <muscles>")
     for mname, ob, ox, ib, ix, fmax, lref in MUSCLES:
         f = fmax * STRENGTH_SCALE * scale_of(mname)
-        out.append('    <muscle name="%s" family="thelen2003" tendon="elastic" max_isometric_force="%s"'
+        out.append('    <muscle name="%s" family="millard2012" tendon="elastic" max_isometric_force="%s"'
                    % (mname, fmt(f)))
         out.append('            optimal_fiber_length="%s" tendon_slack_length="%s"'
                    ' activation_time_constant="0.01" deactivation_time_constant="0.04">'

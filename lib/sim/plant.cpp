@@ -45,11 +45,17 @@ MusculoskeletalPlant::MusculoskeletalPlant(const Model& model)
 
   m_atol_scale.resize(m_layout.size());
   m_atol_scale.segment(m_layout.q_begin(), m_layout.nq).setOnes();
-  m_atol_scale.segment(m_layout.u_begin(), nu).setConstant(10.0);
+  m_atol_scale.segment(m_layout.u_begin(), nu).setOnes();
   m_atol_scale.segment(m_layout.a_begin(), r).setOnes();
-  for (int k = 0; k < m_layout.num_elastic; ++k)
-    m_atol_scale[m_layout.lm_begin() + k] =
-        m_model.muscles()[elasticMuscles()[k]].parameters.optimal_fiber_length;
+  // fibre length: what matters is the force it sets through the tendon, so its scale is
+  // the tendon stretch at F_iso (strain at F_iso times slack length), not l_opt
+  for (int k = 0; k < m_layout.num_elastic; ++k) {
+    const MuscleParameters& p = m_model.muscles()[elasticMuscles()[k]].parameters;
+    const double strain = p.family == MuscleFamily::Millard2012
+                              ? p.millard.tendon_strain_at_one_norm_force
+                              : p.thelen.tendon_strain_at_max_force;
+    m_atol_scale[m_layout.lm_begin() + k] = std::min(p.optimal_fiber_length, strain * p.tendon_slack_length);
+  }
 
   m_held_excitation = VectorX::Zero(r);
   m_applied_torque = VectorX::Zero(nu);

@@ -1,0 +1,557 @@
+#include "control/activation_solver.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace myospace {
+namespace {
+
+// Givens rotation [c s; -s c] with [c s; -s c] [x; y] = [hypot(x, y); 0].
+struct Givens {
+  double c = 1, s = 0, r = 0;
+};
+
+Givens makeGivens(double x, double y) {
+  Givens g;
+  if (y == 0) {
+    g.r = x;
+    return g;
+  }
+  g.r = std::hypot(x, y);
+  g.c = x / g.r;
+  g.s = y / g.r;
+  return g;
+}
+
+// Overshoot of a bound, relative to the bounds' magnitude, that counts as roundoff in
+// the ratio tests (about 100 ulp).
+constexpr double kBoundSlack = 1e-14;
+
+// Q <- Q G^T on columns (i, j): keeps K_F = Q R when G is applied to rows (i, j) of R.
+void rotateColumns(MatrixX& Q, int i, int j, const Givens& g) {
+  const int n = static_cast<int>(Q.rows());
+  for (int k = 0; k < n; ++k) {
+    const double qi = Q(k, i), qj = Q(k, j);
+    Q(k, i) = g.c * qi + g.s * qj;
+    Q(k, j) = -g.s * qi + g.c * qj;
+  }
+}
+
+}  // namespace
+
+ActivationSolver::ActivationSolver(int num_rows, int num_columns, ActivationSolverOptions options)
+    : m_n(num_rows), m_r(num_columns), m_options(options) {
+  MYO_DEMAND(num_rows >= 1 && num_columns >= 1, "ActivationSolver needs n >= 1 and r >= 1");
+  const int n = m_n, r = m_r;
+  m_bound.assign(r, Bound::Lower);
+  m_free.reserve(r);
+  m_rejected.assign(r, 0);
+  m_column_norm.setZero(r);
+  m_Q.setZero(n, n);
+  m_R.setZero(n, n);
+  m_gradient.setZero(r);
+  m_residual.setZero(n);
+  m_column.setZero(n);
+  m_qtb.setZero(n);
+  m_z.setZero(n);
+  m_B.setZero(n, r);
+  m_y.setZero(n);
+  m_scaled.setZero(r);
+  m_scaled_lower.setZero(r);
+  m_scaled_upper.setZero(r);
+  m_target_z.setZero(r);
+  m_L.setZero(n, n);
+  m_lambda.setZero(n);
+  m_rhs.setZero(n);
+  m_work.setZero(n);
+  m_work2.setZero(n);
+  m_basis.setZero(n, n);
+  m_multipliers.setZero(n);
+  m_phase1_residual.setZero(n);
+  m_pinned.assign(r, 0);
+}
+
+const ActivationSolverReport& ActivationSolver::solve(const MatrixX& K, const VectorX& target,
+                                                      const VectorX& weights, const VectorX& lower,
+                                                      const VectorX& upper, VectorX& activations) {
+  MYO_DEMAND(K.rows() == m_n && K.cols() == m_r, "ActivationSolver: K has the wrong size");
+  MYO_DEMAND(target.size() == m_n, "ActivationSolver: target has the wrong size");
+  MYO_DEMAND(weights.size() == m_r && lower.size() == m_r && upper.size() == m_r,
+             "ActivationSolver: weights or bounds have the wrong size");
+  MYO_DEMAND(K.allFinite() && target.allFinite(), "ActivationSolver: K or target not finite");
+  for (int j = 0; j < m_r; ++j) {
+    MYO_DEMAND(weights(j) > 0 && std::isfinite(weights(j)), "ActivationSolver: weight <= 0");
+    MYO_DEMAND(std::isfinite(lower(j)) && std::isfinite(upper(j)) && lower(j) <= upper(j),
+               "ActivationSolver: bounds not finite or lower > upper");
+  }
+  if (activations.size() != m_r) activations.resize(m_r);  // the only allocation, caller's
+
+  m_report = ActivationSolverReport{};
+  m_lambda.setZero();
+  for (int j = 0; j < m_r; ++j) m_column_norm(j) = K.col(j).norm();
+
+  solveBoundedLeastSquares(K, target, lower, upper, activations);
+  const bool phase1_converged = m_report.converged;
+  solveMinimumEffort(K, weights, lower, upper, activations);
+  m_report.converged = m_report.converged && phase1_converged;
+
+  // report the result as it is
+  m_residual.noalias() = K * activations;
+  m_residual -= target;
+  m_report.shortfall = m_residual.norm();
+  for (int j = 0; j < m_r; ++j) {
+    if (activations(j) == lower(j))
+      ++m_report.num_at_lower;
+    else if (activations(j) == upper(j))
+      ++m_report.num_at_upper;
+  }
+  return m_report;
+}
+
+// ---------------------------------------------------------------------------------------
+// phase 1: bounded-variable least squares (Stark & Parker 1995)
+
+bool ActivationSolver::addColumnToQr(const MatrixX& K, int column) {
+  const int m = static_cast<int>(m_free.size());
+  if (m >= m_n) return false;
+  // the new column in Q's coordinates
+  m_column.noalias() = m_Q.transpose() * K.col(column);
+  // rotate its entries m+1.. into entry m (rows >= m of R are zero, so R is unchanged)
+  for (int i = m_n - 1; i > m; --i) {
+    const Givens g = makeGivens(m_column(i - 1), m_column(i));
+    m_column(i - 1) = g.r;
+    m_column(i) = 0;
+    rotateColumns(m_Q, i - 1, i, g);
+  }
+  // a column (numerically) in the span of the free ones is not freed; Q stays valid
+  if (std::abs(m_column(m)) <= m_options.rank_tolerance * m_column_norm(column)) return false;
+  m_R.col(m).head(m + 1) = m_column.head(m + 1);
+  m_R.col(m).tail(m_n - m - 1).setZero();
+  return true;
+}
+
+void ActivationSolver::removeColumnFromQr(int position) {
+  const int m = static_cast<int>(m_free.size());
+  // drop the column: R becomes upper Hessenberg from `position` on
+  for (int c = position; c < m - 1; ++c) m_R.col(c).head(c + 2) = m_R.col(c + 1).head(c + 2);
+  m_R.col(m - 1).setZero();
+  // restore the triangle with Givens rotations on rows (c, c+1)
+  for (int c = position; c < m - 1; ++c) {
+    const Givens g = makeGivens(m_R(c, c), m_R(c + 1, c));
+    m_R(c, c) = g.r;
+    m_R(c + 1, c) = 0;
+    for (int k = c + 1; k < m - 1; ++k) {
+      const double x = m_R(c, k), y = m_R(c + 1, k);
+      m_R(c, k) = g.c * x + g.s * y;
+      m_R(c + 1, k) = -g.s * x + g.c * y;
+    }
+    rotateColumns(m_Q, c, c + 1, g);
+  }
+  m_free.erase(m_free.begin() + position);
+}
+
+void ActivationSolver::solveFreeLeastSquares(const MatrixX& K, const VectorX& target,
+                                             const VectorX& a) {
+  const int m = static_cast<int>(m_free.size());
+  // right-hand side: the target minus the contribution of the bound variables
+  m_residual = target;
+  for (int j = 0; j < m_r; ++j)
+    if (m_bound[j] != Bound::Free && a(j) != 0) m_residual -= a(j) * K.col(j);
+  // z = R^-1 (Q^T b)_head
+  m_z.head(m).noalias() = m_Q.leftCols(m).transpose() * m_residual;
+  m_R.topLeftCorner(m, m).triangularView<Eigen::Upper>().solveInPlace(m_z.head(m));
+}
+
+void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX& target,
+                                                const VectorX& lower, const VectorX& upper,
+                                                VectorX& a) {
+  // start at the lower bounds with nothing free
+  m_free.clear();
+  m_Q.setIdentity();
+  m_torque_scale = target.norm();
+  for (int j = 0; j < m_r; ++j) {
+    m_bound[j] = lower(j) == upper(j) ? Bound::Fixed : Bound::Lower;
+    a(j) = lower(j);
+    m_rejected[j] = 0;
+    m_torque_scale += m_column_norm(j) * std::max(std::abs(lower(j)), std::abs(upper(j)));
+  }
+  const double scale = m_torque_scale;
+  const int max_iterations = m_options.max_iterations_factor * (m_r + m_n);
+  bool recompute_gradient = true;
+
+  while (m_report.phase1_iterations < max_iterations) {
+    // negative gradient of |K a - t|^2 / 2
+    if (recompute_gradient) {
+      m_residual = target;
+      m_residual.noalias() -= K * a;
+      m_gradient.noalias() = K.transpose() * m_residual;
+      recompute_gradient = false;
+    }
+    // the bound variable whose release lowers the residual fastest
+    int entering = -1;
+    double best = 0;
+    for (int j = 0; j < m_r; ++j) {
+      if (m_rejected[j] || m_bound[j] == Bound::Free || m_bound[j] == Bound::Fixed) continue;
+      if (m_column_norm(j) == 0) continue;
+      const double descent = m_bound[j] == Bound::Lower ? m_gradient(j) : -m_gradient(j);
+      const double threshold = m_options.gradient_tolerance * m_column_norm(j) * scale;
+      if (descent > threshold && descent / m_column_norm(j) > best) {
+        best = descent / m_column_norm(j);
+        entering = j;
+      }
+    }
+    if (entering < 0) {
+      m_report.converged = true;
+      return;
+    }
+    if (!addColumnToQr(K, entering)) {
+      m_rejected[entering] = 1;
+      continue;
+    }
+    const Bound entered_from = m_bound[entering];
+    m_bound[entering] = Bound::Free;
+    m_free.push_back(entering);
+    ++m_report.phase1_iterations;
+
+    // least squares on the free set, stepping back to the box where it leaves it
+    bool first = true;
+    while (true) {
+      solveFreeLeastSquares(K, target, a);
+      const int m = static_cast<int>(m_free.size());
+      if (first) {
+        first = false;
+        // Stark & Parker's safeguard: the freed variable must move into the box
+        const double z = m_z(m - 1);
+        if ((entered_from == Bound::Lower && z <= lower(entering)) ||
+            (entered_from == Bound::Upper && z >= upper(entering))) {
+          removeColumnFromQr(m - 1);
+          m_bound[entering] = entered_from;
+          m_rejected[entering] = 1;
+          break;
+        }
+      }
+      double alpha = 1;
+      int blocking = -1;
+      for (int p = 0; p < m; ++p) {
+        const int j = m_free[p];
+        const double z = m_z(p), x = a(j);
+        const double slack = kBoundSlack * (std::abs(lower(j)) + std::abs(upper(j)));
+        double step = 1;
+        if (z < lower(j) - slack)
+          step = (x - lower(j)) / (x - z);
+        else if (z > upper(j) + slack)
+          step = (upper(j) - x) / (z - x);
+        else
+          continue;
+        step = std::max(0.0, step);
+        if (step < alpha) {
+          alpha = step;
+          blocking = p;
+        }
+      }
+      for (int p = 0; p < m; ++p) {
+        const int j = m_free[p];
+        a(j) = std::clamp(blocking < 0 ? m_z(p) : a(j) + alpha * (m_z(p) - a(j)), lower(j),
+                          upper(j));
+      }
+      std::fill(m_rejected.begin(), m_rejected.end(), 0);
+      recompute_gradient = true;
+      if (blocking < 0) break;
+      // variables that reached a bound leave the free set (from the back: positions shift)
+      a(m_free[blocking]) = m_z(blocking) < lower(m_free[blocking]) ? lower(m_free[blocking])
+                                                                     : upper(m_free[blocking]);
+      for (int p = m - 1; p >= 0; --p) {
+        const int j = m_free[p];
+        if (a(j) <= lower(j)) {
+          a(j) = lower(j);
+          m_bound[j] = Bound::Lower;
+        } else if (a(j) >= upper(j)) {
+          a(j) = upper(j);
+          m_bound[j] = Bound::Upper;
+        } else {
+          continue;
+        }
+        removeColumnFromQr(p);
+      }
+      ++m_report.phase1_iterations;
+      if (m_free.empty() || m_report.phase1_iterations >= max_iterations) break;
+    }
+  }
+  m_report.converged = false;
+}
+
+// ---------------------------------------------------------------------------------------
+// phase 2: minimum weighted effort on {a in box : K a = y*} (primal active set)
+
+void ActivationSolver::selectIndependentRows(const MatrixX& K, const VectorX& weights) {
+  // Orthonormal basis U of range(K W^-1/2) by Gram-Schmidt (twice) over the columns,
+  // the free columns first: the columns that extend the basis become the initial free
+  // set, so B_F spans R^rho. B = U^T K W^-1/2 has full row rank rho.
+  int rho = 0;
+  auto tryExtend = [&](int j) {
+    if (rho >= m_n || m_column_norm(j) == 0) return false;
+    m_work = K.col(j) / std::sqrt(weights(j));
+    const double norm0 = m_work.norm();
+    for (int pass = 0; pass < 2; ++pass) {
+      m_work2.head(rho).noalias() = m_basis.leftCols(rho).transpose() * m_work;
+      m_work.noalias() -= m_basis.leftCols(rho) * m_work2.head(rho);
+    }
+    const double norm = m_work.norm();
+    if (norm <= m_options.rank_tolerance * norm0) return false;
+    m_basis.col(rho) = m_work / norm;
+    ++rho;
+    return true;
+  };
+  // (a phase-1 free column that does not extend U, possible only at the tolerance's
+  // edge, stays free: B_F B_F^T is nonsingular either way)
+  for (int j : m_free) tryExtend(j);
+  for (int j = 0; j < m_r && rho < m_n; ++j) {
+    if (m_bound[j] != Bound::Lower && m_bound[j] != Bound::Upper) continue;
+    if (tryExtend(j)) {
+      m_bound[j] = Bound::Free;  // stays at its bound value, but in the free set
+      m_free.push_back(j);
+    }
+  }
+  m_report.rank = rho;
+  m_B.topRows(rho).noalias() = m_basis.leftCols(rho).transpose() * K;
+  for (int j = 0; j < m_r; ++j) m_B.col(j).head(rho) /= std::sqrt(weights(j));
+}
+
+bool ActivationSolver::factorFreeGram() {
+  const int rho = m_report.rank;
+  auto L = m_L.topLeftCorner(rho, rho);
+  L.setZero();
+  for (int j : m_free)
+    for (int c = 0; c < rho; ++c)
+      L.col(c).tail(rho - c) += m_B(c, j) * m_B.col(j).segment(c, rho - c);
+  // in-place lower Cholesky; a pivot lost to roundoff means B_F does not span R^rho
+  double largest = 0;
+  for (int c = 0; c < rho; ++c) largest = std::max(largest, L(c, c));
+  bool regular = true;
+  for (int c = 0; c < rho; ++c) {
+    double d = L(c, c) - L.row(c).head(c).squaredNorm();
+    if (!(d > 1e-14 * largest)) regular = false;
+    d = std::sqrt(std::max(d, 0.0));
+    L(c, c) = d;
+    for (int i = c + 1; i < rho; ++i) {
+      const double v = L(i, c) - L.row(i).head(c).dot(L.row(c).head(c));
+      L(i, c) = d > 0 ? v / d : 0;
+    }
+  }
+  m_updates_since_factor = 0;
+  return regular;
+}
+
+void ActivationSolver::updateFreeGram(int column) {
+  // L L^T + b b^T: Givens rotations of [L^T; b^T] back to triangular (Golub & Van Loan
+  // 6.5.4), which also works where L has zero pivots
+  const int rho = m_report.rank;
+  m_work.head(rho) = m_B.col(column).head(rho);
+  for (int k = 0; k < rho; ++k) {
+    if (m_work(k) == 0) continue;
+    const Givens g = makeGivens(m_L(k, k), m_work(k));
+    m_L(k, k) = g.r;
+    for (int i = k + 1; i < rho; ++i) {
+      const double l = m_L(i, k), x = m_work(i);
+      m_L(i, k) = g.c * l + g.s * x;
+      m_work(i) = -g.s * l + g.c * x;
+    }
+  }
+  ++m_updates_since_factor;
+}
+
+bool ActivationSolver::downdateFreeGram(int column) {
+  // L L^T - b b^T; refuses (and the caller refactors) when it would lose > 4 digits
+  const int rho = m_report.rank;
+  m_work.head(rho) = m_B.col(column).head(rho);
+  for (int k = 0; k < rho; ++k) {
+    const double lkk = m_L(k, k), xk = m_work(k);
+    const double r2 = lkk * lkk - xk * xk;
+    if (!(r2 > 1e-8 * lkk * lkk)) return false;
+    const double r = std::sqrt(r2);
+    const double c = r / lkk, s = xk / lkk;
+    m_L(k, k) = r;
+    for (int i = k + 1; i < rho; ++i) {
+      m_L(i, k) = (m_L(i, k) - s * m_work(i)) / c;
+      m_work(i) = c * m_work(i) - s * m_L(i, k);
+    }
+  }
+  ++m_updates_since_factor;
+  return true;
+}
+
+void ActivationSolver::solveFreeGram(Eigen::Ref<VectorX> v) const {
+  const int rho = m_report.rank;
+  m_L.topLeftCorner(rho, rho).triangularView<Eigen::Lower>().solveInPlace(v);
+  m_L.topLeftCorner(rho, rho).transpose().triangularView<Eigen::Upper>().solveInPlace(v);
+}
+
+void ActivationSolver::solveMinimumEffort(const MatrixX& K, const VectorX& weights,
+                                          const VectorX& lower, const VectorX& upper,
+                                          VectorX& a) {
+  m_report.converged = false;
+  m_phase1_residual = m_residual;  // t - K a at the phase-1 solution
+  std::fill(m_pinned.begin(), m_pinned.end(), 0);
+  // Variables with a nonzero phase-1 gradient cannot move on the fibre {K a = y*}: for
+  // a fibre direction d, g^T d = r^T K d = 0, while the phase-1 optimality conditions
+  // make every term g_j d_j <= 0. They are pinned at their bounds (only when t is out
+  // of reach: otherwise g = 0).
+  for (int j = 0; j < m_r; ++j) {
+    if (m_bound[j] != Bound::Lower && m_bound[j] != Bound::Upper) continue;
+    if (std::abs(m_gradient(j)) > m_options.gradient_tolerance * m_column_norm(j) * m_torque_scale) {
+      m_bound[j] = Bound::Fixed;
+      m_pinned[j] = 1;
+    }
+  }
+  selectIndependentRows(K, weights);
+  const int rho = m_report.rank;
+  for (int j = 0; j < m_r; ++j) {
+    const double s = std::sqrt(weights(j));
+    m_scaled(j) = s * a(j);
+    m_scaled_lower(j) = s * lower(j);
+    m_scaled_upper(j) = s * upper(j);
+  }
+  // the constraint B z = y through the phase-1 point
+  m_y.head(rho).noalias() = m_B.topRows(rho) * m_scaled;
+  if (!factorFreeGram()) return finishMinimumEffort(K, weights, lower, upper, a);
+
+  const int max_iterations = m_options.max_iterations_factor * (m_r + m_n);
+  auto rhs = m_rhs.head(rho);
+  auto lambda = m_lambda.head(rho);
+  while (m_report.phase2_iterations < max_iterations) {
+    // equality-constrained minimiser on the free set: z_F = B_F^T lambda with
+    // (B_F B_F^T) lambda = y - B_W z_W, plus one step of iterative refinement
+    rhs = m_y.head(rho);
+    for (int j = 0; j < m_r; ++j)
+      if (m_bound[j] != Bound::Free && m_scaled(j) != 0) rhs -= m_scaled(j) * m_B.col(j).head(rho);
+    lambda = rhs;
+    solveFreeGram(lambda);
+    for (int refine = 0; refine < 1; ++refine) {
+      m_work2.head(rho) = rhs;
+      for (int j : m_free) {
+        m_target_z(j) = m_B.col(j).head(rho).dot(lambda);
+        m_work2.head(rho) -= m_target_z(j) * m_B.col(j).head(rho);
+      }
+      solveFreeGram(m_work2.head(rho));
+      lambda += m_work2.head(rho);
+    }
+    for (int j : m_free) m_target_z(j) = m_B.col(j).head(rho).dot(lambda);
+
+    // ratio test: how far towards it before a bound blocks
+    double alpha = 1;
+    int blocking = -1;
+    for (int j : m_free) {
+      // overshoots at roundoff level do not block (they would block a zero step along
+      // a direction that is only noise); the overshoot is clamped below
+      const double z = m_target_z(j), x = m_scaled(j);
+      const double slack =
+          kBoundSlack * (std::abs(m_scaled_lower(j)) + std::abs(m_scaled_upper(j)));
+      double step;
+      if (z < m_scaled_lower(j) - slack)
+        step = (x - m_scaled_lower(j)) / (x - z);
+      else if (z > m_scaled_upper(j) + slack)
+        step = (m_scaled_upper(j) - x) / (z - x);
+      else
+        continue;
+      step = std::max(0.0, step);
+      if (step < alpha) {
+        alpha = step;
+        blocking = j;
+      }
+    }
+    for (int j : m_free) {
+      const double z = blocking < 0 ? m_target_z(j) : m_scaled(j) + alpha * (m_target_z(j) - m_scaled(j));
+      m_scaled(j) = std::clamp(z, m_scaled_lower(j), m_scaled_upper(j));
+    }
+    if (blocking >= 0) {
+      // the blocking bound joins the working set
+      const bool at_lower = m_target_z(blocking) < m_scaled_lower(blocking);
+      m_scaled(blocking) = at_lower ? m_scaled_lower(blocking) : m_scaled_upper(blocking);
+      ++m_report.phase2_iterations;
+      bool removed = false;
+      if (static_cast<int>(m_free.size()) > rho) {
+        m_bound[blocking] = at_lower ? Bound::Lower : Bound::Upper;
+        m_free.erase(std::find(m_free.begin(), m_free.end(), blocking));
+        removed = m_updates_since_factor <= 2 * rho + 8 && downdateFreeGram(blocking);
+        if (!removed) removed = factorFreeGram();
+        if (!removed) {
+          m_bound[blocking] = Bound::Free;
+          m_free.push_back(blocking);
+          factorFreeGram();
+        }
+      }
+      if (removed) continue;
+      // A blocking bound is independent of the working set in exact arithmetic (Nocedal
+      // & Wright 16.5), so one whose removal would leave B_F rank deficient was blocked
+      // by a step that is only roundoff: stay here and let the multipliers decide.
+    }
+
+    // at the minimiser of the working set: the bound multipliers decide
+    // (stationarity z - B^T lambda - nu = 0; nu >= 0 at lower, <= 0 at upper)
+    const double tolerance = m_options.multiplier_tolerance *
+                             std::max(m_scaled.lpNorm<Eigen::Infinity>(), 1e-300);
+    int leaving = -1;
+    double worst = tolerance;
+    for (int j = 0; j < m_r; ++j) {
+      if (m_bound[j] != Bound::Lower && m_bound[j] != Bound::Upper) continue;
+      const double nu = m_scaled(j) - m_B.col(j).head(rho).dot(lambda);
+      const double violation = m_bound[j] == Bound::Lower ? -nu : nu;
+      if (violation > worst) {
+        worst = violation;
+        leaving = j;
+      }
+    }
+    if (leaving < 0) {
+      m_report.converged = true;
+      break;
+    }
+    m_bound[leaving] = Bound::Free;
+    m_free.push_back(leaving);
+    if (m_updates_since_factor > 2 * rho + 8)
+      factorFreeGram();
+    else
+      updateFreeGram(leaving);
+    ++m_report.phase2_iterations;
+  }
+  finishMinimumEffort(K, weights, lower, upper, a);
+}
+
+void ActivationSolver::finishMinimumEffort(const MatrixX& K, const VectorX& weights,
+                                           const VectorX& lower, const VectorX& upper,
+                                           VectorX& a) {
+  // back to activations; variables on a bound take its exact value
+  for (int j = 0; j < m_r; ++j) {
+    switch (m_bound[j]) {
+      case Bound::Lower: a(j) = lower(j); break;
+      case Bound::Upper: a(j) = upper(j); break;
+      case Bound::Fixed: break;  // equal bounds, or pinned at the phase-1 value
+      case Bound::Free: {
+        // a free variable within roundoff of a bound is reported on it
+        const double slack = kBoundSlack * (std::abs(lower(j)) + std::abs(upper(j)));
+        a(j) = std::clamp(m_scaled(j) / std::sqrt(weights(j)), lower(j), upper(j));
+        if (a(j) <= lower(j) + slack) a(j) = lower(j);
+        if (a(j) >= upper(j) - slack) a(j) = upper(j);
+        break;
+      }
+    }
+  }
+  // the multipliers of K a = y* in the unscaled problem: lambda = U lambda'
+  const int rho = m_report.rank;
+  m_multipliers.noalias() = m_basis.leftCols(rho) * m_lambda.head(rho);
+  // Pinned variables carry no sign condition in the reduced problem. Adding c r (r the
+  // phase-1 residual, K^T r = g) changes nu by -c g, which has the right sign on every
+  // pinned variable and leaves the others (g = 0) alone: the smallest such c completes
+  // the certificate of the lexicographic problem.
+  double c = 0;
+  for (int j = 0; j < m_r; ++j) {
+    if (!m_pinned[j]) continue;
+    const double nu = weights(j) * a(j) - K.col(j).dot(m_multipliers);
+    const double violation = a(j) == lower(j) ? -nu : nu;
+    if (violation > 0) c = std::max(c, violation / std::abs(m_gradient(j)));
+  }
+  if (c > 0) m_multipliers += c * m_phase1_residual;
+}
+
+}  // namespace myospace

@@ -1,0 +1,5 @@
+# Control tests. One myospace_test() per test program.
+myospace_test(control_activation_solver_test SOURCES activation_solver_test.cpp DEPS myospace_control)
+# malloc is interposed in this executable only (allocation_counter.cpp)
+myospace_test(control_allocation_test SOURCES control_allocation_test.cpp allocation_counter.cpp
+              DEPS myospace_control)

@@ -1,0 +1,14 @@
+#pragma once
+// Test helper: counts heap allocations (malloc, calloc, realloc: operator new and Eigen
+// both end there) in this test executable, so a test can prove a call allocates nothing.
+// The counting wrappers are in allocation_counter.cpp (glibc: they forward to
+// __libc_malloc and friends). Link it only into executables that want the count.
+
+#include <cstddef>
+
+namespace myospace::test {
+
+/// Number of heap allocations so far in this process.
+std::size_t controlAllocationCount();
+
+}  // namespace myospace::test

@@ -1,0 +1,46 @@
+// The control loop's hot paths allocate nothing once constructed.
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "control/activation_solver.h"
+#include "control/allocation_counter.h"
+
+namespace myospace {
+
+TEST_CASE("the allocation counter sees an Eigen heap allocation") {
+  const std::size_t before = test::controlAllocationCount();
+  VectorX v = VectorX::Zero(1000);
+  const std::size_t after = test::controlAllocationCount();
+  CHECK(v.size() == 1000);
+  CHECK(after - before >= 1);
+}
+
+TEST_CASE("an activation solve allocates nothing after construction") {
+  std::mt19937 rng(144);
+  std::uniform_real_distribution<double> gain(-60.0, 60.0), activation(0.05, 0.95);
+  const int n = 30, r = 144;
+  MatrixX K = MatrixX::Zero(n, r);
+  for (int j = 0; j < r; ++j) {
+    K(j % n, j) = gain(rng);
+    K((j + 1) % n, j) = gain(rng);
+  }
+  VectorX a_true(r);
+  for (int j = 0; j < r; ++j) a_true(j) = activation(rng);
+  const VectorX reachable = K * a_true;
+  const VectorX unreachable = 50.0 * reachable;
+  const VectorX weights = VectorX::Ones(r), lower = VectorX::Constant(r, 0.01),
+                upper = VectorX::Ones(r);
+  ActivationSolver solver(n, r);
+  VectorX a(r);
+  for (const VectorX* target : {&reachable, &unreachable}) {
+    const std::size_t before = test::controlAllocationCount();
+    const auto& report = solver.solve(K, *target, weights, lower, upper, a);
+    const std::size_t after = test::controlAllocationCount();
+    CHECK(report.converged);
+    CHECK(after - before == 0);
+  }
+}
+
+}  // namespace myospace

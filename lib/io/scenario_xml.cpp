@@ -33,6 +33,7 @@ Signal readSignal(const xml::Element& e, const std::string& base, bool unit_inte
   Signal s;
   s.source = e.where();
   const std::string tag = e.tag();
+  s.element = tag;
   if (tag == "constant") {
     e.allowAttributes({"muscle", "value"});
     s.kind = Signal::Kind::Constant;

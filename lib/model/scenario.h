@@ -31,6 +31,7 @@ struct Signal {
   double offset = 0, amplitude = 0, frequency = 0, phase = 0;  ///< Sine (Hz, rad)
   std::string table_file, table_column;  ///< Table (file resolved to an absolute path)
   SourceLocation source;
+  std::string element;  ///< the XML tag it was read from (for messages), e.g. "step"
 
   static Signal constant(double v) {
     Signal s;

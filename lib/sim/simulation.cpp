@@ -33,7 +33,8 @@ void checkScenarioAgainstModel(const Model& model, const Scenario& s) {
   const std::string model_name = " (model " + model.data().source.file + ")";
   for (const auto& [muscle, signal] : s.excitations)
     if (model.findMuscleIndex(muscle) < 0)
-      throw InputError(signal.source, element("excitation", "muscle", muscle),
+      throw InputError(signal.source,
+                       element(signal.element.empty() ? "excitation" : signal.element.c_str(), "muscle", muscle),
                        "muscle = \"" + muscle + "\" is not a muscle of the model" + model_name);
   auto sourceOf = [&](const std::string& name) {
     const auto it = s.initial_sources.find(name);

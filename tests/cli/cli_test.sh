@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Usage: cli_test.sh MYOSPACE_BINARY REPO_ROOT
+# Runs the command line on shipped files and on bad scenarios; every bad input must exit
+# non-zero with a message naming file:line and the bad value, and leave no output file.
+set -u
+bin="$1"
+root="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# expect_error NAME EXPECTED_EXIT PATTERN... : runs $work/NAME.xml, checks exit code,
+# each grep pattern in stderr, and that no output (or temporary) file was left.
+expect_error() {
+  local name="$1" code="$2"
+  shift 2
+  local out="$work/$name.csv" before=$failed
+  "$bin" run "$work/$name.xml" -o "$out" > "$work/$name.stdout" 2> "$work/$name.stderr"
+  local rc=$?
+  [ "$rc" -eq "$code" ] || bad "$name: exit $rc, expected $code: $(cat "$work/$name.stderr")"
+  local p
+  for p in "$@"; do
+    grep -qF -- "$p" "$work/$name.stderr" || bad "$name: message lacks '$p': $(cat "$work/$name.stderr")"
+  done
+  if ls "$work" | grep -q "^$name\.csv"; then bad "$name: output file left behind"; fi
+  [ "$failed" -eq "$before" ] && ok
+}
+
+model="$root/data/models/planar_arm.xml"
+scenario() {  # scenario NAME BODY: writes a scenario around BODY
+  cat > "$work/$1.xml" <<XML
+<scenario name="$1">
+$2
+</scenario>
+XML
+}
+
+# --- good inputs ---
+"$bin" --help > "$work/help.txt" 2>&1 && grep -q "run" "$work/help.txt" && grep -q "inspect" "$work/help.txt" && ok || bad "--help"
+"$bin" run --help > "$work/run_help.txt" 2>&1 && grep -q -- "--format" "$work/run_help.txt" && ok || bad "run --help"
+"$bin" inspect "$model" > "$work/inspect.txt" 2>&1 && grep -q "muscles: 9" "$work/inspect.txt" && ok || bad "inspect planar_arm"
+"$bin" inspect "$model" --moment-arms elbow -o "$work/ma.csv" 2> /dev/null && head -1 "$work/ma.csv" | grep -q "^elbow,m3_elbow_flexor.length,m3_elbow_flexor.moment_arm" && ok || bad "inspect --moment-arms"
+scenario good "  <model file=\"$model\"/>
+  <time end=\"0.05\"/>
+  <excitations default=\"0.1\"/>"
+"$bin" run "$work/good.xml" -o "$work/good_out.csv" -q 2> "$work/good.stderr"
+[ $? -eq 0 ] && head -1 "$work/good_out.csv" | grep -q "^time,shoulder.q,shoulder.u" && [ "$(wc -l < "$work/good_out.csv")" -eq 7 ] && ok || bad "run good scenario: $(cat "$work/good.stderr")"
+"$bin" run "$work/good.xml" -o "$work/good_out.sto" --format sto -q 2> /dev/null && grep -q "^endheader" "$work/good_out.sto" && ok || bad "run --format sto"
+
+# --- bad inputs ---
+scenario unknown_muscle "  <model file=\"$model\"/>
+  <time end=\"0.1\"/>
+  <excitations>
+    <constant muscle=\"biceps\" value=\"0.5\"/>
+  </excitations>"
+expect_error unknown_muscle 2 "unknown_muscle.xml:5:" "biceps" "is not a muscle of the model"
+
+scenario negative_duration "  <model file=\"$model\"/>
+  <time start=\"1\" end=\"0.5\"/>"
+expect_error negative_duration 2 "negative_duration.xml:3:" "end = 0.5" "must be > start"
+
+scenario missing_model "  <model file=\"no_such_model.xml\"/>
+  <time end=\"0.1\"/>"
+expect_error missing_model 2 "missing_model.xml:2:" "no_such_model.xml"
+
+scenario non_numeric "  <model file=\"$model\"/>
+  <time end=\"0.1\"/>
+  <integrator relative_tolerance=\"tight\"/>"
+expect_error non_numeric 2 "non_numeric.xml:4:" "\"tight\""
+
+scenario unknown_element "  <model file=\"$model\"/>
+  <time end=\"0.1\"/>
+  <controler/>"
+expect_error unknown_element 2 "unknown_element.xml:4:" "controler"
+
+scenario out_of_range "  <model file=\"$model\"/>
+  <time end=\"0.1\"/>
+  <excitations default=\"1.5\"/>"
+expect_error out_of_range 2 "out_of_range.xml:4:" "1.5"
+
+scenario non_finite "  <model file=\"$model\"/>
+  <time end=\"inf\"/>"
+expect_error non_finite 2 "non_finite.xml:3:" "inf"
+
+printf '<scenario name="x">\n  <model file="a.xml">\n</scenario>\n' > "$work/malformed.xml"
+expect_error malformed 2 "malformed.xml:"
+
+scenario unknown_coordinate "  <model file=\"$model\"/>
+  <time end=\"0.1\"/>
+  <initial_state><coordinate name=\"knee\" value=\"0.1\"/></initial_state>"
+expect_error unknown_coordinate 2 "unknown_coordinate.xml:4:" "knee"
+
+"$bin" inspect "$work/nothing_here.xml" > /dev/null 2> "$work/inspect_missing.stderr"
+[ $? -eq 2 ] && grep -q "nothing_here.xml" "$work/inspect_missing.stderr" && ok || bad "inspect missing file"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

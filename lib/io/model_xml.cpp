@@ -100,6 +100,13 @@ const std::vector<NumberField<MillardCurveParameters>> kMillardFields = {
     {"tendon_curviness", &MillardCurveParameters::tendon_curviness},
     {"fiber_damping", &MillardCurveParameters::fiber_damping}};
 
+// <degroote> attributes
+const std::vector<NumberField<DeGrooteFreglyCurveParameters>> kDeGrooteFields = {
+    {"active_force_width_scale", &DeGrooteFreglyCurveParameters::active_force_width_scale},
+    {"passive_fiber_strain_at_one_norm_force", &DeGrooteFreglyCurveParameters::passive_fiber_strain_at_one_norm_force},
+    {"tendon_strain_at_one_norm_force", &DeGrooteFreglyCurveParameters::tendon_strain_at_one_norm_force},
+    {"fiber_damping", &DeGrooteFreglyCurveParameters::fiber_damping}};
+
 const char* const kAxisTags[6] = {"rotation1", "rotation2", "rotation3",
                                   "translation1", "translation2", "translation3"};
 
@@ -363,7 +370,7 @@ std::vector<std::string> attributeNames(const std::vector<NumberField<Struct>>& 
 
 Muscle readMuscle(const Element& e) {
   e.allowAttributes(attributeNames(kMuscleFields, {"name", "family", "activation_law", "tendon"}));
-  e.children({"thelen", "millard", "path"});
+  e.children({"thelen", "millard", "degroote", "path"});
   Muscle m;
   m.source = e.where();
   m.name = e.requireString("name");
@@ -382,6 +389,11 @@ Muscle readMuscle(const Element& e) {
     millard->allowAttributes(attributeNames(kMillardFields));
     millard->children({});
     readNumberFields(*millard, kMillardFields, p.millard);
+  }
+  if (const std::optional<Element> degroote = e.optionalChild("degroote")) {
+    degroote->allowAttributes(attributeNames(kDeGrooteFields));
+    degroote->children({});
+    readNumberFields(*degroote, kDeGrooteFields, p.degroote);
   }
   const std::optional<Element> path = e.optionalChild("path");
   if (!path) e.fail("missing required element <path>");
@@ -548,6 +560,7 @@ class Writer {
     for (const NumberField<MuscleParameters>& f : kMuscleFields) attribute(f.attribute, p.*(f.member));
     changedFields("thelen", p.thelen, kThelenFields);
     changedFields("millard", p.millard, kMillardFields);
+    changedFields("degroote", p.degroote, kDeGrooteFields);
     open("path");
     attribute("interpolation", std::string(wordOf(kInterpolations, m.path.interpolation)));
     for (const PathPoint& point : m.path.points) pathPoint(point);

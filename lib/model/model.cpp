@@ -330,6 +330,15 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
   requireOpenUnitInterval(w, e, "millard tendon_norm_force_at_toe_end", m.tendon_norm_force_at_toe_end);
   requireUnitInterval(w, e, "millard tendon_curviness", m.tendon_curviness);
   requireNonNegative(w, e, "millard fiber_damping", m.fiber_damping, "");
+
+  // De Groote et al. (2016) curves (OpenSim DeGrooteFregly2016Muscle property checks)
+  const DeGrooteFreglyCurveParameters& g = p.degroote;
+  requireFinite(w, e, "degroote active_force_width_scale", g.active_force_width_scale);
+  if (!(g.active_force_width_scale >= 1))
+    fail(w, e, "degroote active_force_width_scale = " + num(g.active_force_width_scale) + "; must be >= 1");
+  requirePositive(w, e, "degroote passive_fiber_strain_at_one_norm_force", g.passive_fiber_strain_at_one_norm_force, "");
+  requirePositive(w, e, "degroote tendon_strain_at_one_norm_force", g.tendon_strain_at_one_norm_force, "");
+  requireNonNegative(w, e, "degroote fiber_damping", g.fiber_damping, "");
 }
 
 
@@ -354,6 +363,7 @@ class Validator {
     checkTopology();
     checkConstraints();
     checkStations();
+    checkWrapObjects();
     checkMuscles();
   }
 
@@ -556,6 +566,42 @@ class Validator {
 
   }
 
+  // names unique, on a body, with positive dimensions where the kind uses them
+  void checkWrapObjects() {
+    for (const WrapObject& o : m_data.wrap_objects) {
+      const std::string e = element("wrap_object", o.name);
+      if (o.name.empty()) fail(o.source, "<wrap_object>", "name is empty");
+      if (!m_wrap_objects.insert(o.name).second)
+        fail(o.source, e, "a wrap object with this name is already defined");
+      if (!bodyExists(o.body)) fail(o.source, e, "body = " + quote(o.body) + " is not a body");
+      checkFrame(o.source, e, "frame", o.frame);
+      requireFinite(o.source, e, "dimensions", o.dimensions);
+      // cylinder (radius, length), sphere (radius), ellipsoid (3 semi-axes), torus (inner, outer)
+      const int used = o.kind == WrapKind::Sphere ? 1 : o.kind == WrapKind::Ellipsoid ? 3 : 2;
+      for (int i = 0; i < used; ++i)
+        if (!(o.dimensions[i] > 0))
+          fail(o.source, e, "dimensions = " + quote(vec(o.dimensions)) + " m: component " + std::to_string(i + 1) +
+                                " must be > 0");
+    }
+  }
+
+  // a path's wraps name wrap objects and a range of its points
+  void checkPathWraps(const Muscle& m) const {
+    const int count = static_cast<int>(m.path.points.size());
+    for (const PathWrap& wrap : m.path.wraps) {
+      const SourceLocation& w = wrap.source.line > 0 || !wrap.source.file.empty() ? wrap.source : m.source;
+      const std::string we = "<wrap object=" + quote(wrap.wrap_object) + ">";
+      if (!m_wrap_objects.count(wrap.wrap_object))
+        fail(w, we, "object = " + quote(wrap.wrap_object) + " is not a wrap object (in muscle " + quote(m.name) + ")");
+      const bool whole = wrap.range_begin == -1 && wrap.range_end == -1;
+      if (!whole && !(wrap.range_begin >= 1 && wrap.range_begin <= wrap.range_end && wrap.range_end <= count))
+        fail(w, we,
+             "range = \"" + std::to_string(wrap.range_begin) + " " + std::to_string(wrap.range_end) +
+                 "\": must be -1 -1 (whole path) or 1 <= begin <= end <= " + std::to_string(count) +
+                 " (the path points of muscle " + quote(m.name) + ")");
+    }
+  }
+
   // a coordinate that exists and has a scalar value (not a ball or free rotation)
   void requireScalarCoordinate(const SourceLocation& w, const std::string& e, const std::string& field,
                                const std::string& name) const {
@@ -606,8 +652,8 @@ class Validator {
           }
         }
       }
+      checkPathWraps(m);
     }
-
   }
 
   const ModelData& m_data;
@@ -615,6 +661,7 @@ class Validator {
   std::map<std::string, const Coordinate*> m_coordinate_by_name;
   std::map<std::string, std::pair<const Joint*, int>> m_coordinate_owner;
   std::set<std::string> m_constraint_names;
+  std::set<std::string> m_wrap_objects;
 };
 
 }  // namespace

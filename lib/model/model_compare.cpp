@@ -117,6 +117,14 @@ void compareParameters(Comparer& c, const std::string& w, const MuscleParameters
   MYO_COMPARE_MILLARD(tendon_curviness);
   MYO_COMPARE_MILLARD(fiber_damping);
 #undef MYO_COMPARE_MILLARD
+  const DeGrooteFreglyCurveParameters &ga = a.degroote, &gb = b.degroote;
+  const std::string g = w + ".degroote.";
+  c.field(g + "active_force_width_scale", ga.active_force_width_scale, gb.active_force_width_scale);
+  c.field(g + "passive_fiber_strain_at_one_norm_force", ga.passive_fiber_strain_at_one_norm_force,
+          gb.passive_fiber_strain_at_one_norm_force);
+  c.field(g + "tendon_strain_at_one_norm_force", ga.tendon_strain_at_one_norm_force,
+          gb.tendon_strain_at_one_norm_force);
+  c.field(g + "fiber_damping", ga.fiber_damping, gb.fiber_damping);
 }
 
 }  // namespace
@@ -208,6 +216,19 @@ bool sameModel(const ModelData& a, const ModelData& b, std::string* first_differ
     c.field(w + ".location", x.location, y.location);
   }
 
+  c.count("wrap_objects", a.wrap_objects.size(), b.wrap_objects.size());
+  for (size_t i = 0; i < a.wrap_objects.size() && !c.different(); ++i) {
+    const WrapObject &x = a.wrap_objects[i], &y = b.wrap_objects[i];
+    const std::string w = item("wrap_objects", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".body", x.body, y.body);
+    c.enumField(w + ".kind", x.kind, y.kind);
+    c.field(w + ".dimensions", x.dimensions, y.dimensions);
+    c.frame(w + ".frame", x.frame, y.frame);
+    c.field(w + ".quadrant", x.quadrant, y.quadrant);
+    c.field(w + ".active", x.active, y.active);
+  }
+
   c.count("muscles", a.muscles.size(), b.muscles.size());
   for (size_t i = 0; i < a.muscles.size() && !c.different(); ++i) {
     const Muscle &x = a.muscles[i], &y = b.muscles[i];
@@ -235,6 +256,15 @@ bool sameModel(const ModelData& a, const ModelData& b, std::string* first_differ
           if (!p.moving_coordinate[axis].empty())
             c.function(u + ".function", p.moving_function[axis], q.moving_function[axis]);
         }
+    }
+    c.count(w + ".path.wraps", x.path.wraps.size(), y.path.wraps.size());
+    for (size_t k = 0; k < x.path.wraps.size() && !c.different(); ++k) {
+      const PathWrap &p = x.path.wraps[k], &q = y.path.wraps[k];
+      const std::string v = w + ".path.wraps[" + std::to_string(k) + "]";
+      c.field(v + ".wrap_object", p.wrap_object, q.wrap_object);
+      c.field(v + ".method", p.method, q.method);
+      c.field(v + ".range_begin", static_cast<double>(p.range_begin), static_cast<double>(q.range_begin));
+      c.field(v + ".range_end", static_cast<double>(p.range_end), static_cast<double>(q.range_end));
     }
   }
 

@@ -422,3 +422,51 @@ TEST_CASE("model validation errors name the line of the offending element") {
   requireRejected(edit(pendulum(), "body=\"ground\" location", "name=\"origin\" body=\"grund\" location"),
                   "test.xml:13: <fixed_point name=\"origin\">: body = \"grund\" is not a body");
 }
+
+namespace {
+// pendulum() with a wrap cylinder (lines 10-14) and a <wrap> in the muscle path (line 20)
+std::string pendulumWithWrap() {
+  const std::string with_object = edit(pendulum(), "  <muscles>", R"(  <wrap_objects>
+    <wrap_object name="drum" body="link" kind="cylinder" dimensions="0.03 0.1 0">
+      <frame position="0 -0.1 0" orientation="0 0 0.5"/>
+    </wrap_object>
+  </wrap_objects>
+  <muscles>)");
+  return edit(with_object, "      </path>", "        <wrap object=\"drum\" range=\"1 2\"/>\n      </path>");
+}
+}  // namespace
+
+TEST_CASE("wrap objects and path wraps are read, written back and validated") {
+  const Model model = parseModelXml(pendulumWithWrap(), "test.xml");
+  REQUIRE(model.data().wrap_objects.size() == 1);
+  CHECK(model.data().wrap_objects[0].frame.orientation.z() == 0.5);
+  REQUIRE(model.muscles()[0].path.wraps.size() == 1);
+  CHECK(model.muscles()[0].path.wraps[0].source.line == 20);
+  CHECK(model.muscles()[0].path.wraps[0].range_end == 2);
+  requireSameAfterRoundTrip(model);
+
+  requireRejected(edit(pendulumWithWrap(), "object=\"drum\"", "object=\"drm\""),
+                  "test.xml:20: <wrap object=\"drm\">: object = \"drm\" is not a wrap object (in muscle \"flexor\")");
+  requireRejected(edit(pendulumWithWrap(), "range=\"1 2\"", "range=\"1 3\""),
+                  "test.xml:20: <wrap object=\"drum\">: range = \"1 3\": must be -1 -1 (whole path) or 1 <= begin <= end <= 2");
+  requireRejected(edit(pendulumWithWrap(), "dimensions=\"0.03 0.1 0\"", "dimensions=\"0 0.1 0\""),
+                  "test.xml:11: <wrap_object name=\"drum\">: dimensions = \"0 0.1 0\" m: component 1 must be > 0");
+  requireRejected(edit(pendulumWithWrap(), "body=\"link\" kind", "body=\"lnk\" kind"),
+                  "test.xml:11: <wrap_object name=\"drum\">: body = \"lnk\" is not a body");
+}
+
+TEST_CASE("De Groote-Fregly curve parameters are read, written back and validated") {
+  const std::string xml =
+      edit(pendulum(), "      <path>", "      <degroote active_force_width_scale=\"1.5\" fiber_damping=\"0.01\"/>\n      <path>");
+  const Model model = parseModelXml(xml, "test.xml");
+  const DeGrooteFreglyCurveParameters defaults;
+  CHECK(model.muscles()[0].parameters.degroote.active_force_width_scale == 1.5);
+  CHECK(model.muscles()[0].parameters.degroote.fiber_damping == 0.01);
+  CHECK(model.muscles()[0].parameters.degroote.tendon_strain_at_one_norm_force ==
+        defaults.tendon_strain_at_one_norm_force);
+  requireSameAfterRoundTrip(model);
+  requireRejected(edit(xml, "active_force_width_scale=\"1.5\"", "active_force_width_scale=\"0.5\""),
+                  "test.xml:11: <muscle name=\"flexor\">: degroote active_force_width_scale = 0.5; must be >= 1");
+  requireRejected(edit(xml, "fiber_damping=\"0.01\"", "damping=\"0.01\""),
+                  "test.xml:12: <degroote>: unknown attribute \"damping\"");
+}

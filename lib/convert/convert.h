@@ -18,6 +18,9 @@ namespace myospace {
 struct ConvertOptions {
   /// Unrepresentable elements become warnings instead of errors.
   bool lenient = false;
+  /// Drop every muscle path's wraps (PathWrap) and the model's wrap objects, with a
+  /// warning (`--ignore-wrapping`): simulation does not wrap yet.
+  bool ignore_wrapping = false;
 };
 
 /// What a conversion did not carry over, and other notes for the user.
@@ -41,5 +44,14 @@ ModelData convertOsim(const std::string& osim_file, const ConvertOptions& option
 /// @throws InputError for an unknown combination of files, and as the readers.
 Model loadModelFiles(const std::vector<std::string>& files, const ConvertOptions& options = {},
                      ConversionReport* report = nullptr);
+
+/// Removes every muscle path's wraps and all wrap objects, with one warning per wrapped
+/// muscle in `report` (when given) naming its wraps. Used for ConvertOptions::ignore_wrapping.
+void stripWrapping(ModelData& data, ConversionReport* report);
+
+/// @throws InputError naming the first muscle with a wrap, its wrap object and the file:line
+///   of the wrap, since simulation does not wrap yet (convert with ignore_wrapping to run
+///   such a model without its wrapping).
+void requireNoWrapping(const Model& model);
 
 }  // namespace myospace

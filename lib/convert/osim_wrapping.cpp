@@ -1,0 +1,36 @@
+/// @file osim_wrapping.cpp
+/// Wrapping until simulation supports it: stripWrapping() (--ignore-wrapping) and
+/// requireNoWrapping() (the run command's check). For models from any reader.
+
+#include "convert/convert.h"
+
+namespace myospace {
+
+void stripWrapping(ModelData& data, ConversionReport* report) {
+  for (Muscle& m : data.muscles) {
+    if (m.path.wraps.empty()) continue;
+    if (report) {
+      std::string names;
+      for (const PathWrap& w : m.path.wraps) names += (names.empty() ? "" : ", ") + w.wrap_object;
+      report->warnings.push_back(m.source.prefix() + "<muscle name=\"" + m.name + "\">: wrapping over " + names +
+                                 " ignored (--ignore-wrapping): the path is the straight line through its points");
+    }
+    m.path.wraps.clear();
+  }
+  if (!data.wrap_objects.empty() && report)
+    report->notes.push_back(std::to_string(data.wrap_objects.size()) + " wrap object(s) removed (--ignore-wrapping)");
+  data.wrap_objects.clear();
+}
+
+void requireNoWrapping(const Model& model) {
+  for (const Muscle& m : model.muscles())
+    if (!m.path.wraps.empty()) {
+      const PathWrap& w = m.path.wraps.front();
+      throw InputError(w.source.file.empty() ? m.source : w.source, "<muscle name=\"" + m.name + "\">",
+                       "wraps over \"" + w.wrap_object +
+                           "\"; simulation does not wrap muscle paths yet (convert or run with "
+                           "--ignore-wrapping to use the straight path through its points)");
+    }
+}
+
+}  // namespace myospace

@@ -5,3 +5,7 @@ target_link_libraries(skeleton_bench PRIVATE myospace_skeleton myospace_warnings
 # CVODE strategies on a plant-shaped system (lib/sim; the link rule comes with myospace_sim)
 add_executable(cvode_bench cvode_bench.cpp)
 target_link_libraries(cvode_bench PRIVATE myospace_sim myospace_warnings)
+
+# The plant and its integration on scalable synthetic chains (issue "Step 3" table)
+add_executable(plant_bench plant_bench.cpp)
+target_link_libraries(plant_bench PRIVATE myospace_sim myospace_warnings)

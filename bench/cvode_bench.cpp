@@ -69,10 +69,11 @@ class SyntheticPlant : public OdeSystem {
 
   bool hasJacobianPattern() const override { return true; }
   JacobianPattern getJacobianPattern() const override {
-    const int n = size(), nd = m_nd;
-    JacobianPattern pattern(n);
+    const int nd = m_nd;
+    JacobianPattern pattern(size());
     pattern.addBlock(0, nd, nd, nd);           // q' = u
-    pattern.addBlock(nd, nd, 0, n);            // u' reads everything
+    pattern.addBlock(nd, nd, 0, 2 * nd);       // u' <- q, u
+    pattern.addBlock(nd, nd, 2 * nd + m_nm, m_nm);  // u' <- every l_M (tendon force)
     for (int k = 0; k < m_nm; ++k) {
       const int a = 2 * nd + k, l = 2 * nd + m_nm + k;
       pattern.add(a, a);                       // activation: itself only
@@ -195,6 +196,7 @@ struct Strategy {
   JacobianMethod jacobian;
   LinearSolverKind solver;
   long jacobian_update_interval;
+  double max_gamma_change;
 };
 
 }  // namespace
@@ -209,17 +211,16 @@ int main(int argc, char** argv) {
   const std::string only = argc > 5 ? argv[5] : "";  // run strategies whose name contains it
 
   const Strategy strategies[] = {
-      {"cvode-dq + dense", JacobianMethod::CvodeDifferenceQuotient, LinearSolverKind::Dense, 51},
-      {"coloured-dq + dense", JacobianMethod::ColoredDifferenceQuotient, LinearSolverKind::Dense, 51},
-      {"coloured-dq + klu", JacobianMethod::ColoredDifferenceQuotient, LinearSolverKind::SparseKlu, 51},
-      {"structured + dense", JacobianMethod::Analytic, LinearSolverKind::Dense, 51},
-      {"structured + klu", JacobianMethod::Analytic, LinearSolverKind::SparseKlu, 51},
-      {"structured + klu, J every 200", JacobianMethod::Analytic, LinearSolverKind::SparseKlu, 200},
+      {"cvode-dq + dense", JacobianMethod::CvodeDifferenceQuotient, LinearSolverKind::Dense, 51, 0.3},
+      {"coloured-dq + dense", JacobianMethod::ColoredDifferenceQuotient, LinearSolverKind::Dense, 51, 0.3},
+      {"coloured-dq + klu", JacobianMethod::ColoredDifferenceQuotient, LinearSolverKind::SparseKlu, 51, 0.3},
+      {"structured + dense", JacobianMethod::Analytic, LinearSolverKind::Dense, 51, 0.3},
+      {"structured + klu", JacobianMethod::Analytic, LinearSolverKind::SparseKlu, 51, 0.3},
+      {"structured + klu, J every 200", JacobianMethod::Analytic, LinearSolverKind::SparseKlu, 200, 0.3},
+      {"structured + klu, J 200, dgamma 1", JacobianMethod::Analytic, LinearSolverKind::SparseKlu, 200, 1.0},
   };
   std::printf("synthetic plant: %d dofs, %d muscles, n = %d, extra f cost %.0f us, t_end %.2f s\n",
               dofs, muscles, 2 * dofs + 2 * muscles, extra_us, t_end);
-  std::printf("%-32s %7s %7s %9s %9s %7s %7s %9s %10s\n", "strategy", "steps", "groups",
-              "f(steps)", "f(jac)", "jacs", "setups", "f total", "wall [s]");
   {
     // cost of one full right-hand side
     SyntheticPlant plant(dofs, muscles, extra_us);
@@ -231,6 +232,8 @@ int main(int argc, char** argv) {
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / kRepeats;
     std::printf("one f evaluation: %.2f us\n", us);
   }
+  std::printf("%-32s %7s %7s %9s %9s %7s %7s %9s %10s\n", "strategy", "steps", "groups",
+              "f(steps)", "f(jac)", "jacs", "setups", "f total", "wall [s]");
   VectorX reference;
   for (const Strategy& strategy : strategies) {
     if (std::string(strategy.name).find(only) == std::string::npos) continue;
@@ -241,6 +244,7 @@ int main(int argc, char** argv) {
     settings.jacobian = strategy.jacobian;
     settings.linear_solver = strategy.solver;
     settings.jacobian_update_interval = strategy.jacobian_update_interval;
+    settings.max_gamma_change = strategy.max_gamma_change;
     CvodeIntegrator integrator(plant, settings);
     try {
       integrator.integrate(0.0, plant.calcInitialState(), t_end,

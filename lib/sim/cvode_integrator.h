@@ -13,9 +13,11 @@
 ///   structurally orthogonal columns of the system's JacobianPattern are perturbed
 ///   together (Curtis, Powell & Reid 1974), so one evaluation per column group.
 ///   The number of groups can never be smaller than the largest number of nonzeros in a
-///   row: a row that depends on every state (the generalized accelerations u' of a
-///   musculoskeletal plant depend on every muscle's force) forces n evaluations, and
-///   colouring then gains nothing. It pays off when every row is sparse.
+///   row. In a musculoskeletal plant the accelerations u' read every q, u and every
+///   fibre length l_M (through the tendon forces) but no activation (with elastic
+///   tendons), so colouring reaches 2 nu + r_e groups instead of n = 2 nu + 2 r_e: it
+///   pairs each activation column with another muscle's fibre-length column. It pays
+///   off most when every row is sparse (banded or block systems: a handful of groups).
 /// - Analytic: the system's calcJacobian() (which may itself combine analytic blocks
 ///   with difference quotients of cheaper sub-functions).
 ///
@@ -25,19 +27,21 @@
 /// CvodeDifferenceQuotient).
 ///
 /// Which to pick (measured with bench/cvode_bench.cpp on a plant-shaped system: 30
-/// degrees of freedom and 144 two-state muscles, n = 348, f ~ 60 us, rtol 1e-6, 1 s of
-/// motion, ~1100 steps, ~200 factorisations, ~20 Jacobians; a shared 2-core machine):
-///   CvodeDifferenceQuotient + Dense    10.1 s  (348 f per Jacobian)
-///   ColoredDifferenceQuotient + Dense  10.2 s  (348 groups: u' reads every muscle)
-///   ColoredDifferenceQuotient + KLU     1.7 s
-///   Analytic (structured) + Dense      11.9 s  (60 f + per-muscle work per Jacobian)
-///   Analytic (structured) + KLU         1.2 s  (0.95 s with jacobian_update_interval 200)
+/// degrees of freedom and 144 two-state muscles, n = 348, f ~ 60-100 us, rtol 1e-6, 1 s
+/// of motion: ~1100 steps, ~200 factorisations, ~20 Jacobians; wall times on the shared,
+/// loaded 2-core machine, so compare them with each other only):
+///   CvodeDifferenceQuotient + Dense    ~10 s    (348 f per Jacobian)
+///   ColoredDifferenceQuotient + Dense  ~10 s    (204 f per Jacobian)
+///   ColoredDifferenceQuotient + KLU    ~1.5 s
+///   Analytic (structured) + Dense      ~11 s    (60 f + per-muscle work per Jacobian)
+///   Analytic (structured) + KLU        ~1.2 s   (~1.0 s with jacobian_update_interval
+///                                                200 and max_gamma_change 1)
 /// SUNDIALS' dense LU is unblocked and costs ~50 ms per factorisation at n = 348 here
-/// (Eigen's blocked LU ~17 ms, KLU on the arrow pattern ~4 ms): at n ~ 100..500 the
+/// (Eigen's blocked LU ~17 ms, KLU on the arrow pattern ~2-4 ms): at n ~ 100..500 the
 /// factorisations, not the Jacobians, dominate a dense solve. So for the plant: declare
 /// the pattern, supply the structured Jacobian (q, u columns by differences, muscle
-/// columns from each muscle alone and M^-1 L^T df_T), and use SparseKlu. At n = 100
-/// (10 dof, 40 muscles) KLU still wins 2.5x, at n = 500 14x.
+/// columns from each muscle alone and M^-1 L^T df_T), and use SparseKlu. KLU wins 2.5x
+/// at n = 100 (10 dof, 40 muscles) and ~14x at n = 500 (40 dof, 210 muscles).
 ///
 /// The header exposes no SUNDIALS type. One integrator per simulation; not thread-safe.
 ///
@@ -90,6 +94,11 @@ struct CvodeSettings {
   /// Max steps between refactorisations of I - gamma J (CVodeSetLSetupFrequency;
   /// CVODE's default 20).
   long linear_setup_interval = 20;
+  /// Refactor I - gamma J when gamma = h * (BDF coefficient) changed by more than this
+  /// fraction since the last factorisation (CVodeSetDeltaGammaMaxLSetup; CVODE's default
+  /// 0.3). Larger: fewer factorisations, more Newton iterations (bench: 1.0 saves ~15%
+  /// with KLU on the plant-shaped system).
+  double max_gamma_change = 0.3;
   JacobianMethod jacobian = JacobianMethod::CvodeDifferenceQuotient;
   LinearSolverKind linear_solver = LinearSolverKind::Dense;
   /// Also project the local error estimate onto the manifold (CVodeSetProjErrEst).

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <Eigen/LU>
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -240,6 +242,104 @@ class FailsLate : public OdeSystem {
   bool m_throws;
 };
 
+// A small system shaped like the musculoskeletal plant: nd coordinates q with speeds u
+// (q' = u; u' = M^-1 (R F - D u - K q) with a dense constant M) and m "muscles" with an
+// activation a (a' = (e(t) - a) / tau) and a length l whose rate follows a force balance,
+// l' = (F - a F0) / c, with a nonlinear tendon F(x) = k x + k3 x^3, x = L0 - R^T q - l.
+// So u' reads every muscle (dense rows), l' reads q, and q' lacks a diagonal.
+class ArrowSystem : public OdeSystem {
+ public:
+  ArrowSystem(int dofs, int muscles) : m_nd(dofs), m_nm(muscles) {
+    MatrixX b(m_nd, m_nd);
+    for (int i = 0; i < m_nd; ++i)
+      for (int j = 0; j < m_nd; ++j) b(i, j) = 0.3 * std::sin(1.0 + 7 * i + 3 * j);
+    m_mass_inverse = (b * b.transpose() + 0.2 * MatrixX::Identity(m_nd, m_nd)).inverse();
+    m_r = MatrixX::Zero(m_nd, m_nm);
+    for (int k = 0; k < m_nm; ++k) {
+      m_r(k % m_nd, k) = (k % 2 ? 1 : -1) * 0.04;
+      m_r((k + 1) % m_nd, k) = 0.02;
+    }
+    m_force.resize(m_nm);
+  }
+  int size() const override { return 2 * m_nd + 2 * m_nm; }
+  OdeStatus calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) override {
+    const auto q = y.segment(0, m_nd);
+    const auto u = y.segment(m_nd, m_nd);
+    for (int k = 0; k < m_nm; ++k) {
+      const double a = y[2 * m_nd + k], l = y[2 * m_nd + m_nm + k];
+      const double x = stretch(k, q, l);
+      m_force[k] = kStiffness * x + kCubic * x * x * x;
+      ydot[2 * m_nd + k] = (excitation(t, k) - a) / kTau;
+      ydot[2 * m_nd + m_nm + k] = (m_force[k] - a * kMaxForce) / kDamping;
+    }
+    ydot.segment(0, m_nd) = u;
+    ydot.segment(m_nd, m_nd) =
+        m_mass_inverse * (m_r * m_force - kJointDamping * u - kJointStiffness * q);
+    return OdeStatus::Ok;
+  }
+  bool hasJacobianPattern() const override { return true; }
+  JacobianPattern getJacobianPattern() const override {
+    const int n = size(), nd = m_nd;
+    JacobianPattern pattern(n);
+    pattern.addBlock(0, nd, nd, nd);           // q' <- u
+    pattern.addBlock(nd, nd, 0, 2 * nd);       // u' <- q, u
+    pattern.addBlock(nd, nd, 2 * nd + m_nm, m_nm);  // u' <- every l (tendon forces)
+    for (int k = 0; k < m_nm; ++k) {
+      const int a = 2 * nd + k, l = 2 * nd + m_nm + k;
+      pattern.add(a, a);
+      pattern.addBlock(l, 1, 0, nd);           // l' <- q (path length)
+      pattern.add(l, a);
+      pattern.add(l, l);
+    }
+    return pattern;
+  }
+  bool hasJacobian() const override { return true; }
+  OdeStatus calcJacobian(double, const ConstVectorRef& y, const ConstVectorRef&,
+                         MatrixRef jacobian) override {
+    const int nd = m_nd;
+    const auto q = y.segment(0, nd);
+    jacobian.block(0, nd, nd, nd).setIdentity();
+    MatrixX dforce_dq(m_nm, nd);  // (test code: allocation is fine here)
+    for (int k = 0; k < m_nm; ++k) {
+      const int a = 2 * nd + k, l = 2 * nd + m_nm + k;
+      const double x = stretch(k, q, y[l]);
+      const double slope = kStiffness + 3 * kCubic * x * x;  // dF/dx
+      dforce_dq.row(k) = -slope * m_r.col(k).transpose();
+      jacobian(a, a) = -1 / kTau;
+      jacobian.block(l, 0, 1, nd) = dforce_dq.row(k) / kDamping;
+      jacobian(l, a) = -kMaxForce / kDamping;
+      jacobian(l, l) = -slope / kDamping;
+      jacobian.block(nd, l, nd, 1) = m_mass_inverse * m_r.col(k) * (-slope);
+    }
+    jacobian.block(nd, 0, nd, nd) =
+        m_mass_inverse * (m_r * dforce_dq - kJointStiffness * MatrixX::Identity(nd, nd));
+    jacobian.block(nd, nd, nd, nd) = -kJointDamping * m_mass_inverse;
+    return OdeStatus::Ok;
+  }
+  VectorX calcInitialState() const {
+    VectorX y = VectorX::Zero(size());
+    y.segment(2 * m_nd, m_nm).setConstant(0.1);
+    return y;
+  }
+
+ private:
+  static constexpr double kStiffness = 2e4;     // N/m
+  static constexpr double kCubic = 1e7;         // N/m^3
+  static constexpr double kMaxForce = 100;      // N
+  static constexpr double kDamping = 50;        // N s/m: l' = (F - a F0) / c
+  static constexpr double kTau = 0.02;          // s
+  static constexpr double kJointDamping = 0.5;  // N m s/rad
+  static constexpr double kJointStiffness = 5;  // N m/rad
+  template <class Q>
+  double stretch(int k, const Q& q, double l) const {
+    return 0.001 - m_r.col(k).dot(q) - l;
+  }
+  static double excitation(double t, int k) { return 0.3 + 0.2 * std::sin(6 * t + k); }
+  int m_nd, m_nm;
+  MatrixX m_mass_inverse, m_r;
+  VectorX m_force;
+};
+
 double parseFailureTime(const std::string& message) {
   const std::string key = "failed at t = ";
   const auto at = message.find(key);
@@ -431,6 +531,64 @@ TEST_CASE("Integrating with the coloured Jacobian gives the same solution for fa
                  << colored.getTotalRhsEvaluations() << " f");
   CHECK(colored.jacobian_rhs_evaluations * 20 < dense.jacobian_rhs_evaluations);
   CHECK(colored.getTotalRhsEvaluations() * 3 < dense.getTotalRhsEvaluations());
+}
+
+TEST_CASE("A plant-shaped system with dense rows gives the same motion with every Jacobian and solver") {
+  const int dofs = 4, muscles = 12;
+  ArrowSystem system(dofs, muscles);
+  const int n = system.size();
+
+  // the analytic Jacobian is right: it matches a dense difference quotient
+  const VectorX y_probe = system.calcInitialState() + VectorX::LinSpaced(n, -0.01, 0.01);
+  VectorX f_probe(n);
+  system.calcDerivative(0.1, y_probe, f_probe);
+  MatrixX j_analytic = MatrixX::Zero(n, n), j_quotient(n, n);
+  system.calcJacobian(0.1, y_probe, f_probe, j_analytic);
+  auto dense = DifferenceQuotientJacobian::makeDense(n);
+  dense.calcDense(system, 0.1, y_probe, f_probe, VectorX::Constant(n, 1e8), 1e-4, j_quotient);
+  // forward differences with increments ~ sqrt(eps): relative accuracy ~1e-7 of the
+  // largest entry (the cubic tendon's curvature is the truncation term)
+  constexpr double kForwardDifferenceAccuracy = 1e-5;
+  CHECK((j_analytic - j_quotient).cwiseAbs().maxCoeff() <=
+        kForwardDifferenceAccuracy * j_analytic.cwiseAbs().maxCoeff());
+
+  // a u' row reads every q, u and l (2 nd + m entries), so no grouping needs fewer
+  // evaluations; colouring reaches that bound by pairing each activation column (rows
+  // a_k, l_k only) with another muscle's length column
+  CHECK(DifferenceQuotientJacobian::makeColored(system.getJacobianPattern()).getGroupCount() ==
+        2 * dofs + muscles);
+
+  struct Variant {
+    JacobianMethod jacobian;
+    LinearSolverKind solver;
+  };
+  const Variant variants[] = {
+      {JacobianMethod::CvodeDifferenceQuotient, LinearSolverKind::Dense},
+      {JacobianMethod::ColoredDifferenceQuotient, LinearSolverKind::SparseKlu},
+      {JacobianMethod::Analytic, LinearSolverKind::Dense},
+      {JacobianMethod::Analytic, LinearSolverKind::SparseKlu},
+  };
+  std::vector<VectorX> finals;
+  for (const Variant& variant : variants) {
+    ArrowSystem run_system(dofs, muscles);
+    CvodeSettings settings;
+    settings.relative_tolerance = 1e-9;
+    settings.absolute_tolerance = 1e-12;
+    settings.jacobian = variant.jacobian;
+    settings.linear_solver = variant.solver;
+    CvodeIntegrator integrator(run_system, settings);
+    integrator.reinitialize(0.0, run_system.calcInitialState());
+    integrator.advanceTo(1.0);
+    finals.push_back(integrator.getState());
+  }
+  // runs at rtol 1e-9 agree to their global error (states are ~1e-3 m and ~1e-1 rad/s)
+  constexpr double kRunAgreement = 1e-7;
+  for (size_t i = 1; i < finals.size(); ++i) {
+    INFO("variant " << i);
+    CHECK((finals[i] - finals[0]).cwiseAbs().maxCoeff() < kRunAgreement);
+  }
+  // and something happened: the muscles pulled the joints away from rest
+  CHECK(finals[0].segment(0, dofs).cwiseAbs().maxCoeff() > 1e-4);
 }
 
 TEST_CASE("Dense output at a fixed rate matches the closed form between internal steps") {

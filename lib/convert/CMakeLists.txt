@@ -1,1 +1,13 @@
-myospace_module(convert SOURCES convert.cpp DEPS myospace_io)
+myospace_module(convert
+  SOURCES
+    convert.cpp
+    simm_preprocessor.cpp
+    simm_lexer.cpp
+    simm_files.cpp
+    simm_build.cpp
+    simm_convert.cpp
+    osim_xml.cpp
+    osim_model.cpp
+    osim_muscle.cpp
+    osim_wrapping.cpp
+  DEPS myospace_io)

@@ -363,9 +363,9 @@ TEST_CASE("A stiff linear system with a fast transient matches its closed form i
                        [&](double t, const VectorX& y) {
                          worst = std::max(worst, std::abs(y[0] - system.calcExact(t, y0)));
                        });
-  // global error of variable-order BDF on this contractive problem stays within a few
-  // hundred local tolerances (rtol |y| + atol ~ 1e-8)
-  constexpr double kGlobalErrorTolerance = 1e-6;
+  // global error of variable-order BDF on this contractive problem stays within ten
+  // local tolerances (rtol |y| + atol ~ 1e-8; measured 1e-8)
+  constexpr double kGlobalErrorTolerance = 1e-7;
   CHECK(worst < kGlobalErrorTolerance);
   // an explicit method needs h < 2/lambda = 2 ms for stability: >= 5000 steps to t = 10
   constexpr long kExplicitStabilitySteps = 5000;
@@ -403,10 +403,12 @@ TEST_CASE("Robertson kinetics at t = 40 match the published reference values") {
       integrator.advanceTo(40.0);
       const VectorX& y = integrator.getState();
       // the reference has 10 significant digits; rtol 1e-10 gives a global error of
-      // ~1e-8 relative on this problem, so 1e-7 relative is both achievable and tight
-      constexpr double kRelativeTolerance = 1e-7;
+      // ~1e-9 relative here (measured 0.3-1.6e-9 over the variants): 1e-8 leaves a
+      // margin of 6 and still fails a Jacobian or solver that is off
+      constexpr double kRelativeTolerance = 1e-8;
       for (int i = 0; i < 3; ++i) {
-        INFO(variant.name << ": y" << i + 1 << " = " << y[i]);
+        INFO(variant.name << ": y" << i + 1 << " relative error "
+                          << std::abs(y[i] - kReference[i]) / kReference[i]);
         CHECK(std::abs(y[i] - kReference[i]) <= kRelativeTolerance * kReference[i]);
       }
       // mass is conserved by the equations: y1 + y2 + y3 = 1
@@ -611,7 +613,8 @@ TEST_CASE("Dense output at a fixed rate matches the closed form between internal
   // far fewer steps than outputs: most outputs lie between internal steps
   CHECK(stats.steps * 4 < static_cast<long>(times.size()));
   // interpolation error of CVODE's dense output is of the order of the local error
-  constexpr double kInterpolationTolerance = 1e-7;
+  // (rtol 1e-9: measured 3e-9 at the worst output)
+  constexpr double kInterpolationTolerance = 3e-8;
   CHECK(worst < kInterpolationTolerance);
 }
 

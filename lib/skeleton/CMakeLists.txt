@@ -6,4 +6,5 @@ myospace_module(skeleton
     muscle_torques.cpp
     skeleton_build.cpp
     simbody_function.cpp
+    spatial_transform_mobilizer.cpp
   DEPS myospace_model SimTKsimbody SimTKmath SimTKcommon)

@@ -6,26 +6,6 @@
 
 namespace myospace {
 
-SimbodyAxisFunction::SimbodyAxisFunction(Function function, int argument_size)
-    : m_function(std::move(function)), m_argument_size(argument_size) {
-  MYO_DEMAND(argument_size == 0 || argument_size == 1, "axis functions take 0 or 1 argument");
-}
-
-SimTK::Real SimbodyAxisFunction::calcValue(const SimTK::Vector& x) const {
-  MYO_ASSERT(x.size() == m_argument_size, "argument size");
-  return m_function.calcValue(m_argument_size == 0 ? 0.0 : x[0]);
-}
-
-SimTK::Real SimbodyAxisFunction::calcDerivative(const SimTK::Array_<int>& derivative_components,
-                                                const SimTK::Vector& x) const {
-  // a constant has no derivatives; with one argument every component index is 0
-  if (m_argument_size == 0) return 0.0;
-  const int order = static_cast<int>(derivative_components.size());
-  MYO_DEMAND(order >= 1 && order <= 2, "Simbody asked for a derivative order we do not provide");
-  const FunctionValue value = m_function.calcDerivatives(x[0]);
-  return order == 1 ? value.d1 : value.d2;
-}
-
 SimbodyCouplerFunction::SimbodyCouplerFunction(Function function)
     : m_function(std::move(function)) {}
 

@@ -4,9 +4,11 @@
 /// Joints map to Simbody mobilizers with the joint frames F (on the parent) and M (on the
 /// child) as the mobilizer's inboard and outboard frames: weld -> Weld, pin -> Pin (about
 /// z), slider -> Slider (along x), universal -> Universal, ball -> Ball (quaternion),
-/// planar -> Planar, free -> Free, custom -> FunctionBased (OpenSim CustomJoint: the six
-/// spatial axes rotation1..3, translation1..3; the joint's coordinates are its mobilities
-/// in Joint::coordinates order). Couplers are Constraint::CoordinateCoupler with
+/// planar -> Planar, free -> Free, custom -> SpatialTransformMobilizer, a
+/// MobilizedBody::Custom (OpenSim CustomJoint: the six spatial axes rotation1..3,
+/// translation1..3; the joint's coordinates are its mobilities in Joint::coordinates
+/// order; see spatial_transform_mobilizer.h for why not Simbody's FunctionBased).
+/// Couplers are Constraint::CoordinateCoupler with
 /// c = q_dependent - f(q_independent) (OpenSim CoordinateCouplerConstraint), welds
 /// Constraint::Weld, points Constraint::Ball. A locked coordinate is held at its default
 /// value by Constraint::PrescribedMotion (as OpenSim locks coordinates); a locked ball or
@@ -23,6 +25,7 @@
 
 #include "common/error.h"
 #include "skeleton/simbody_function.h"
+#include "skeleton/spatial_transform_mobilizer.h"
 #include "skeleton/skeleton_impl.h"
 
 namespace myospace {
@@ -72,61 +75,6 @@ void mobilizerSlot(JointKind kind, int k, int& mobilizer_q, int& mobilizer_u) {
     mobilizer_q = k < 3 ? -1 : k + 1;  // quaternion (4 q), then x, y, z
   } else {
     mobilizer_q = k;
-  }
-}
-
-/// A constant axis whose amount is zero does not move anything: its direction is free.
-bool axisIsDead(const SpatialAxis& axis) {
-  return axis.coordinate.empty() && axis.function.calcValue(0.0) == 0.0;
-}
-
-/// Makes the three axes of a rotation (or translation) triple pairwise independent, as
-/// Simbody's FunctionBased mobilizer requires (OpenSim's constructIndependentAxes). Live
-/// axes are kept; dead ones (no effect) get a direction independent of the others.
-/// @throws InputError when two live axes are parallel.
-void makeIndependentAxes(const Joint& joint, int first, std::array<SimTK::Vec3, 6>& axes) {
-  constexpr double kParallel = 1e-4;  // |a x b| below this: parallel (Simbody asserts 1e-5)
-  std::array<bool, 3> known{};
-  for (int i = 0; i < 3; ++i) {
-    const SpatialAxis& axis = joint.spatial[first + i];
-    known[i] = !axisIsDead(axis);
-    if (!known[i]) continue;
-    const double norm = axis.axis.norm();
-    if (!(norm > 0) || !std::isfinite(norm))
-      throw InputError(joint.source, elementName("joint", joint.name),
-                       "spatial axis " + std::to_string(first + i + 1) + " has no direction");
-    axes[first + i] = toSimTK(axis.axis / norm);
-  }
-  for (int i = 0; i < 3; ++i)
-    for (int j = i + 1; j < 3; ++j)
-      if (known[i] && known[j] && (axes[first + i] % axes[first + j]).norm() < kParallel)
-        throw InputError(joint.source, elementName("joint", joint.name),
-                         std::string(first == 0 ? "rotation" : "translation") + " axes " +
-                             std::to_string(i + 1) + " and " + std::to_string(j + 1) +
-                             " are parallel; Simbody needs independent axes");
-  // give each dead axis a direction independent of the known ones
-  for (int i = 0; i < 3; ++i) {
-    if (known[i]) continue;
-    std::array<SimTK::Vec3, 5> candidates;
-    int n = 0;
-    const SimTK::Vec3* others[2] = {nullptr, nullptr};
-    int num_others = 0;
-    for (int j = 0; j < 3; ++j)
-      if (j != i && known[j]) others[num_others++] = &axes[first + j];
-    if (num_others == 2) candidates[n++] = (*others[0] % *others[1]).normalize();
-    candidates[n++] = SimTK::Vec3(1, 0, 0);
-    candidates[n++] = SimTK::Vec3(0, 1, 0);
-    candidates[n++] = SimTK::Vec3(0, 0, 1);
-    for (int c = 0; c < n; ++c) {
-      bool independent = true;
-      for (int o = 0; o < num_others; ++o)
-        if ((candidates[c] % *others[o]).norm() < 0.1) independent = false;
-      if (independent) {
-        axes[first + i] = candidates[c];
-        break;
-      }
-    }
-    known[i] = true;
   }
 }
 
@@ -192,42 +140,37 @@ Skeleton::Impl::Impl(const Model& model_in)
                     .getMobilizedBodyIndex();
         break;
       case JointKind::Custom: {
-        // six spatial functions of the joint's coordinates (OpenSim SpatialTransform)
-        std::vector<const SimTK::Function*> functions(6);
-        std::vector<std::vector<int>> coordinate_indices(6);
-        std::array<SimTK::Vec3, 6> axes;
+        // the six spatial axes as functions of the joint's coordinates (its mobilities)
+        std::array<SpatialTransformMobilizer::Axis, 6> axes;
         std::vector<bool> used(joint.coordinates.size(), false);
         for (int i = 0; i < 6; ++i) {
           const SpatialAxis& axis = joint.spatial[i];
-          int argument_size = 0;
-          if (!axis.coordinate.empty()) {
-            int k = -1;
-            for (int c = 0; c < count; ++c)
-              if (joint.coordinates[c].name == axis.coordinate) k = c;
-            if (k < 0)
-              throw InputError(joint.source, element,
-                               "spatial axis " + std::to_string(i + 1) + " names coordinate \"" +
-                                   axis.coordinate + "\", which is not one of the joint's");
-            coordinate_indices[i] = {k};
-            used[k] = true;
-            argument_size = 1;
-          }
-          functions[i] = new SimbodyAxisFunction(axis.function, argument_size);
+          const double norm = axis.axis.norm();
+          if (!(norm > 0) || !std::isfinite(norm))
+            throw InputError(joint.source, element,
+                             "spatial axis " + std::to_string(i + 1) + " has no direction");
+          axes[i].direction = toSimTK(axis.axis / norm);
+          axes[i].function = axis.function;
+          if (axis.coordinate.empty()) continue;
+          for (int c = 0; c < count; ++c)
+            if (joint.coordinates[c].name == axis.coordinate) axes[i].mobility = c;
+          if (axes[i].mobility < 0)
+            throw InputError(joint.source, element,
+                             "spatial axis " + std::to_string(i + 1) + " names coordinate \"" +
+                                 axis.coordinate + "\", which is not one of the joint's");
+          used[axes[i].mobility] = true;
         }
-        makeIndependentAxes(joint, 0, axes);
-        makeIndependentAxes(joint, 3, axes);
         for (int c = 0; c < count; ++c)
           if (!used[c])
             throw InputError(joint.coordinates[c].source,
                              elementName("coordinate", joint.coordinates[c].name),
                              "no spatial axis of custom joint \"" + joint.name +
                                  "\" uses it (its mass matrix column would vanish)");
-        // the model gives a custom joint 1 to 6 coordinates; the mobilizer owns the functions
         MYO_DEMAND(count >= 1 && count <= 6, "custom joint coordinate count not validated");
-        index = SimTK::MobilizedBody::FunctionBased(
-                    parent_mobod, X_PF, body_info, X_BM, count, functions, coordinate_indices,
-                    std::vector<SimTK::Vec3>(axes.begin(), axes.end()))
+        auto* mobilizer = new SpatialTransformMobilizer(matter, count, axes);  // owned by Simbody
+        index = SimTK::MobilizedBody::Custom(parent_mobod, mobilizer, X_PF, body_info, X_BM)
                     .getMobilizedBodyIndex();
+        mobilizer->setMobilizedBodyIndex(index);
         break;
       }
     }

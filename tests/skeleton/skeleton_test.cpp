@@ -706,6 +706,16 @@ TEST_CASE("every joint kind builds and maps its coordinates as documented", "[sk
     const Vec3 m_origin_in_b = -bodyFixedXYZ(setup.M.orientation).transpose() * Vec3::Zero() + setup.M.position;
     CHECK((s.calcStationVelocity(1, m_origin_in_b) - bodyFixedXYZ(setup.F.orientation) * Vec3(1, 2, 3)).norm() < 1e-14);
   }
+  SECTION("custom: a constant rotation may be parallel to a driven one") {
+    std::array<SpatialAxis, 6> spatial;
+    spatial[0].axis = Vec3(0, 0, 1);
+    spatial[0].coordinate = "a";
+    spatial[1].axis = Vec3(0, 0, 1);
+    spatial[1].function = Function::constant(0.2);
+    for (int i = 2; i < 6; ++i) spatial[i].function = Function::constant(0.0);
+    Skeleton s = setup.build(JointKind::Custom, {makeCoordinate("a", M::Rotational, 0.5)}, &spatial);
+    checkPose(s.bodyPose(1), setup.expectedPose(rotationAbout(Vec3::UnitZ(), 0.7), Vec3::Zero()));
+  }
   SECTION("custom: OpenSim spatial transform, later rotation axes turn with earlier ones") {
     std::array<SpatialAxis, 6> spatial;
     spatial[0].axis = Vec3(0, 0, 1);
@@ -824,21 +834,6 @@ TEST_CASE("point forces act through J^T in forward dynamics and as generalized f
   CHECK((A * udot_free + b + g - tau).norm() < 1e-10 * (tau - g).norm());
 }
 
-TEST_CASE("what Simbody cannot represent is an InputError naming the element", "[skeleton]") {
-  using M = MotionType;
-  const OneJoint setup;
-  SECTION("parallel live rotation axes of a custom joint") {
-    std::array<SpatialAxis, 6> spatial;
-    spatial[0].axis = Vec3(0, 0, 1);
-    spatial[0].coordinate = "a";
-    spatial[1].axis = Vec3(0, 0, 1);
-    spatial[1].function = Function::constant(0.2);  // constant but non-zero: live
-    for (int i = 2; i < 6; ++i) spatial[i].function = Function::constant(0.0);
-    CHECK_THROWS_WITH(setup.build(JointKind::Custom, {makeCoordinate("a", M::Rotational)}, &spatial),
-                      Catch::Contains("<joint name=\"j\">") && Catch::Contains("parallel"));
-  }
-}
-
 TEST_CASE("a locked ball joint keeps its default rotation", "[skeleton]") {
   using M = MotionType;
   const OneJoint setup;
@@ -858,4 +853,84 @@ TEST_CASE("a locked ball joint keeps its default rotation", "[skeleton]") {
   CHECK(s.calcConstraintErrors().cwiseAbs().maxCoeff() > 1e-3);
   CHECK(s.project(1e-12));
   for (int c = 0; c < 3; ++c) CHECK(s.coordinateValue(c) == Approx(coordinates[c].default_value).margin(1e-10));
+}
+
+TEST_CASE("custom joint bias terms are exact for any assignment of coordinates to axes",
+          "[skeleton]") {
+  // Simbody's FunctionBased mobilizer got variants 1 and 3 wrong (0.77 rad/s^2 angular
+  // bias error at these speeds); see spatial_transform_mobilizer.h
+  constexpr double kStep = 1e-5;           // truncation ~h^2, round-off ~1e-16/h: ~1e-10
+  constexpr double kBiasTolerance = 1e-8;  // m/s^2, rad/s^2, N m
+
+  using M = MotionType;
+  const OneJoint setup;
+  for (int variant = 0; variant < 4; ++variant) {
+    std::array<SpatialAxis, 6> spatial;
+    spatial[0].axis = Vec3(0, 0, 1);
+    spatial[1].axis = Vec3(1, 0, 0);
+    spatial[2].axis = Vec3(0, 1, 0);
+    std::vector<Coordinate> coordinates;
+    if (variant == 0) {  // two rotations of one coordinate
+      spatial[0].coordinate = "a";
+      spatial[1].coordinate = "a";
+      spatial[1].function = Function::polynomial({0.5, 0.3, 0.0});
+      spatial[2].function = Function::constant(0.0);
+      coordinates = {makeCoordinate("a", M::Rotational, 0.4)};
+    } else if (variant == 1) {  // rotation1 by the second mobility
+      spatial[0].coordinate = "b";
+      spatial[1].coordinate = "a";
+      spatial[2].function = Function::constant(0.0);
+      coordinates = {makeCoordinate("a", M::Rotational, 0.4), makeCoordinate("b", M::Rotational, -0.3)};
+    } else if (variant == 3) {  // Holzbaur shoulder pattern: rotation3 = -rotation1's coordinate
+      spatial[0].coordinate = "a";
+      spatial[1].coordinate = "b";
+      spatial[2].coordinate = "a";
+      spatial[2].function = Function::linear(-1.0, 0.0);
+      coordinates = {makeCoordinate("a", M::Rotational, 0.4), makeCoordinate("b", M::Rotational, -0.3)};
+    } else {  // three rotations, natural order
+      spatial[0].coordinate = "a";
+      spatial[1].coordinate = "b";
+      spatial[2].coordinate = "c";
+      coordinates = {makeCoordinate("a", M::Rotational, 0.4), makeCoordinate("b", M::Rotational, -0.3),
+                     makeCoordinate("c", M::Rotational, 0.7)};
+    }
+    for (int i = 3; i < 6; ++i) spatial[i].function = Function::constant(0.0);
+    spatial[3].axis = Vec3(1, 0, 0);
+    spatial[4].axis = Vec3(0, 1, 0);
+    spatial[5].axis = Vec3(0, 0, 1);
+    Skeleton s = setup.build(JointKind::Custom, coordinates, &spatial);
+    const int nu = s.nu();
+    const VectorX q0 = s.defaultQ();
+    const VectorX u = VectorX::LinSpaced(nu, 0.7, -1.1);
+    const double h = kStep;
+    MatrixX Jp, Jm, Wp, Wm;
+    s.setState(q0 + h * u, u);
+    s.calcStationJacobian(1, Vec3(0.1, 0.2, 0.3), Jp);
+    s.calcBodyAngularJacobian(1, Wp);
+    s.setState(q0 - h * u, u);
+    s.calcStationJacobian(1, Vec3(0.1, 0.2, 0.3), Jm);
+    s.calcBodyAngularJacobian(1, Wm);
+    s.setState(q0, u);
+    const Vec3 fd = (Jp - Jm) * u / (2 * h), wfd = (Wp - Wm) * u / (2 * h);
+    INFO("variant " << variant);
+    CHECK((s.calcStationBiasAcceleration(1, Vec3(0.1, 0.2, 0.3)) - fd).norm() < kBiasTolerance);
+    CHECK((s.calcBodyAngularBiasAcceleration(1) - wfd).norm() < kBiasTolerance);
+    // Coriolis b against Christoffel symbols of central differences of A (nq = nu here)
+    std::vector<MatrixX> dA;
+    for (int k = 0; k < nu; ++k) {
+      MatrixX A_plus, A_minus;
+      s.setState(q0 + h * VectorX::Unit(nu, k), u);
+      s.calcMassMatrix(A_plus);
+      s.setState(q0 - h * VectorX::Unit(nu, k), u);
+      s.calcMassMatrix(A_minus);
+      dA.push_back((A_plus - A_minus) / (2 * h));
+    }
+    s.setState(q0, u);
+    VectorX b, b_expected = VectorX::Zero(nu);
+    s.calcCoriolis(b);
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nu; ++j)
+        for (int k = 0; k < nu; ++k) b_expected[i] += 0.5 * (dA[k](i, j) + dA[j](i, k) - dA[i](j, k)) * u[j] * u[k];
+    CHECK((b - b_expected).norm() < kBiasTolerance);
+  }
 }

@@ -1,7 +1,9 @@
 // Time per ActivationSolver::solve() at the paper's whole-body size (30 joints, 144
 // muscles; De Sapio et al. 2005, Sect. 6.2) and around it. Prints one line per case:
 // sizes, reachable or not, mean microseconds per solve, and the iteration counts.
-// Not part of the pass/fail suite.
+// Not part of the pass/fail suite. The machine's speed at the moment of the run is
+// printed first as the time of one 30 x 144 matrix-vector product (the solver's
+// dominant kernel), so figures from a loaded machine can be normalised.
 
 #include <chrono>
 #include <cstdio>
@@ -61,9 +63,23 @@ void run(int n, int r, int unactuated, double reach, int problems, std::mt19937&
               double(phase2) / solves, converged, solves);
 }
 
+double timeReferenceProduct() {
+  const MatrixX B = MatrixX::Random(30, 144);
+  VectorX x = VectorX::Random(144), y(30);
+  const int repeats = 20000;
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < repeats; ++k) {
+    y.noalias() = B * x;
+    x(k % 144) += 1e-12 * y(0);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / repeats;
+}
+
 }  // namespace
 
 int main() {
+  std::printf("reference: one 30 x 144 matrix-vector product takes %.2f us\n",
+              1e6 * timeReferenceProduct());
   std::mt19937 rng(2005);
   run(6, 20, 0, 1.0, 50, rng);
   run(12, 50, 0, 1.0, 50, rng);

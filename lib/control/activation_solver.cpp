@@ -53,6 +53,7 @@ ActivationSolver::ActivationSolver(int num_rows, int num_columns, ActivationSolv
   m_R.setZero(n, n);
   m_gradient.setZero(r);
   m_residual.setZero(n);
+  m_bound_rhs.setZero(n);
   m_column.setZero(n);
   m_qtb.setZero(n);
   m_z.setZero(n);
@@ -62,6 +63,7 @@ ActivationSolver::ActivationSolver(int num_rows, int num_columns, ActivationSolv
   m_scaled_lower.setZero(r);
   m_scaled_upper.setZero(r);
   m_target_z.setZero(r);
+  m_masked.setZero(r);
   m_L.setZero(n, n);
   m_lambda.setZero(n);
   m_rhs.setZero(n);
@@ -152,15 +154,10 @@ void ActivationSolver::removeColumnFromQr(int position) {
   m_free.erase(m_free.begin() + position);
 }
 
-void ActivationSolver::solveFreeLeastSquares(const MatrixX& K, const VectorX& target,
-                                             const VectorX& a) {
+void ActivationSolver::solveFreeLeastSquares() {
+  // z = R^-1 (Q^T b)_head, b = t - K_B a_B kept in m_bound_rhs
   const int m = static_cast<int>(m_free.size());
-  // right-hand side: the target minus the contribution of the bound variables
-  m_residual = target;
-  for (int j = 0; j < m_r; ++j)
-    if (m_bound[j] != Bound::Free && a(j) != 0) m_residual -= a(j) * K.col(j);
-  // z = R^-1 (Q^T b)_head
-  m_z.head(m).noalias() = m_Q.leftCols(m).transpose() * m_residual;
+  m_z.head(m).noalias() = m_Q.leftCols(m).transpose() * m_bound_rhs;
   m_R.topLeftCorner(m, m).triangularView<Eigen::Upper>().solveInPlace(m_z.head(m));
 }
 
@@ -179,13 +176,21 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
   }
   const double scale = m_torque_scale;
   const int max_iterations = m_options.max_iterations_factor * (m_r + m_n);
-  bool recompute_gradient = true;
+  // b = t - K_B a_B, updated as variables enter and leave the free set and recomputed
+  // before convergence is declared
+  auto recomputeBoundRhs = [&]() {
+    for (int j = 0; j < m_r; ++j) m_masked(j) = m_bound[j] == Bound::Free ? 0.0 : a(j);
+    m_bound_rhs = target;
+    m_bound_rhs.noalias() -= K * m_masked;
+  };
+  recomputeBoundRhs();
+  bool recompute_gradient = true, fresh = true;
 
   while (m_report.phase1_iterations < max_iterations) {
-    // negative gradient of |K a - t|^2 / 2
+    // negative gradient of |K a - t|^2 / 2 at r = b - K_F a_F
     if (recompute_gradient) {
-      m_residual = target;
-      m_residual.noalias() -= K * a;
+      m_residual = m_bound_rhs;
+      for (int j : m_free) m_residual -= a(j) * K.col(j);
       m_gradient.noalias() = K.transpose() * m_residual;
       recompute_gradient = false;
     }
@@ -203,8 +208,14 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
       }
     }
     if (entering < 0) {
-      m_report.converged = true;
-      return;
+      if (fresh) {
+        m_report.converged = true;
+        return;
+      }
+      // confirm on a residual free of accumulated updates
+      recomputeBoundRhs();
+      recompute_gradient = fresh = true;
+      continue;
     }
     if (!addColumnToQr(K, entering)) {
       m_rejected[entering] = 1;
@@ -213,12 +224,13 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
     const Bound entered_from = m_bound[entering];
     m_bound[entering] = Bound::Free;
     m_free.push_back(entering);
+    m_bound_rhs += a(entering) * K.col(entering);
     ++m_report.phase1_iterations;
 
     // least squares on the free set, stepping back to the box where it leaves it
     bool first = true;
     while (true) {
-      solveFreeLeastSquares(K, target, a);
+      solveFreeLeastSquares();
       const int m = static_cast<int>(m_free.size());
       if (first) {
         first = false;
@@ -228,6 +240,7 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
             (entered_from == Bound::Upper && z >= upper(entering))) {
           removeColumnFromQr(m - 1);
           m_bound[entering] = entered_from;
+          m_bound_rhs -= a(entering) * K.col(entering);
           m_rejected[entering] = 1;
           break;
         }
@@ -258,6 +271,7 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
       }
       std::fill(m_rejected.begin(), m_rejected.end(), 0);
       recompute_gradient = true;
+      fresh = false;
       if (blocking < 0) break;
       // variables that reached a bound leave the free set (from the back: positions shift)
       a(m_free[blocking]) = m_z(blocking) < lower(m_free[blocking]) ? lower(m_free[blocking])
@@ -273,6 +287,7 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
         } else {
           continue;
         }
+        m_bound_rhs -= a(j) * K.col(j);
         removeColumnFromQr(p);
       }
       ++m_report.phase1_iterations;
@@ -420,24 +435,31 @@ void ActivationSolver::solveMinimumEffort(const MatrixX& K, const VectorX& weigh
   const int max_iterations = m_options.max_iterations_factor * (m_r + m_n);
   auto rhs = m_rhs.head(rho);
   auto lambda = m_lambda.head(rho);
+  const auto B = m_B.topRows(rho);
+  // rhs = y - B_W z_W changes only when the working set does; it is updated then, and
+  // recomputed (with a refined solve) before optimality is declared
+  auto recomputeRhs = [&]() {
+    for (int j = 0; j < m_r; ++j) m_masked(j) = m_bound[j] == Bound::Free ? 0.0 : m_scaled(j);
+    rhs = m_y.head(rho);
+    rhs.noalias() -= B * m_masked;
+  };
+  recomputeRhs();
+  bool fresh = true;
   while (m_report.phase2_iterations < max_iterations) {
     // equality-constrained minimiser on the free set: z_F = B_F^T lambda with
-    // (B_F B_F^T) lambda = y - B_W z_W, plus one step of iterative refinement
-    rhs = m_y.head(rho);
-    for (int j = 0; j < m_r; ++j)
-      if (m_bound[j] != Bound::Free && m_scaled(j) != 0) rhs -= m_scaled(j) * m_B.col(j).head(rho);
+    // (B_F B_F^T) lambda = y - B_W z_W
     lambda = rhs;
     solveFreeGram(lambda);
-    for (int refine = 0; refine < 1; ++refine) {
+    if (fresh) {
+      // one step of iterative refinement
+      m_target_z.noalias() = B.transpose() * lambda;
+      for (int j = 0; j < m_r; ++j) m_masked(j) = m_bound[j] == Bound::Free ? m_target_z(j) : 0.0;
       m_work2.head(rho) = rhs;
-      for (int j : m_free) {
-        m_target_z(j) = m_B.col(j).head(rho).dot(lambda);
-        m_work2.head(rho) -= m_target_z(j) * m_B.col(j).head(rho);
-      }
+      m_work2.head(rho).noalias() -= B * m_masked;
       solveFreeGram(m_work2.head(rho));
       lambda += m_work2.head(rho);
     }
-    for (int j : m_free) m_target_z(j) = m_B.col(j).head(rho).dot(lambda);
+    m_target_z.noalias() = B.transpose() * lambda;  // B^T lambda: z* on F, and for nu on W
 
     // ratio test: how far towards it before a bound blocks
     double alpha = 1;
@@ -474,15 +496,20 @@ void ActivationSolver::solveMinimumEffort(const MatrixX& K, const VectorX& weigh
       if (static_cast<int>(m_free.size()) > rho) {
         m_bound[blocking] = at_lower ? Bound::Lower : Bound::Upper;
         m_free.erase(std::find(m_free.begin(), m_free.end(), blocking));
+        rhs -= m_scaled(blocking) * B.col(blocking);
         removed = m_updates_since_factor <= 2 * rho + 8 && downdateFreeGram(blocking);
         if (!removed) removed = factorFreeGram();
         if (!removed) {
           m_bound[blocking] = Bound::Free;
           m_free.push_back(blocking);
+          rhs += m_scaled(blocking) * B.col(blocking);
           factorFreeGram();
         }
       }
-      if (removed) continue;
+      if (removed) {
+        fresh = false;
+        continue;
+      }
       // A blocking bound is independent of the working set in exact arithmetic (Nocedal
       // & Wright 16.5), so one whose removal would leave B_F rank deficient was blocked
       // by a step that is only roundoff: stay here and let the multipliers decide.
@@ -496,7 +523,7 @@ void ActivationSolver::solveMinimumEffort(const MatrixX& K, const VectorX& weigh
     double worst = tolerance;
     for (int j = 0; j < m_r; ++j) {
       if (m_bound[j] != Bound::Lower && m_bound[j] != Bound::Upper) continue;
-      const double nu = m_scaled(j) - m_B.col(j).head(rho).dot(lambda);
+      const double nu = m_scaled(j) - m_target_z(j);
       const double violation = m_bound[j] == Bound::Lower ? -nu : nu;
       if (violation > worst) {
         worst = violation;
@@ -504,11 +531,18 @@ void ActivationSolver::solveMinimumEffort(const MatrixX& K, const VectorX& weigh
       }
     }
     if (leaving < 0) {
-      m_report.converged = true;
-      break;
+      if (fresh) {
+        m_report.converged = true;
+        break;
+      }
+      recomputeRhs();
+      fresh = true;
+      continue;
     }
     m_bound[leaving] = Bound::Free;
     m_free.push_back(leaving);
+    rhs += m_scaled(leaving) * B.col(leaving);
+    fresh = false;
     if (m_updates_since_factor > 2 * rho + 8)
       factorFreeGram();
     else

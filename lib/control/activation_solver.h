@@ -120,7 +120,7 @@ class ActivationSolver {
                                 const VectorX& upper, VectorX& a);
   bool addColumnToQr(const MatrixX& K, int column);
   void removeColumnFromQr(int position);
-  void solveFreeLeastSquares(const MatrixX& K, const VectorX& target, const VectorX& a);
+  void solveFreeLeastSquares();
   // phase 2: minimum weighted effort on the fibre of y* = K a
   void solveMinimumEffort(const MatrixX& K, const VectorX& weights, const VectorX& lower,
                           const VectorX& upper, VectorX& a);
@@ -144,7 +144,8 @@ class ActivationSolver {
   MatrixX m_Q;                    // n x n orthogonal, K_F = Q R
   MatrixX m_R;                    // n x n, leading m x m upper triangle in use
   VectorX m_gradient;             // r, K^T (t - K a)
-  VectorX m_residual;             // n
+  VectorX m_residual;             // n, t - K a
+  VectorX m_bound_rhs;            // n, t - K_B a_B (B: the variables on bounds)
   VectorX m_column;               // n
   VectorX m_qtb;                  // n
   VectorX m_z;                    // n, least-squares solution on the free set
@@ -153,7 +154,8 @@ class ActivationSolver {
   VectorX m_y;                    // rho, B z at the phase-1 point
   VectorX m_scaled;               // r, z = sqrt(w) a
   VectorX m_scaled_lower, m_scaled_upper;  // r
-  VectorX m_target_z;             // r, EQP solution (free entries)
+  VectorX m_target_z;             // r, B^T lambda: the EQP solution on the free entries
+  VectorX m_masked;               // r, a or z with the free (or bound) entries zeroed
   MatrixX m_L;                    // n x n, lower Cholesky factor of B_F B_F^T
   VectorX m_lambda, m_rhs, m_work, m_work2;  // n
   VectorX m_multipliers;          // n, lambda of K a = y*

@@ -12,5 +12,7 @@ namespace myospace::tools {
 
 void registerInspectCommand(CLI::App& app, std::function<int()>& action);
 void registerRunCommand(CLI::App& app, std::function<int()>& action);
+void registerConvertCommand(CLI::App& app, std::function<int()>& action);
+void registerValidateCommand(CLI::App& app, std::function<int()>& action);
 
 }  // namespace myospace::tools

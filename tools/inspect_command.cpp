@@ -20,7 +20,9 @@ namespace myospace::tools {
 namespace {
 
 struct InspectOptions {
-  std::string model_path;
+  std::vector<std::string> model_files;
+  bool lenient = false;
+  bool ignore_wrapping = false;
   std::string moment_arm_coordinate;
   std::vector<std::string> at;
   std::string output;
@@ -119,7 +121,10 @@ void printSummary(const Model& model, std::ostream& out) {
 }
 
 int runInspect(const InspectOptions& options) {
-  const Model model = loadModel(options.model_path);
+  ConvertOptions convert;
+  convert.lenient = options.lenient;
+  convert.ignore_wrapping = options.ignore_wrapping;
+  const Model model = loadModel(options.model_files, convert);
   if (options.moment_arm_coordinate.empty()) {
     printSummary(model, std::cout);
     return 0;
@@ -136,7 +141,13 @@ void registerInspectCommand(CLI::App& app, std::function<int()>& action) {
       "inspect",
       "Print a model's summary (bodies, joints, coordinates with ranges, constraints, "
       "muscles, stations), or with --moment-arms a CSV of muscle lengths and moment arms.");
-  cmd->add_option("model", options->model_path, "Model file (native .xml)")->required();
+  cmd->add_option("model", options->model_files,
+                  "Model: a native .xml, an OpenSim .osim, or a SIMM .jnt with an optional .msl")
+      ->required();
+  cmd->add_flag("--lenient", options->lenient,
+                "Convert what can be converted; list what was left out as warnings");
+  cmd->add_flag("--ignore-wrapping", options->ignore_wrapping,
+                "Drop wrap objects from muscle paths (warned), for --moment-arms");
   cmd->add_option("--moment-arms", options->moment_arm_coordinate,
                   "Sweep this coordinate over its range and write, for every muscle crossing "
                   "it, M.length (m) and M.moment_arm (m or N per N), as CSV");

@@ -1,6 +1,7 @@
 #include "tools/model_loading.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -12,28 +13,32 @@
 #include "skeleton/skeleton.h"
 
 namespace myospace::tools {
-namespace {
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-}  // namespace
-
-Model loadModel(const std::string& path, const SourceLocation& named_at) {
-  if (!endsWith(path, ".xml"))
-    throw InputError(named_at, "<model file=\"" + path + "\">",
-                     "unknown model file type; myospace reads native models (.xml)");
+Model loadModel(const std::vector<std::string>& files, const ConvertOptions& options,
+                const SourceLocation& named_at) {
+  ConversionReport report;
   try {
-    return readModelXml(path);
+    Model model = loadModelFiles(files, options, &report);
+    for (const std::string& w : report.warnings) std::fprintf(stderr, "myospace: warning: %s\n", w.c_str());
+    return model;
   } catch (const InputError& e) {
     if (named_at.file.empty()) throw;
-    // a missing model file is the scenario's error: name the scenario line too
+    // a model file that cannot be opened is the scenario's error: name its line too
     const std::string message = e.what();
-    if (message.find("cannot open") != std::string::npos)
-      throw InputError(named_at, "<model file=\"" + path + "\">", message);
+    if (message.find("cannot open") != std::string::npos || message.find("cannot read model") != std::string::npos)
+      throw InputError(named_at, "<model file=\"" + files.front() + "\">", message);
     throw;
   }
+}
+
+Model loadScenarioModel(const Scenario& scenario, bool ignore_wrapping) {
+  std::vector<std::string> files{scenario.model_file};
+  if (!scenario.model_muscle_file.empty()) files.push_back(scenario.model_muscle_file);
+  ConvertOptions options;
+  options.lenient = scenario.model_lenient;
+  options.ignore_wrapping = ignore_wrapping || scenario.model_ignore_wrapping;
+  Model model = loadModel(files, options, scenario.model_source);
+  requireNoWrapping(model);
+  return model;
 }
 
 int writeMomentArmTable(const Model& model, const std::string& coordinate_name,

@@ -1,17 +1,26 @@
 #pragma once
-// Loading a model for the command line by file type, and the moment-arm table of
-// `inspect --moment-arms`.
+// Loading a model for the command line by file type (native .xml, OpenSim .osim, SIMM
+// .jnt with an optional .msl), and the moment-arm table of `inspect --moment-arms`.
 
 #include <string>
 #include <vector>
 
+#include "convert/convert.h"
 #include "model/model.h"
+#include "model/scenario.h"
 
 namespace myospace::tools {
 
-/// Reads a model: native .xml. @throws InputError for an unknown file type or bad model.
-/// `named_at` is where the path was given (a scenario's <model> line), for messages.
-Model loadModel(const std::string& path, const SourceLocation& named_at = {});
+/// Reads or converts a model from its file(s); conversion warnings go to stderr.
+/// `named_at` is where the files were named (a scenario's <model> line), for messages.
+/// @throws InputError for an unknown file type or a bad model.
+Model loadModel(const std::vector<std::string>& files, const ConvertOptions& options,
+                const SourceLocation& named_at = {});
+
+/// The model a scenario names, converted in memory when it is not native; a model with
+/// wrapping is refused (naming the wrap) unless the scenario or `ignore_wrapping` says
+/// to drop it.
+Model loadScenarioModel(const Scenario& scenario, bool ignore_wrapping);
 
 /// Writes the CSV of `inspect --moment-arms`: column `COORD`, then `M.length` and
 /// `M.moment_arm` for every muscle M crossing it. `at` holds "coord=value" settings for

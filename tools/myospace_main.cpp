@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   myospace::tools::registerInspectCommand(app, action);
   myospace::tools::registerRunCommand(app, action);
+  myospace::tools::registerConvertCommand(app, action);
+  myospace::tools::registerValidateCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -23,6 +23,7 @@ struct RunOptions {
   std::string output;
   std::string format;
   bool quiet = false;
+  bool ignore_wrapping = false;
 };
 
 // one progress line, redrawn in place
@@ -41,7 +42,7 @@ int runScenario(const RunOptions& options) {
   Scenario scenario = readScenarioXml(options.scenario_path);
   if (!options.output.empty()) scenario.output.file = options.output;
   if (!options.format.empty()) scenario.output.format = options.format;
-  const Model model = loadModel(scenario.model_file, scenario.model_source);
+  const Model model = loadScenarioModel(scenario, options.ignore_wrapping);
   Simulation simulation(model, scenario);
 
   const bool terminal = !options.quiet && ::isatty(STDERR_FILENO);
@@ -80,6 +81,9 @@ void registerRunCommand(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--format", options->format, "Output format: csv (default) or sto (OpenSim storage)")
       ->check(CLI::IsMember({"csv", "sto"}));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary line");
+  cmd->add_flag("--ignore-wrapping", options->ignore_wrapping,
+                "Run a model with wrap objects by dropping its wrapping (warned); without it such "
+                "a model is refused, since simulation does not wrap yet");
   cmd->callback([&action, options] { action = [options] { return runScenario(*options); }; });
 }
 

@@ -167,8 +167,11 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
 
   const auto model = root.optionalChild("model");
   if (!model) root.fail("missing <model file=\"...\"/>");
-  model->allowAttributes({"file"});
+  model->allowAttributes({"file", "muscle_file", "lenient", "ignore_wrapping"});
   scenario.model_file = resolvePath(base, model->requireString("file"));
+  if (model->has("muscle_file")) scenario.model_muscle_file = resolvePath(base, model->requireString("muscle_file"));
+  scenario.model_lenient = model->boolean("lenient", false);
+  scenario.model_ignore_wrapping = model->boolean("ignore_wrapping", false);
   scenario.model_source = model->where();
 
   if (const auto time = root.optionalChild("time")) {

@@ -112,12 +112,10 @@ void Skeleton::calcMassMatrix(MatrixX& A) const {
 void Skeleton::calcCoriolis(VectorX& b) const {
   const Impl& impl = *m_impl;
   const SimTK::State& state = impl.realize(SimTK::Stage::Velocity);
-  // inverse dynamics at u_dot = 0 with no applied force: residual = b(q,u)
-  const SimTK::Vector no_mobility_forces;
-  const SimTK::Vector_<SimTK::SpatialVec> no_body_forces;
-  const SimTK::Vector zero_udot;
-  impl.matter.calcResidualForceIgnoringConstraints(state, no_mobility_forces, no_body_forces,
-                                                   zero_udot, impl.u_scratch);
+  // inverse dynamics at u_dot = 0 with no applied force: residual = b(q,u) (sized zero
+  // vectors: Simbody allocates fewer temporaries than for empty ones)
+  impl.matter.calcResidualForceIgnoringConstraints(state, impl.zero_u, impl.zero_body_forces,
+                                                   impl.zero_u, impl.u_scratch);
   impl.copyU(impl.u_scratch, b);
 }
 

@@ -19,6 +19,25 @@
 /// (+ constraint forces), Eq 1 of the paper, with g the generalized gravity *load*
 /// (so that g = -J^T m*gravity).
 ///
+/// Constraints: coordinate couplers (dependent - f(independent) = 0), welds (6 equations),
+/// points (3) and locks: a locked scalar coordinate is held at its default value (1
+/// equation, Simbody PrescribedMotion, as OpenSim locks); a locked ball or free rotation,
+/// all three coordinates together, keeps its default orientation (3 equations). A
+/// coordinate's `clamped` range is not enforced by the dynamics (as in OpenSim, where it
+/// limits what a user or an assembly sets): it is information for the caller.
+///
+/// Custom joints follow OpenSim's CustomJoint (rotation1..3 body-fixed, translations in
+/// F), with exact bias terms for any assignment of coordinates to axes (see
+/// spatial_transform_mobilizer.h).
+///
+/// Evaluation is lazy: each query realizes the working state to the Simbody stage it
+/// needs (Position: poses, A, g, Jacobians, constraint errors; Velocity: b, velocities,
+/// bias accelerations, q_dot; Dynamics: energy; Acceleration: calcAccelerations) and
+/// later queries at the same state reuse it; setState() invalidates Position and above,
+/// setSpeeds() Velocity and above. Our code allocates nothing per query once the output
+/// vectors have their size; Simbody's operators allocate a few internal temporaries
+/// (realizing the stages themselves does not).
+///
 /// One Skeleton holds one working Simbody state: a Skeleton is per-simulation and not
 /// thread-safe; two Skeletons never affect each other.
 
@@ -62,7 +81,7 @@ class Skeleton {
   /// the angular velocity component about the F axis x, y or z.
   int coordinateQIndex(int coordinate) const;
   int coordinateUIndex(int coordinate) const;
-  /// Number of constraint equations (position level).
+  /// Number of constraint equations (position level; locks included).
   int numConstraintEquations() const;
 
   /// q and u from the coordinates' default values and speeds (ball/free: the X-Y-Z
@@ -77,8 +96,11 @@ class Skeleton {
   void setSpeeds(const VectorX& u);
   const VectorX& q() const;
   const VectorX& u() const;
-  /// Value of a scalar model coordinate at the working state (rad or m) and its speed.
+  /// Value of a model coordinate at the working state (rad or m). For a ball or free
+  /// rotation: that component of the body-fixed X-Y-Z angles of the quaternion.
   double coordinateValue(int coordinate) const;
+  /// Speed of a model coordinate (rad/s or m/s): u[coordinateUIndex(coordinate)]; for a
+  /// ball or free rotation the angular velocity component (not an angle rate).
   double coordinateSpeed(int coordinate) const;
 
   // ---- dynamics at the working state (all in u space) ----
@@ -91,7 +113,10 @@ class Skeleton {
   /// x = A^-1 v by Simbody's O(n) operator (no explicit matrix).
   void multiplyByMassMatrixInverse(const VectorX& v, VectorX& x) const;
   /// Forward dynamics: u_dot under applied generalized forces tau (size nu) and point
-  /// forces, with gravity, Coriolis, and constraint forces (couplers, welds, points).
+  /// forces, with gravity, Coriolis, and constraint forces (couplers, welds, points,
+  /// locks). The applied forces are kept in the working Simbody state (a
+  /// Force::DiscreteForces element) until the next call.
+  /// @throws SimulationError if Simbody cannot solve for the constraint forces.
   void calcAccelerations(const VectorX& tau, const std::vector<PointForce>& forces,
                          VectorX& udot) const;
   /// q_dot from u at the working state (size nq).
@@ -121,7 +146,9 @@ class Skeleton {
   double totalMass() const;
 
   // ---- constraints ----
-  /// Position constraint errors (size numConstraintEquations()).
+  /// Position constraint errors (size numConstraintEquations()), in the order couplers,
+  /// welds, points, then locks (model coordinate order); units of each equation's own
+  /// (m, rad, or the coupler's dependent coordinate).
   VectorX calcConstraintErrors() const;
   /// Projects the working q, then u, onto the constraint manifold (also normalises
   /// quaternions). Returns true if anything changed. @throws SimulationError on failure.

@@ -331,6 +331,10 @@ Skeleton::Impl::Impl(const Model& model_in)
   one_spatial.resize(1);
   one_body.resize(1);
   one_station.resize(1);
+  zero_u.resize(num_u);
+  zero_u.setToZero();
+  zero_body_forces.resize(num_bodies);
+  zero_body_forces.setToZero();
   mobility_scratch.setToZero();
   body_scratch.setToZero();
   applied_forces.setAllMobilityForces(state, mobility_scratch);

@@ -52,6 +52,8 @@ struct Skeleton::Impl {
 
   // scratch, sized once so that repeated queries do not allocate
   mutable SimTK::Vector mobility_scratch, u_scratch;
+  SimTK::Vector zero_u;
+  SimTK::Vector_<SimTK::SpatialVec> zero_body_forces;
   mutable SimTK::Vector_<SimTK::SpatialVec> body_scratch;
   mutable SimTK::Matrix matrix_scratch;
   mutable SimTK::Vector_<SimTK::Vec3> mass_center_bias, one_vec3;

@@ -209,6 +209,26 @@ OdeStatus MusculoskeletalPlant::project(double /*t*/, const ConstVectorRef& y, V
   return OdeStatus::Ok;
 }
 
+JacobianPattern MusculoskeletalPlant::getJacobianPattern() const {
+  const PlantLayout& L = m_layout;
+  const int nqu = L.nq + L.nu;
+  JacobianPattern pattern(L.size());
+  // q' = N(q) u: on q (quaternions) and u
+  pattern.addBlock(L.q_begin(), L.nq, 0, nqu);
+  // u': forward dynamics sees every state through the muscle forces
+  pattern.addBlock(L.u_begin(), L.nu, 0, L.size());
+  // a_i' = f(a_i, u_i): activations do not depend on q
+  for (int i = 0; i < L.num_muscles; ++i) pattern.add(L.a_begin() + i, L.a_begin() + i);
+  // l_M' of muscle i: its path (q, u), its activation and its own fibre length
+  for (int k = 0; k < L.num_elastic; ++k) {
+    const int row = L.lm_begin() + k;
+    pattern.addBlock(row, 1, 0, nqu);
+    pattern.add(row, L.a_begin() + elasticMuscles()[k]);
+    pattern.add(row, row);
+  }
+  return pattern;
+}
+
 OdeStatus MusculoskeletalPlant::calcJacobian(double t, const ConstVectorRef& y, const ConstVectorRef& fy,
                                              MatrixRef jacobian) {
   const PlantLayout& L = m_layout;

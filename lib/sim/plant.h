@@ -104,6 +104,9 @@ class MusculoskeletalPlant : public OdeSystem {
   bool hasProjection() const override { return m_needs_projection; }
   OdeStatus project(double t, const ConstVectorRef& y, VectorRef correction, double tolerance,
                     VectorRef error) override;
+  bool hasJacobianPattern() const override { return true; }
+  /// q' <- (q, u); u' <- everything; a_i' <- a_i; l_M,i' <- (q, u, a_i, l_M,i).
+  JacobianPattern getJacobianPattern() const override;
   bool hasJacobian() const override { return true; }
   OdeStatus calcJacobian(double t, const ConstVectorRef& y, const ConstVectorRef& fy,
                          MatrixRef jacobian) override;

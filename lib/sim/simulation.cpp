@@ -179,7 +179,17 @@ struct Simulation::Impl {
     c.absolute_tolerances = s.absolute_tolerance * plant.toleranceScale();
     c.max_step = s.max_step;
     c.max_steps = 100000;
-    c.jacobian = s.jacobian == "dense" ? JacobianMethod::CvodeDifferenceQuotient : JacobianMethod::Analytic;
+    // "grouped": the plant's structured Jacobian with KLU on its sparsity pattern (the
+    // dense LU dominates the cost beyond ~100 states); "dense": CVODE's own difference
+    // quotient and dense LU, the baseline.
+    if (s.jacobian == "dense") {
+      c.jacobian = JacobianMethod::CvodeDifferenceQuotient;
+      c.linear_solver = LinearSolverKind::Dense;
+    } else {
+      c.jacobian = JacobianMethod::Analytic;
+      c.linear_solver = CvodeIntegrator::isSparseKluAvailable() ? LinearSolverKind::SparseKlu
+                                                                  : LinearSolverKind::Dense;
+    }
     return c;
   }
 };

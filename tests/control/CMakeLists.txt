@@ -4,3 +4,5 @@ myospace_test(control_activation_solver_test SOURCES activation_solver_test.cpp 
 myospace_test(control_allocation_test SOURCES control_allocation_test.cpp allocation_counter.cpp
               DEPS myospace_control)
 myospace_test(control_excitation_synthesis_test SOURCES excitation_synthesis_test.cpp DEPS myospace_control)
+myospace_test(control_operational_space_test SOURCES operational_space_test.cpp control_test_models.cpp
+              DEPS myospace_control)

@@ -10,11 +10,12 @@
 // Timings are CPU time of this thread (steady under load from other processes) and the
 // best of several repetitions. A program, not a test: it prints figures and exits 0.
 //
-// Usage: plant_bench [--quick]   (--quick: only N = 3, 10 and M = 6, 36)
+// Usage: plant_bench [--quick | N M]   (--quick: only N = 3, 10 and M = 6, 36; N M: one model)
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <string>
@@ -123,6 +124,7 @@ RunFigures runFeedForward(const Model& model, double rtol, double excitation) {
   s.output.muscles = false;
   s.output.stations = false;
   s.default_excitation = Signal::constant(excitation);
+  if (std::getenv("PLANT_BENCH_DENSE")) s.integrator.jacobian = "dense";
   Simulation simulation(model, s);
   const double t0 = cpuSeconds();
   const Trajectory t = simulation.run();
@@ -131,6 +133,9 @@ RunFigures runFeedForward(const Model& model, double rtol, double excitation) {
   f.steps = simulation.statistics().steps;
   f.rhs = simulation.statistics().rhs_evaluations + simulation.statistics().jacobian_rhs_evaluations;
   f.complete = t.complete;
+  if (std::getenv("PLANT_BENCH_VERBOSE"))
+    std::fprintf(stderr, "  [%s rtol %g excitation %g] %s\n", model.name().c_str(), rtol, excitation,
+                 simulation.statistics().summary().c_str());
   return f;
 }
 
@@ -138,8 +143,12 @@ RunFigures runFeedForward(const Model& model, double rtol, double excitation) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  const std::vector<int> link_counts = quick ? std::vector<int>{3, 10} : std::vector<int>{3, 10, 30};
-  const std::vector<int> muscle_counts = quick ? std::vector<int>{6, 36} : std::vector<int>{6, 36, 144};
+  std::vector<int> link_counts = quick ? std::vector<int>{3, 10} : std::vector<int>{3, 10, 30};
+  std::vector<int> muscle_counts = quick ? std::vector<int>{6, 36} : std::vector<int>{6, 36, 144};
+  if (argc == 3) {
+    link_counts = {std::atoi(argv[1])};
+    muscle_counts = {std::atoi(argv[2])};
+  }
   std::printf("myospace plant benchmark (CPU time of one thread; best of 5)\n\n");
   std::printf("%4s %4s %5s | %8s %9s | %7s %7s %7s | %9s %9s | %8s %6s %7s | %8s %6s %7s | %6s %6s\n", "N",
               "M", "n", "rhs_us", "rhs/s", "rbd_us", "path_us", "musc_us", "jac_us", "dense_us", "s/s@1e-4",

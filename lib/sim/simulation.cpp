@@ -187,6 +187,10 @@ struct Simulation::Impl {
       c.linear_solver = LinearSolverKind::Dense;
     } else {
       c.jacobian = JacobianMethod::Analytic;
+      // a Jacobian costs nq + nu right-hand sides: reuse it longer (refactoring
+      // I - gamma J with the current gamma in between)
+      c.jacobian_update_interval = 200;
+      c.max_gamma_change = 1.0;
       c.linear_solver = CvodeIntegrator::isSparseKluAvailable() ? LinearSolverKind::SparseKlu
                                                                   : LinearSolverKind::Dense;
     }

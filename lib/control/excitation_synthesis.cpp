@@ -75,25 +75,33 @@ double findRoot(const F& f, double lo, double hi) {
   return b;
 }
 
-double paperRisingTimeConstant(const ActivationDynamics& dyn, double u) {
+double paperRisingTimeConstant(const ActivationModel& dyn, double u) {
   return (dyn.activation_time_constant - dyn.deactivation_time_constant) * u +
          dyn.deactivation_time_constant;  // Eq 5, u >= a
 }
 
-void demandValid(const ActivationDynamics& dyn) {
+void demandValid(const ActivationModel& dyn) {
   MYO_DEMAND(dyn.activation_time_constant > 0 && dyn.deactivation_time_constant > 0,
              "activation time constants must be > 0");
+  MYO_DEMAND(dyn.minimum_activation >= 0 && dyn.minimum_activation < 1,
+             "minimum activation must be in [0, 1)");
+}
+
+// the plant's clamp of u and a (lib/muscle/activation_dynamics.h)
+double clampToRange(const ActivationModel& dyn, double value) {
+  return std::clamp(value, dyn.minimum_activation, 1.0);
 }
 
 }  // namespace
 
-ActivationDynamics ActivationDynamics::of(const MuscleParameters& parameters) {
+ActivationModel ActivationModel::of(const MuscleParameters& parameters) {
   return {parameters.activation_law, parameters.activation_time_constant,
-          parameters.deactivation_time_constant};
+          parameters.deactivation_time_constant, parameters.minimum_activation};
 }
 
-double calcActivationRate(const ActivationDynamics& dyn, double u, double a) {
+double calcActivationRate(const ActivationModel& dyn, double excitation, double activation) {
   demandValid(dyn);
+  const double u = clampToRange(dyn, excitation), a = clampToRange(dyn, activation);
   double tau = 0;
   switch (dyn.law) {
     case ActivationLaw::Paper2005:  // Eq 5
@@ -107,8 +115,10 @@ double calcActivationRate(const ActivationDynamics& dyn, double u, double a) {
   return (u - a) / tau;  // Eq 4
 }
 
-double calcActivationAfter(const ActivationDynamics& dyn, double u, double a0, double period) {
+double calcActivationAfter(const ActivationModel& dyn, double excitation, double activation,
+                           double period) {
   demandValid(dyn);
+  const double u = clampToRange(dyn, excitation), a0 = clampToRange(dyn, activation);
   MYO_DEMAND(period >= 0, "calcActivationAfter: period must be >= 0");
   if (u == a0 || period == 0) return a0;
   const bool rising = u > a0;
@@ -132,13 +142,16 @@ double calcActivationAfter(const ActivationDynamics& dyn, double u, double a0, d
   return findRoot(phi, u, a0);
 }
 
-ExcitationResult calcExcitation(const ActivationDynamics& dyn, double a0, double a_d,
-                                double period) {
+ExcitationResult calcExcitation(const ActivationModel& dyn, double activation,
+                                double desired_activation, double period) {
   demandValid(dyn);
   MYO_DEMAND(period > 0, "calcExcitation: period must be > 0");
-  MYO_DEMAND(a0 >= 0 && a0 <= 1 && a_d >= 0 && a_d <= 1,
+  MYO_DEMAND(activation >= 0 && activation <= 1 && desired_activation >= 0 && desired_activation <= 1,
              "calcExcitation: activations must be in [0, 1]");
+  const double a0 = clampToRange(dyn, activation), a_d = desired_activation;
+  const double u_min = dyn.minimum_activation;
   if (a_d == a0) return {a0, false};
+  if (a_d < u_min) return {u_min, true};
   const bool rising = a_d > a0;
   const double c = kThelenC, k = kThelenK;
 
@@ -147,7 +160,7 @@ ExcitationResult calcExcitation(const ActivationDynamics& dyn, double a0, double
       // closed form on the tau_d branch
       const double E = std::exp(-period / dyn.deactivation_time_constant);
       const double u = (a_d - a0 * E) / (1 - E);
-      if (u < 0) return {0.0, true};
+      if (u < u_min) return {u_min, true};
       return {u, false};
     }
     // a(T; u) - a_d rises with u on [a_d, 1]
@@ -168,11 +181,11 @@ ExcitationResult calcExcitation(const ActivationDynamics& dyn, double a0, double
     return (a_d - u) * (c + k * a0) * std::exp((c + k * u) * period / dyn.deactivation_time_constant) -
            (a0 - u) * (c + k * a_d);
   };
-  if (psi_d(0.0) < 0) return {0.0, true};
-  return {findRoot(psi_d, 0.0, a_d), false};
+  if (psi_d(u_min) < 0) return {u_min, true};
+  return {findRoot(psi_d, u_min, a_d), false};
 }
 
-int calcExcitations(const std::vector<ActivationDynamics>& dynamics, const VectorX& activation,
+int calcExcitations(const std::vector<ActivationModel>& dynamics, const VectorX& activation,
                     const VectorX& desired_activation, double period, VectorX& excitation) {
   const int r = static_cast<int>(dynamics.size());
   MYO_DEMAND(activation.size() == r && desired_activation.size() == r,

@@ -3,6 +3,8 @@
 
 #include "control/excitation_synthesis.h"
 
+#include "muscle/activation_dynamics.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -38,8 +40,8 @@ double integrate(ActivationLaw law, double tau_a, double tau_d, double u, double
 }  // namespace
 
 TEST_CASE("activation rates match Eq 4-5 and Thelen's law at hand-computed points") {
-  const ActivationDynamics paper{ActivationLaw::Paper2005, 0.01, 0.04};
-  const ActivationDynamics thelen{ActivationLaw::Thelen2003, 0.01, 0.04};
+  const ActivationModel paper{ActivationLaw::Paper2005, 0.01, 0.04};
+  const ActivationModel thelen{ActivationLaw::Thelen2003, 0.01, 0.04};
   // full excitation from rest: Eq 5 gives tau = tau_a; Thelen tau_a (0.5 + 0) = 5 ms
   CHECK(calcActivationRate(paper, 1.0, 0.0) == Approx(100.0));
   CHECK(calcActivationRate(thelen, 1.0, 0.0) == Approx(200.0));
@@ -55,7 +57,7 @@ TEST_CASE("activation after a constant excitation agrees with integrating the OD
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (ActivationLaw law : {ActivationLaw::Paper2005, ActivationLaw::Thelen2003}) {
     for (int trial = 0; trial < 40; ++trial) {
-      const ActivationDynamics dyn{law, 0.005 + 0.02 * unit(rng), 0.02 + 0.04 * unit(rng)};
+      const ActivationModel dyn{law, 0.005 + 0.02 * unit(rng), 0.02 + 0.04 * unit(rng)};
       const double u = unit(rng), a0 = unit(rng), T = 0.001 + 0.019 * unit(rng);
       INFO("law " << int(law) << " u " << u << " a0 " << a0 << " T " << T);
       CHECK(calcActivationAfter(dyn, u, a0, T) ==
@@ -73,7 +75,7 @@ TEST_CASE("the synthesised excitation reaches the desired activation at the peri
   for (ActivationLaw law : {ActivationLaw::Paper2005, ActivationLaw::Thelen2003}) {
     for (double T : {0.001, 0.005, 0.01, 0.02}) {
       for (int trial = 0; trial < 40; ++trial) {
-        const ActivationDynamics dyn{law, 0.01, 0.04};
+        const ActivationModel dyn{law, 0.01, 0.04};
         const double a0 = 0.01 + 0.98 * unit(rng);
         const double a_d = 0.01 + 0.98 * unit(rng);
         INFO("law " << int(law) << " T " << T << " a0 " << a0 << " a_d " << a_d);
@@ -115,7 +117,7 @@ TEST_CASE("Paper2005 deactivation inverts in closed form") {
 }
 
 TEST_CASE("excitations for many muscles count the saturated ones") {
-  const std::vector<ActivationDynamics> dyn(3, ActivationDynamics{ActivationLaw::Thelen2003, 0.01, 0.04});
+  const std::vector<ActivationModel> dyn(3, ActivationModel{ActivationLaw::Thelen2003, 0.01, 0.04});
   VectorX a(3), a_d(3), u;
   a << 0.1, 0.5, 0.9;
   a_d << 0.2, 0.5, 0.0;  // the last cannot reach 0 in finite time: saturates at u = 0
@@ -125,6 +127,36 @@ TEST_CASE("excitations for many muscles count the saturated ones") {
   CHECK(u(2) == 0.0);
   CHECK(integrate(ActivationLaw::Thelen2003, 0.01, 0.04, u(0), 0.1, 0.01) ==
         Approx(0.2).margin(kIntegrationTolerance));
+}
+
+}  // namespace myospace
+
+namespace myospace {
+
+TEST_CASE("the activation rate is the plant's (lib/muscle ActivationDynamics), a_min included") {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> unit(-0.05, 1.05);  // also outside [a_min, 1]
+  for (ActivationLaw law : {ActivationLaw::Paper2005, ActivationLaw::Thelen2003}) {
+    const ActivationDynamics plant(law, 0.012, 0.045, 0.02);
+    const ActivationModel model{law, 0.012, 0.045, 0.02};
+    for (int trial = 0; trial < 200; ++trial) {
+      const double u = unit(rng), a = unit(rng);
+      CHECK(calcActivationRate(model, u, a) ==
+            Approx(plant.calcActivationRate(a, u)).epsilon(1e-14).margin(1e-12));
+    }
+  }
+}
+
+TEST_CASE("excitations stay in [a_min, 1]; targets below a_min saturate there") {
+  const ActivationModel model{ActivationLaw::Thelen2003, 0.01, 0.04, 0.05};
+  const ExcitationResult below = calcExcitation(model, 0.3, 0.02, 0.01);
+  CHECK(below.saturated);
+  CHECK(below.excitation == 0.05);
+  // a reachable fall ends where it should, and its excitation is >= a_min
+  const ExcitationResult fall = calcExcitation(model, 0.3, 0.25, 0.01);
+  CHECK_FALSE(fall.saturated);
+  CHECK(fall.excitation >= 0.05);
+  CHECK(calcActivationAfter(model, fall.excitation, 0.3, 0.01) == Approx(0.25).margin(1e-12));
 }
 
 }  // namespace myospace

@@ -153,6 +153,156 @@ void readForces(const xml::Element& e, Scenario& scenario) {
   }
 }
 
+std::vector<int> readAxes(const xml::Element& e) {
+  const std::string text = e.string("axes", "x y z");
+  std::vector<int> axes;
+  std::string word;
+  for (size_t i = 0; i <= text.size(); ++i) {
+    if (i < text.size() && text[i] != ' ') {
+      word += text[i];
+      continue;
+    }
+    if (word.empty()) continue;
+    const int axis = word == "x" ? 0 : word == "y" ? 1 : word == "z" ? 2 : -1;
+    if (axis < 0) e.fail("axes = \"" + text + "\": \"" + word + "\" is not an axis; allowed: x, y, z");
+    for (int a : axes)
+      if (a == axis) e.fail("axes = \"" + text + "\": axis " + word + " given twice");
+    axes.push_back(axis);
+    word.clear();
+  }
+  if (axes.empty()) e.fail("axes is empty; give 1 to 3 of x, y, z");
+  return axes;
+}
+
+std::vector<double> readGain(const xml::Element& e, const char* attribute, double default_value, size_t dimension) {
+  if (!e.has(attribute)) return {default_value};
+  std::vector<double> gain = e.requireNumbers(attribute);
+  if (gain.size() != 1 && gain.size() != dimension)
+    e.fail(std::string(attribute) + " has " + std::to_string(gain.size()) + " numbers; give 1 or " +
+           std::to_string(dimension) + " (one per task coordinate)");
+  for (double g : gain)
+    if (g < 0) e.fail(std::string(attribute) + " = " + detail::formatNumber(g) + "; gains must be >= 0");
+  return gain;
+}
+
+void readTask(const xml::Element& e, ControllerSpec& controller) {
+  e.allowAttributes({"name", "kind", "station", "body", "point", "axes", "coordinate", "priority", "kx", "kv"});
+  TaskSpec t;
+  t.source = e.where();
+  t.name = e.requireString("name");
+  for (const TaskSpec& other : controller.tasks)
+    if (other.name == t.name) e.fail("name = \"" + t.name + "\": another task has this name");
+  t.kind = e.requireWord<TaskSpec::Kind>("kind", "a task kind",
+                                         {{"station", TaskSpec::Kind::Station},
+                                          {"orientation", TaskSpec::Kind::Orientation},
+                                          {"center_of_mass", TaskSpec::Kind::CenterOfMass},
+                                          {"coordinate", TaskSpec::Kind::Coordinate}});
+  size_t dimension = 3;
+  switch (t.kind) {
+    case TaskSpec::Kind::Station:
+      t.station = e.string("station", "");
+      t.body = e.string("body", "");
+      if (t.station.empty() == t.body.empty()) e.fail("a station task names exactly one of station or body");
+      if (!t.station.empty() && e.has("point")) e.fail("point goes with body, not station");
+      t.point = e.vec3("point", Vec3::Zero());
+      t.axes = readAxes(e);
+      dimension = t.axes.size();
+      break;
+    case TaskSpec::Kind::Orientation:
+      t.body = e.requireString("body");
+      t.axes = {0, 1, 2};
+      break;
+    case TaskSpec::Kind::CenterOfMass:
+      t.axes = readAxes(e);
+      dimension = t.axes.size();
+      break;
+    case TaskSpec::Kind::Coordinate:
+      t.coordinate = e.requireString("coordinate");
+      dimension = 1;
+      break;
+  }
+  for (const char* attribute : {"station", "body", "point", "axes", "coordinate"}) {
+    const bool allowed = (t.kind == TaskSpec::Kind::Station && std::string(attribute) != "coordinate") ||
+                         (t.kind == TaskSpec::Kind::Orientation && std::string(attribute) == "body") ||
+                         (t.kind == TaskSpec::Kind::CenterOfMass && std::string(attribute) == "axes") ||
+                         (t.kind == TaskSpec::Kind::Coordinate && std::string(attribute) == "coordinate");
+    if (e.has(attribute) && !allowed)
+      e.fail(std::string(attribute) + " does not apply to a task of kind " + e.requireString("kind"));
+  }
+  const double priority = e.number("priority", 0);
+  if (priority < 0 || priority != std::floor(priority))
+    e.fail("priority = " + detail::formatNumber(priority) + "; must be a whole number >= 0 (0 is the highest)");
+  t.priority = static_cast<int>(priority);
+  t.kx = readGain(e, "kx", 100.0, dimension);
+  t.kv = readGain(e, "kv", 20.0, dimension);
+  double previous_end = -1e300;
+  for (const xml::Element& g : e.children({"target"})) {
+    g.allowAttributes({"value", "start", "duration"});
+    TaskSpec::Goal goal;
+    goal.source = g.where();
+    goal.value = g.requireNumbers("value", static_cast<int>(dimension));
+    goal.start = g.number("start", std::max(previous_end, 0.0));
+    goal.duration = g.number("duration", 0.0);
+    if (goal.duration < 0) g.fail("duration = " + detail::formatNumber(goal.duration) + "; must be >= 0");
+    if (goal.start < previous_end)
+      g.fail("start = " + detail::formatNumber(goal.start) + "; targets must follow each other (the previous move ends at " +
+             detail::formatNumber(previous_end) + ")");
+    previous_end = goal.start + goal.duration;
+    t.goals.push_back(goal);
+  }
+  controller.tasks.push_back(t);
+}
+
+void readController(const xml::Element& e, Scenario& scenario) {
+  e.allowAttributes({"actuation", "rate"});
+  ControllerSpec& c = scenario.controller;
+  c.enabled = true;
+  c.source = e.where();
+  c.actuation = e.word<ControllerSpec::Actuation>(
+      "actuation", "an actuation mode",
+      {{"muscles", ControllerSpec::Actuation::Muscles}, {"torques", ControllerSpec::Actuation::Torques}},
+      ControllerSpec::Actuation::Muscles);
+  c.rate = e.number("rate", c.rate);
+  if (c.rate < 0) e.fail("rate = " + detail::formatNumber(c.rate) + "; must be >= 0 (0: continuous, torques only)");
+  if (c.rate == 0 && c.actuation == ControllerSpec::Actuation::Muscles)
+    e.fail("rate = 0 (continuous control) needs actuation=\"torques\"; muscles are driven at a control rate");
+  bool have_posture = false;
+  for (const xml::Element& child : e.children({"task", "posture", "effort_weight"})) {
+    const std::string tag = child.tag();
+    if (tag == "task") {
+      readTask(child, c);
+    } else if (tag == "posture") {
+      if (have_posture) child.fail("a controller has one <posture>");
+      have_posture = true;
+      child.allowAttributes({"potential", "kp", "kd"});
+      c.posture.source = child.where();
+      c.posture.potential = child.word<PostureSpec::Potential>(
+          "potential", "a posture potential",
+          {{"none", PostureSpec::Potential::None},
+           {"gravity_bounds", PostureSpec::Potential::GravityBounds},
+           {"gravity_effort", PostureSpec::Potential::GravityEffort},
+           {"joint_centering", PostureSpec::Potential::JointCentering}},
+          c.posture.potential);
+      c.posture.kp = child.number("kp", c.posture.kp);
+      c.posture.kd = child.number("kd", c.posture.kd);
+      if (c.posture.kp < 0) child.fail("kp = " + detail::formatNumber(c.posture.kp) + "; must be >= 0");
+      if (c.posture.kd < 0) child.fail("kd = " + detail::formatNumber(c.posture.kd) + "; must be >= 0");
+      for (const xml::Element& w : child.children({"weight"})) {
+        w.allowAttributes({"coordinate", "value"});
+        const double value = w.requireNumber("value");
+        if (value < 0) w.fail("value = " + detail::formatNumber(value) + "; weights must be >= 0");
+        c.posture.weights[w.requireString("coordinate")] = value;
+      }
+    } else {
+      child.allowAttributes({"muscle", "value"});
+      const double value = child.requireNumber("value");
+      if (!(value > 0)) child.fail("value = " + detail::formatNumber(value) + "; effort weights must be > 0");
+      c.effort_weights[child.requireString("muscle")] = value;
+    }
+  }
+  if (c.tasks.empty()) e.fail("a controller needs at least one <task>");
+}
+
 }  // namespace
 
 Scenario parseScenarioXml(const std::string& text, const std::string& file, const std::string& base) {
@@ -231,7 +381,7 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
     } else if (tag == "forces") {
       readForces(child, scenario);
     } else if (tag == "controller") {
-      child.fail("the task-level controller is not available in this version of myospace");
+      readController(child, scenario);
     }
   }
   if (scenario.output.file.empty()) {

@@ -73,6 +73,64 @@ struct OutputSettings {
   bool stations = true;         ///< <station>.x/.y/.z
 };
 
+/// One task of the operational-space controller (paper Sect. 4-5).
+struct TaskSpec {
+  enum class Kind {
+    Station,       ///< a station's position (1-3 ground axes), m
+    Orientation,   ///< a body's orientation (rotation vector in ground), rad
+    CenterOfMass,  ///< the whole-body centre of mass (1-3 ground axes), m: balance
+    Coordinate,    ///< one coordinate's value, rad or m
+  };
+  /// One goal: reach `value` (task coordinates) by a minimum-jerk move that starts at
+  /// `start` (s) from wherever the previous goal left off and lasts `duration` (s; 0 = a
+  /// step change of the target at `start`).
+  struct Goal {
+    std::vector<double> value;
+    double start = 0, duration = 0;
+    SourceLocation source;
+  };
+  std::string name;
+  Kind kind = Kind::Station;
+  std::string station;           ///< Station
+  std::string body;              ///< Orientation (or Station with `point`)
+  Vec3 point = Vec3::Zero();     ///< m, in `body`, when no station is named
+  std::vector<int> axes{0, 1, 2};  ///< Station/CenterOfMass: ground axes 0=x 1=y 2=z
+  std::string coordinate;        ///< Coordinate
+  int priority = 0;              ///< 0 is the highest; equal priorities are stacked (Eq 20-27)
+  /// K_x (1/s^2) and K_v (1/s) of Eq 30: one number (scalar gain) or one per task coordinate.
+  std::vector<double> kx{100.0}, kv{20.0};
+  std::vector<Goal> goals;       ///< sequential via-targets; empty: hold the initial value
+  SourceLocation source;
+};
+
+/// The posture servo in the task's null space: Gamma_p = -K_p grad U_p - K_d qdot (Eq 35, 39).
+struct PostureSpec {
+  enum class Potential {
+    None,            ///< Gamma_p = -K_d qdot only
+    GravityBounds,   ///< Eq 32: sum_i w_i (g_i / Gamma_B,i)^2
+    GravityEffort,   ///< Eq 33: g^T (K_Gamma K_Gamma^T)^-1 g
+    JointCentering,  ///< sum_i w_i ((q_i - mid_i) / half-range_i)^2
+  };
+  Potential potential = Potential::GravityEffort;
+  double kp = 0.3, kd = 3.0;
+  std::map<std::string, double> weights;  ///< per coordinate (Eq 32, centering), default 1
+  SourceLocation source;
+};
+
+/// The task-level controller (paper Fig 6). Empty `tasks` and enabled == false: feed-forward.
+struct ControllerSpec {
+  bool enabled = false;
+  enum class Actuation { Muscles, Torques } actuation = Actuation::Muscles;
+  /// Control updates per second (zero-order hold between updates, each update an
+  /// integration boundary). 0: continuous, inside the right-hand side (torques only).
+  double rate = 1000;
+  std::vector<TaskSpec> tasks;
+  PostureSpec posture;
+  /// Effort weights w_i of the activation solve (sum w_i a_i^2), by muscle; default 1.
+  std::map<std::string, double> effort_weights;
+  SourceLocation source;
+};
+
 struct Scenario {
   std::string name;
   std::string model_file;     ///< resolved path to the model (.xml, .osim or SIMM .jnt)
@@ -93,6 +151,7 @@ struct Scenario {
   std::map<std::string, Signal> excitations;
   Signal default_excitation = Signal::constant(0.0);
   std::vector<ExternalForce> forces;
+  ControllerSpec controller;
   SourceLocation source;
 };
 

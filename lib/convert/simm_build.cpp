@@ -843,6 +843,23 @@ class Builder {
     Muscle muscle;
     muscle.name = name;
     muscle.source = m.where;
+    // the path first: its errors are hard ones
+    if (m.points.size() < 2)
+      throw InputError(m.where, e, "path has " + std::to_string(m.points.size()) +
+                                       " point(s); a muscle needs at least an origin and an insertion");
+    for (size_t i = 0; i < m.points.size(); ++i) muscle.path.points.push_back(buildPoint(m, i));
+    for (const SimmWrapReference& w : m.wraps) {
+      const auto it = m_wrap_objects.find(w.name);
+      if (it == m_wrap_objects.end()) {
+        issue(w.where, e, "wrapobject " + quote(w.name) +
+                              " is not defined in the joint file (SIMM ignores it with a warning); left out");
+        continue;
+      }
+      issue(w.where, e, "wrapobject " + quote(w.name) + " (a " + it->second->type + " on segment " +
+                            quote(it->second->segment) + ", " + it->second->where.prefix() +
+                            "...): wrapping surfaces are not converted from SIMM files; the path ignores it");
+    }
+
     MuscleParameters& p = muscle.parameters;
     p.family = MuscleFamily::Thelen2003;
     p.tendon = TendonModel::Elastic;
@@ -976,22 +993,6 @@ class Builder {
     }
     if (m.has_excitation) muscleNote(m.name, "excitation patterns are scenario input, not model content; not kept");
 
-    // path
-    if (m.points.size() < 2)
-      throw InputError(m.where, e, "path has " + std::to_string(m.points.size()) +
-                                       " point(s); a muscle needs at least an origin and an insertion");
-    for (size_t i = 0; i < m.points.size(); ++i) muscle.path.points.push_back(buildPoint(m, i));
-    for (const SimmWrapReference& w : m.wraps) {
-      const auto it = m_wrap_objects.find(w.name);
-      if (it == m_wrap_objects.end()) {
-        issue(w.where, e, "wrapobject " + quote(w.name) +
-                              " is not defined in the joint file (SIMM ignores it with a warning); left out");
-        continue;
-      }
-      issue(w.where, e, "wrapobject " + quote(w.name) + " (a " + it->second->type + " on segment " +
-                            quote(it->second->segment) + ", " + it->second->where.prefix() +
-                            "...): wrapping surfaces are not converted from SIMM files; the path ignores it");
-    }
     return muscle;
   }
 

@@ -1,0 +1,125 @@
+#include "control/controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace myospace {
+
+TaskController::TaskController(Skeleton& skeleton, TaskControllerOptions options,
+                               MuscleActuation* muscles)
+    : m_skeleton(skeleton), m_options(std::move(options)), m_muscles(muscles) {
+  if (m_options.mode == ActuationMode::Muscles && m_muscles == nullptr)
+    throw InputError("task controller: muscle actuation needs a muscle model");
+  if (!(m_options.gradient_step > 0))
+    throw InputError("task controller: gradient step = " +
+                     detail::formatNumber(m_options.gradient_step) + "; must be > 0");
+  if (m_muscles != nullptr) {
+    const int r = m_muscles->getNumMuscles();
+    if (m_options.mode == ActuationMode::Muscles && r == 0)
+      throw InputError("task controller: muscle actuation on a model without muscles");
+    if (m_options.effort_weights.size() == 0) m_options.effort_weights = VectorX::Ones(r);
+    if (m_options.effort_weights.size() != r)
+      throw InputError("task controller: " + std::to_string(m_options.effort_weights.size()) +
+                       " effort weights for " + std::to_string(r) + " muscles");
+    for (int i = 0; i < r; ++i)
+      if (!(m_options.effort_weights(i) > 0) || !std::isfinite(m_options.effort_weights(i)))
+        throw InputError("task controller: effort weight " + std::to_string(i) + " = " +
+                         detail::formatNumber(m_options.effort_weights(i)) + "; must be > 0");
+  }
+}
+
+void TaskController::addTask(std::shared_ptr<const Task> task, ServoGains gains,
+                             std::shared_ptr<const TaskTrajectory> trajectory, int priority) {
+  MYO_DEMAND(m_operational_space == nullptr, "TaskController::addTask after compute()");
+  m_servos.emplace_back(task, std::move(gains), std::move(trajectory));
+  m_stack.addTask(std::move(task), priority);
+  m_servo_priority.push_back(priority);
+}
+
+void TaskController::setPosturePotential(PosturePotential potential) {
+  m_potential = std::move(potential);
+}
+
+void TaskController::finalize() {
+  m_operational_space =
+      std::make_unique<OperationalSpace>(m_stack, m_skeleton, m_options.operational_space);
+  // each servo's level and row offset: levels are the sorted distinct priorities, and a
+  // level stacks its tasks in the order they were added
+  std::vector<int> priorities = m_servo_priority;
+  std::sort(priorities.begin(), priorities.end());
+  priorities.erase(std::unique(priorities.begin(), priorities.end()), priorities.end());
+  std::vector<int> count(priorities.size(), 0);
+  for (size_t s = 0; s < m_servos.size(); ++s) {
+    const int level = static_cast<int>(
+        std::lower_bound(priorities.begin(), priorities.end(), m_servo_priority[s]) -
+        priorities.begin());
+    m_servo_slot.emplace_back(level, m_stack.getTaskOffset(level, count[level]++));
+  }
+  const int nu = m_skeleton.nu();
+  m_output.desired_task_accelerations.resize(m_stack.getNumLevels());
+  for (int k = 0; k < m_stack.getNumLevels(); ++k)
+    m_output.desired_task_accelerations[k].setZero(m_stack.getLevelDimension(k));
+  m_gradient.setZero(nu);
+  if (m_options.mode == ActuationMode::Muscles) {
+    const int r = m_muscles->getNumMuscles();
+    m_activation_solver = std::make_unique<ActivationSolver>(nu, r, m_options.activation_solver);
+    m_lower = m_muscles->getMinimumActivations();
+    m_upper = VectorX::Ones(r);
+    m_weights = m_options.effort_weights;
+    m_output.activations.setZero(r);
+  }
+}
+
+const ControlOutput& TaskController::compute(double t) {
+  if (m_operational_space == nullptr) finalize();
+  OperationalSpace& os = *m_operational_space;
+  m_u = m_skeleton.u();
+
+  // posture potential gradient first: it moves the skeleton and puts it back
+  if (m_potential && m_options.posture.stiffness != 0)
+    calcPotentialGradient(m_potential, m_skeleton, m_options.gradient_step, m_gradient);
+  else
+    m_gradient.setZero(m_skeleton.nu());
+
+  // operational-space dynamics and the servos' f* (Eq 38)
+  os.update(m_skeleton);
+  for (size_t s = 0; s < m_servos.size(); ++s) {
+    const auto [level, offset] = m_servo_slot[s];
+    const TaskKinematics& kin = os.getLevel(level).kin;
+    const int m = m_servos[s].getTask().getDimension();
+    const VectorX x = kin.x.segment(offset, m), xdot = kin.xdot.segment(offset, m);
+    m_servos[s].calcDesiredAcceleration(
+        t, x, xdot, m_output.desired_task_accelerations[level].segment(offset, m));
+  }
+  // Gamma = sum_k J_{k|prec}^T f_k + N^T Gamma_p (Eq 36, 37, 39)
+  os.calcTaskTorque(m_output.desired_task_accelerations, m_output.task_forces,
+                    m_output.task_torque);
+  calcPostureTorque(m_options.posture, m_gradient, m_u, m_posture);
+  if (m_options.posture_gravity_compensation) m_posture += os.getGravity();
+  os.projectPostureTorque(m_posture, m_output.posture_torque);
+  m_output.torque = m_output.task_torque + m_output.posture_torque;
+  m_output.task_singular = false;
+  for (int k = 0; k < os.getNumLevels(); ++k)
+    m_output.task_singular = m_output.task_singular || os.getLevel(k).isSingular();
+
+  if (m_options.mode == ActuationMode::IdealTorque) {
+    m_output.achieved_torque = m_output.torque;
+    m_output.torque_shortfall = 0;
+    return m_output;
+  }
+  // activations realising Gamma = Gamma_P + K_Gamma a (Eq 16)
+  m_muscles->calcActivationGains(m_skeleton, m_K, m_K_passive);
+  MYO_DEMAND(m_K.rows() == m_skeleton.nu() && m_K.cols() == m_muscles->getNumMuscles() &&
+                 m_K_passive.size() == m_skeleton.nu(),
+             "MuscleActuation returned gains of the wrong size");
+  m_target = m_output.torque - m_K_passive;
+  m_output.activation_report = m_activation_solver->solve(m_K, m_target, m_weights, m_lower,
+                                                          m_upper, m_output.activations);
+  m_output.achieved_torque = m_K_passive + m_K * m_output.activations;
+  m_output.torque_shortfall = m_output.activation_report.shortfall;
+  return m_output;
+}
+
+}  // namespace myospace

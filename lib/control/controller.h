@@ -1,0 +1,112 @@
+#pragma once
+/// @file controller.h
+/// The task-level controller of De Sapio et al. (2005), Sect. 5.3, Fig. 6:
+///
+///   Gamma   = sum_k J_{k|prec}^T f_k + N^T Gamma_p                  (Eq 36; one level:
+///   f       = Lambda f* + mu + p                                      Eq 37)
+///   f*      = xddot_d - K_x (x (-) x_d) - K_v (xdot - xdot_d)        (Eq 38 + feed-forward)
+///   Gamma_p = -K_p grad U_p - K_d u  [+ g, optional]                 (Eq 39)
+///
+/// and then, in muscle mode, the activations that realise Gamma with the stiff-tendon
+/// model Gamma = Gamma_P + K_Gamma a (Eq 16), by the lexicographic bounded least-squares /
+/// minimum-effort solve of activation_solver.h; the torque the muscles fall short by is
+/// reported. In ideal-torque mode Gamma is the output.
+///
+/// The optional posture gravity compensation adds g to Gamma_p, so that the projected
+/// sum J^T p + N^T g is the whole of g (the paper's Eq 39 has no such term: without it
+/// gravity's null-space part is left to the posture servo).
+///
+/// Reference: De Sapio V, Warren J, Khatib O, Delp S (2005) Simulating the task-level
+/// control of human motion. The Visual Computer 21(5):289-302.
+/// doi:10.1007/s00371-005-0297-6
+
+#include <memory>
+#include <vector>
+
+#include "control/activation_solver.h"
+#include "control/muscle_actuation.h"
+#include "control/operational_space.h"
+#include "control/posture.h"
+#include "control/task_servo.h"
+
+namespace myospace {
+
+/// How the controller's torque reaches the skeleton.
+enum class ActuationMode {
+  IdealTorque,  ///< joint torques applied directly.
+  Muscles,      ///< desired activations through the muscles' K_Gamma, Gamma_P.
+};
+
+/// Settings of TaskController.
+struct TaskControllerOptions {
+  ActuationMode mode = ActuationMode::IdealTorque;
+  PostureGains posture;                        ///< K_p, K_d of Eq 39.
+  bool posture_gravity_compensation = false;   ///< add g to Gamma_p (see file comment).
+  double gradient_step = kPostureGradientStep; ///< central-difference step for grad U_p, rad or m.
+  OperationalSpaceOptions operational_space;
+  ActivationSolverOptions activation_solver;
+  /// Effort weights w_i of the activation solve (size r; empty: all 1).
+  VectorX effort_weights;
+};
+
+/// What one TaskController::compute() produced.
+struct ControlOutput {
+  VectorX torque;           ///< Gamma (nu), Eq 36: what the controller asks for.
+  VectorX task_torque;      ///< sum_k J_{k|prec}^T f_k (nu).
+  VectorX posture_torque;   ///< N^T Gamma_p (nu).
+  std::vector<VectorX> desired_task_accelerations;  ///< f* per level.
+  std::vector<VectorX> task_forces;                 ///< f per level (Eq 37).
+  VectorX activations;      ///< desired activations (r; muscle mode).
+  VectorX achieved_torque;  ///< Gamma_P + K_Gamma a (muscle mode), else = torque.
+  double torque_shortfall = 0;  ///< |achieved_torque - torque|, N m.
+  bool task_singular = false;   ///< some level is rank deficient (operational_space.h).
+  ActivationSolverReport activation_report;  ///< muscle mode.
+};
+
+/// The controller of Fig. 6. Holds tasks with their servos, a posture potential and the
+/// solvers; reads (and for the posture gradient temporarily changes, then restores) the
+/// skeleton's working state.
+class TaskController {
+ public:
+  /// @param skeleton kept by reference (must outlive the controller).
+  /// @param muscles required in muscle mode (kept by reference), else may be null.
+  /// @throws InputError if muscle mode has no muscles or bad effort weights.
+  TaskController(Skeleton& skeleton, TaskControllerOptions options,
+                 MuscleActuation* muscles = nullptr);
+
+  /// Adds a task with its servo at a priority level (0 highest). Before the first
+  /// compute() only. @throws InputError for mismatched gains or trajectory.
+  void addTask(std::shared_ptr<const Task> task, ServoGains gains,
+               std::shared_ptr<const TaskTrajectory> trajectory, int priority = 0);
+  /// The posture potential U_p (none: Gamma_p = -K_d u [+ g]).
+  void setPosturePotential(PosturePotential potential);
+
+  /// The control at time t (s) at the skeleton's working state.
+  /// @throws SimulationError from the operational-space update or the potentials.
+  const ControlOutput& compute(double t);
+
+  const ControlOutput& getOutput() const { return m_output; }
+  const TaskStack& getTaskStack() const { return m_stack; }
+  /// Available after the first compute().
+  const OperationalSpace& getOperationalSpace() const { return *m_operational_space; }
+  const std::vector<TaskServo>& getServos() const { return m_servos; }
+
+ private:
+  void finalize();
+
+  Skeleton& m_skeleton;
+  TaskControllerOptions m_options;
+  MuscleActuation* m_muscles;
+  TaskStack m_stack;
+  std::vector<TaskServo> m_servos;
+  std::vector<std::pair<int, int>> m_servo_slot;  // per servo: level index, row offset
+  std::vector<int> m_servo_priority;
+  PosturePotential m_potential;
+  std::unique_ptr<OperationalSpace> m_operational_space;
+  std::unique_ptr<ActivationSolver> m_activation_solver;
+  ControlOutput m_output;
+  VectorX m_q, m_u, m_gradient, m_posture, m_K_passive, m_target, m_lower, m_upper, m_weights;
+  MatrixX m_K;
+};
+
+}  // namespace myospace

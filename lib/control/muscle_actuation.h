@@ -1,0 +1,57 @@
+#pragma once
+/// @file muscle_actuation.h
+/// What the controller needs to know about the muscles: the affine map from activations
+/// to generalized forces of the stiff-tendon model,
+///   Gamma = Gamma_P + K_Gamma a,   K_Gamma = -L^T K_f,  Gamma_P = -L^T f_P   (Eq 15-17),
+/// and the activation bounds. An interface, so the controller does not depend on how the
+/// muscle and path modules compute it (StiffTendonActuation is the model-based one).
+///
+/// Reference: De Sapio V, Warren J, Khatib O, Delp S (2005) Simulating the task-level
+/// control of human motion. The Visual Computer 21(5):289-302.
+/// doi:10.1007/s00371-005-0297-6
+
+#include <memory>
+#include <vector>
+
+#include "common/math.h"
+#include "skeleton/skeleton.h"
+
+namespace myospace {
+
+class MusclePaths;
+class Musculotendon;
+
+/// The muscles as an affine activation-to-torque map at a skeleton state.
+class MuscleActuation {
+ public:
+  virtual ~MuscleActuation() = default;
+  /// r, the number of muscles.
+  virtual int getNumMuscles() const = 0;
+  /// a_min per muscle (dimensionless, in [0, 1)); the upper bound is 1.
+  virtual const VectorX& getMinimumActivations() const = 0;
+  /// K_Gamma (nu x r, N m or N per unit activation) and Gamma_P (nu, N m or N) at the
+  /// skeleton's working state (q and u; Velocity stage).
+  virtual void calcActivationGains(const Skeleton& skeleton, MatrixX& torque_activation_gain,
+                                   VectorX& passive_torques) = 0;
+};
+
+/// The model's muscles with the stiff-tendon model (Eq 11-17): paths from lib/skeleton
+/// (l, l_dot, L), forces from lib/muscle (K_f = f_S cos alpha, f_P), for every muscle
+/// whatever its own tendon model (the controller's internal model, as in the paper).
+class StiffTendonActuation : public MuscleActuation {
+ public:
+  /// @param skeleton kept by reference; must outlive this object.
+  explicit StiffTendonActuation(const Skeleton& skeleton);
+  ~StiffTendonActuation() override;
+  int getNumMuscles() const override;
+  const VectorX& getMinimumActivations() const override { return m_minimum_activations; }
+  void calcActivationGains(const Skeleton& skeleton, MatrixX& torque_activation_gain,
+                           VectorX& passive_torques) override;
+
+ private:
+  std::unique_ptr<MusclePaths> m_paths;
+  std::vector<Musculotendon> m_muscles;
+  VectorX m_minimum_activations, m_force_gains, m_passive_forces;
+};
+
+}  // namespace myospace

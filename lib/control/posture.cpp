@@ -1,0 +1,151 @@
+#include "control/posture.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <memory>
+
+#include "common/error.h"
+
+namespace myospace {
+
+void calcPotentialGradient(const PosturePotential& potential, Skeleton& skeleton, double step,
+                           VectorX& gradient) {
+  MYO_DEMAND(step > 0, "calcPotentialGradient: step must be > 0");
+  const VectorX q0 = skeleton.q(), u0 = skeleton.u();
+  const int nu = skeleton.nu();
+  // q-space direction of each generalized speed: d_i = N(q) e_i
+  MatrixX directions(skeleton.nq(), nu);
+  VectorX unit = VectorX::Zero(nu), qdot;
+  for (int i = 0; i < nu; ++i) {
+    unit(i) = 1.0;
+    skeleton.setSpeeds(unit);
+    skeleton.calcQDot(qdot);
+    directions.col(i) = qdot;
+    unit(i) = 0.0;
+  }
+  // central differences along each direction
+  gradient.resize(nu);
+  for (int i = 0; i < nu; ++i) {
+    const double plus = potential(q0 + step * directions.col(i));
+    const double minus = potential(q0 - step * directions.col(i));
+    gradient(i) = (plus - minus) / (2 * step);
+  }
+  skeleton.setState(q0, u0);
+}
+
+// ---- joint centering
+
+JointCenteringPotential::JointCenteringPotential(const Skeleton& skeleton, double weight)
+    : m_nu(skeleton.nu()) {
+  const Model& model = skeleton.model();
+  for (int c = 0; c < model.numCoordinates(); ++c) {
+    const Coordinate& coordinate = model.coordinate(c);
+    const int q_index = skeleton.coordinateQIndex(c);
+    if (q_index < 0 || coordinate.locked) continue;
+    const double half_range = 0.5 * (coordinate.range_max - coordinate.range_min);
+    if (!(half_range > 0) || !std::isfinite(half_range)) continue;
+    m_terms.push_back({q_index, skeleton.coordinateUIndex(c),
+                       0.5 * (coordinate.range_max + coordinate.range_min), half_range, weight});
+  }
+}
+
+double JointCenteringPotential::calcValue(const VectorX& q) const {
+  double value = 0;
+  for (const Term& t : m_terms) {
+    const double x = (q(t.q_index) - t.center) / t.half_range;
+    value += 0.5 * t.weight * x * x;
+  }
+  return value;
+}
+
+void JointCenteringPotential::calcGradient(const VectorX& q, VectorX& gradient) const {
+  // scalar coordinates have q_dot = u: d/du_i is d/dq_i
+  gradient.setZero(m_nu);
+  for (const Term& t : m_terms)
+    gradient(t.u_index) += t.weight * (q(t.q_index) - t.center) / (t.half_range * t.half_range);
+}
+
+PosturePotential JointCenteringPotential::asPotential() const {
+  return [self = *this](const VectorX& q) { return self.calcValue(q); };
+}
+
+// ---- Eq 32 and Eq 33
+
+double calcJointStrengthEffort(const VectorX& g, const MuscleTorqueBounds& bounds,
+                               const VectorX& weights) {
+  MYO_DEMAND(bounds.lower.size() == g.size() && bounds.upper.size() == g.size() &&
+                 weights.size() == g.size(),
+             "calcJointStrengthEffort: sizes differ");
+  double value = 0;
+  for (int i = 0; i < g.size(); ++i) {
+    if (weights(i) == 0 || g(i) == 0) continue;
+    const double bound = g(i) >= 0 ? bounds.upper(i) : bounds.lower(i);  // Eq 32
+    if (!(bound * g(i) > 0))
+      throw SimulationError("joint strength effort (Eq 32): the muscles cannot hold gravity "
+                            "about generalized speed " + std::to_string(i) + ": g = " +
+                            detail::formatNumber(g(i)) + ", torque bound = " +
+                            detail::formatNumber(bound));
+    const double ratio = g(i) / bound;
+    value += weights(i) * ratio * ratio;
+  }
+  return value;
+}
+
+double calcMuscleEffort(const VectorX& g, const MatrixX& K, const std::vector<int>& dofs) {
+  MYO_DEMAND(K.rows() == g.size(), "calcMuscleEffort: K_Gamma and g sizes differ");
+  const int n = dofs.empty() ? static_cast<int>(g.size()) : static_cast<int>(dofs.size());
+  MatrixX KS(n, K.cols());
+  VectorX gS(n);
+  for (int i = 0; i < n; ++i) {
+    const int row = dofs.empty() ? i : dofs[i];
+    KS.row(i) = K.row(row);
+    gS(i) = g(row);
+  }
+  // g^T (K K^T)^-1 g = |L^-1 g|^2 with K K^T = L L^T  (Eq 33)
+  const Eigen::LLT<MatrixX> llt(KS * KS.transpose());
+  if (llt.info() != Eigen::Success)
+    throw SimulationError("muscle effort (Eq 33): K_Gamma K_Gamma^T is singular on the " +
+                          std::to_string(n) + " dofs used (a dof no muscle acts on?)");
+  return llt.matrixL().solve(gS).squaredNorm();
+}
+
+PosturePotential makeMuscleEffortPotential(Skeleton& skeleton, MuscleActuation& muscles,
+                                           MuscleEffortMeasure measure) {
+  struct Scratch {
+    MatrixX K;
+    VectorX passive, gravity, weights, zero_u;
+    MuscleTorqueBounds bounds;
+    std::vector<int> dofs;
+  };
+  auto scratch = std::make_shared<Scratch>();
+  // the actuated dofs, from the gains at the working state
+  muscles.calcActivationGains(skeleton, scratch->K, scratch->passive);
+  scratch->weights = VectorX::Zero(skeleton.nu());
+  for (int i = 0; i < skeleton.nu(); ++i) {
+    if (scratch->K.row(i).cwiseAbs().maxCoeff() > 0) {
+      scratch->dofs.push_back(i);
+      scratch->weights(i) = 1.0;
+    }
+  }
+  scratch->zero_u = VectorX::Zero(skeleton.nu());
+  Skeleton* skel = &skeleton;
+  MuscleActuation* act = &muscles;
+  return [scratch, skel, act, measure](const VectorX& q) {
+    skel->setState(q, scratch->zero_u);
+    skel->calcGravity(scratch->gravity);
+    act->calcActivationGains(*skel, scratch->K, scratch->passive);
+    if (measure == MuscleEffortMeasure::MuscleEffort)
+      return calcMuscleEffort(scratch->gravity, scratch->K, scratch->dofs);
+    calcMuscleTorqueBounds(scratch->K, scratch->passive, act->getMinimumActivations(),
+                           scratch->bounds);
+    return calcJointStrengthEffort(scratch->gravity, scratch->bounds, scratch->weights);
+  };
+}
+
+void calcPostureTorque(const PostureGains& gains, const VectorX& gradient, const VectorX& u,
+                       VectorX& posture_torque) {
+  MYO_DEMAND(gradient.size() == u.size(), "calcPostureTorque: sizes differ");
+  posture_torque = -gains.stiffness * gradient - gains.damping * u;  // Eq 35/39
+}
+
+}  // namespace myospace

@@ -78,14 +78,113 @@ void mobilizerSlot(JointKind kind, int k, int& mobilizer_q, int& mobilizer_u) {
   }
 }
 
+/// A custom joint's mobilizer: the six spatial axes as functions of the joint's
+/// coordinates (its mobilities, in Joint::coordinates order).
+SimTK::MobilizedBodyIndex addCustomMobilizer(SimTK::SimbodyMatterSubsystem& matter,
+                                             const Joint& joint,
+                                             SimTK::MobilizedBody& parent_mobod,
+                                             const SimTK::Transform& X_PF,
+                                             const SimTK::Body::Rigid& body_info,
+                                             const SimTK::Transform& X_BM) {
+  const std::string element = elementName("joint", joint.name);
+  const int count = static_cast<int>(joint.coordinates.size());
+  // the six spatial axes as functions of the joint's coordinates (its mobilities)
+  std::array<SpatialTransformMobilizer::Axis, 6> axes;
+  std::vector<bool> used(joint.coordinates.size(), false);
+  for (int i = 0; i < 6; ++i) {
+    const SpatialAxis& axis = joint.spatial[i];
+    const double norm = axis.axis.norm();
+    if (!(norm > 0) || !std::isfinite(norm))
+      throw InputError(joint.source, element,
+                       "spatial axis " + std::to_string(i + 1) + " has no direction");
+    axes[i].direction = toSimTK(axis.axis / norm);
+    axes[i].function = axis.function;
+    if (axis.coordinate.empty()) continue;
+    for (int c = 0; c < count; ++c)
+      if (joint.coordinates[c].name == axis.coordinate) axes[i].mobility = c;
+    if (axes[i].mobility < 0)
+      throw InputError(joint.source, element,
+                       "spatial axis " + std::to_string(i + 1) + " names coordinate \"" +
+                           axis.coordinate + "\", which is not one of the joint's");
+    used[axes[i].mobility] = true;
+  }
+  for (int c = 0; c < count; ++c)
+    if (!used[c])
+      throw InputError(joint.coordinates[c].source,
+                       elementName("coordinate", joint.coordinates[c].name),
+                       "no spatial axis of custom joint \"" + joint.name +
+                           "\" uses it (its mass matrix column would vanish)");
+  MYO_DEMAND(count >= 1 && count <= 6, "custom joint coordinate count not validated");
+  auto* mobilizer = new SpatialTransformMobilizer(matter, count, axes);  // owned by Simbody
+  const SimTK::MobilizedBodyIndex index =
+      SimTK::MobilizedBody::Custom(parent_mobod, mobilizer, X_PF, body_info, X_BM)
+          .getMobilizedBodyIndex();
+  mobilizer->setMobilizedBodyIndex(index);
+  return index;
+}
+
 }  // namespace
 
 Skeleton::Impl::Impl(const Model& model_in)
     : model(model_in), matter(system), forces(system), applied_forces(forces, matter) {
   const ModelData& data = model.data();
   SimTK::Force::Gravity(forces, matter, toSimTK(data.gravity));
+  addMobilizers();
+  addCoordinateSlots();
+  addConstraints();
+  realizeAndIndex();
+  computeDefaults();
+  setUpMassAndScratch();
+  setWorkingStateToDefaults();
+}
 
-  // ---- bodies and mobilizers, parent before child ----
+SimTK::MobilizedBodyIndex Skeleton::Impl::addMobilizer(const Joint& joint,
+                                                       SimTK::MobilizedBodyIndex parent,
+                                                       const Body& body) {
+  SimTK::MobilizedBody& parent_mobod = matter.updMobilizedBody(parent);
+  const SimTK::Body::Rigid body_info(toMassProperties(body));
+  const SimTK::Transform X_PF = toTransform(joint.frame_in_parent);
+  const SimTK::Transform X_BM = toTransform(joint.frame_in_child);
+  SimTK::MobilizedBodyIndex index;
+  switch (joint.kind) {
+    case JointKind::Weld:
+      index = SimTK::MobilizedBody::Weld(parent_mobod, X_PF, body_info, X_BM)
+                  .getMobilizedBodyIndex();
+      break;
+    case JointKind::Pin:
+      index = SimTK::MobilizedBody::Pin(parent_mobod, X_PF, body_info, X_BM)
+                  .getMobilizedBodyIndex();
+      break;
+    case JointKind::Slider:
+      index = SimTK::MobilizedBody::Slider(parent_mobod, X_PF, body_info, X_BM)
+                  .getMobilizedBodyIndex();
+      break;
+    case JointKind::Universal:
+      index = SimTK::MobilizedBody::Universal(parent_mobod, X_PF, body_info, X_BM)
+                  .getMobilizedBodyIndex();
+      break;
+    case JointKind::Ball:
+      index = SimTK::MobilizedBody::Ball(parent_mobod, X_PF, body_info, X_BM)
+                  .getMobilizedBodyIndex();
+      break;
+    case JointKind::Planar:
+      index = SimTK::MobilizedBody::Planar(parent_mobod, X_PF, body_info, X_BM)
+                  .getMobilizedBodyIndex();
+      break;
+    case JointKind::Free:
+      index = SimTK::MobilizedBody::Free(parent_mobod, X_PF, body_info, X_BM)
+                  .getMobilizedBodyIndex();
+      break;
+    case JointKind::Custom:
+      index = addCustomMobilizer(matter, joint, parent_mobod, X_PF, body_info, X_BM);
+      break;
+  }
+  return index;
+}
+
+// Bodies and mobilizers, parent before child.
+void Skeleton::Impl::addMobilizers() {
+  const ModelData& data = model.data();
   body_mobods.assign(data.bodies.size() + 1, SimTK::MobilizedBodyIndex());
   body_mobods[0] = SimTK::GroundIndex;
   for (int joint_index : model.jointTopologicalOrder()) {
@@ -104,84 +203,17 @@ Skeleton::Impl::Impl(const Model& model_in)
                        std::string(jointKindName(joint.kind)) + " joint has " +
                            std::to_string(count) + " coordinates; must have " +
                            std::to_string(expected));
-
-    SimTK::MobilizedBody& parent_mobod = matter.updMobilizedBody(body_mobods[parent]);
-    const SimTK::Body::Rigid body_info(toMassProperties(data.bodies[child - 1]));
-    const SimTK::Transform X_PF = toTransform(joint.frame_in_parent);
-    const SimTK::Transform X_BM = toTransform(joint.frame_in_child);
-    SimTK::MobilizedBodyIndex index;
-    switch (joint.kind) {
-      case JointKind::Weld:
-        index = SimTK::MobilizedBody::Weld(parent_mobod, X_PF, body_info, X_BM)
-                    .getMobilizedBodyIndex();
-        break;
-      case JointKind::Pin:
-        index = SimTK::MobilizedBody::Pin(parent_mobod, X_PF, body_info, X_BM)
-                    .getMobilizedBodyIndex();
-        break;
-      case JointKind::Slider:
-        index = SimTK::MobilizedBody::Slider(parent_mobod, X_PF, body_info, X_BM)
-                    .getMobilizedBodyIndex();
-        break;
-      case JointKind::Universal:
-        index = SimTK::MobilizedBody::Universal(parent_mobod, X_PF, body_info, X_BM)
-                    .getMobilizedBodyIndex();
-        break;
-      case JointKind::Ball:
-        index = SimTK::MobilizedBody::Ball(parent_mobod, X_PF, body_info, X_BM)
-                    .getMobilizedBodyIndex();
-        break;
-      case JointKind::Planar:
-        index = SimTK::MobilizedBody::Planar(parent_mobod, X_PF, body_info, X_BM)
-                    .getMobilizedBodyIndex();
-        break;
-      case JointKind::Free:
-        index = SimTK::MobilizedBody::Free(parent_mobod, X_PF, body_info, X_BM)
-                    .getMobilizedBodyIndex();
-        break;
-      case JointKind::Custom: {
-        // the six spatial axes as functions of the joint's coordinates (its mobilities)
-        std::array<SpatialTransformMobilizer::Axis, 6> axes;
-        std::vector<bool> used(joint.coordinates.size(), false);
-        for (int i = 0; i < 6; ++i) {
-          const SpatialAxis& axis = joint.spatial[i];
-          const double norm = axis.axis.norm();
-          if (!(norm > 0) || !std::isfinite(norm))
-            throw InputError(joint.source, element,
-                             "spatial axis " + std::to_string(i + 1) + " has no direction");
-          axes[i].direction = toSimTK(axis.axis / norm);
-          axes[i].function = axis.function;
-          if (axis.coordinate.empty()) continue;
-          for (int c = 0; c < count; ++c)
-            if (joint.coordinates[c].name == axis.coordinate) axes[i].mobility = c;
-          if (axes[i].mobility < 0)
-            throw InputError(joint.source, element,
-                             "spatial axis " + std::to_string(i + 1) + " names coordinate \"" +
-                                 axis.coordinate + "\", which is not one of the joint's");
-          used[axes[i].mobility] = true;
-        }
-        for (int c = 0; c < count; ++c)
-          if (!used[c])
-            throw InputError(joint.coordinates[c].source,
-                             elementName("coordinate", joint.coordinates[c].name),
-                             "no spatial axis of custom joint \"" + joint.name +
-                                 "\" uses it (its mass matrix column would vanish)");
-        MYO_DEMAND(count >= 1 && count <= 6, "custom joint coordinate count not validated");
-        auto* mobilizer = new SpatialTransformMobilizer(matter, count, axes);  // owned by Simbody
-        index = SimTK::MobilizedBody::Custom(parent_mobod, mobilizer, X_PF, body_info, X_BM)
-                    .getMobilizedBodyIndex();
-        mobilizer->setMobilizedBodyIndex(index);
-        break;
-      }
-    }
-    body_mobods[child] = index;
+    body_mobods[child] = addMobilizer(joint, body_mobods[parent], data.bodies[child - 1]);
   }
   for (std::size_t b = 1; b < body_mobods.size(); ++b)
     if (!body_mobods[b].isValid())
       throw InputError(data.bodies[b - 1].source, elementName("body", data.bodies[b - 1].name),
                        "no joint connects this body to the tree");
+}
 
-  // ---- coordinate slots (q, u indices known after realizeModel) ----
+// Coordinate slots (the q, u indices follow after realizeModel).
+void Skeleton::Impl::addCoordinateSlots() {
+  const ModelData& data = model.data();
   for (int j = 0; j < static_cast<int>(data.joints.size()); ++j) {
     const Joint& joint = data.joints[j];
     for (int k = 0; k < static_cast<int>(joint.coordinates.size()); ++k) {
@@ -196,8 +228,11 @@ Skeleton::Impl::Impl(const Model& model_in)
   }
   MYO_DEMAND(static_cast<int>(coordinates.size()) == model.numCoordinates(),
              "coordinate count differs from the model's");
+}
 
-  // ---- constraints ----
+// Couplers, welds, points and locks.
+void Skeleton::Impl::addConstraints() {
+  const ModelData& data = model.data();
   auto scalarSlot = [&](const std::string& name, const SourceLocation& where,
                         const std::string& element) -> const CoordinateSlot& {
     const int c = model.findCoordinateIndex(name);
@@ -256,8 +291,11 @@ Skeleton::Impl::Impl(const Model& model_in)
         matter, new SimTK::Function::Constant(coordinate.default_value, 1), slot.mobod,
         SimTK::MobilizerQIndex(slot.mobilizer_q)));
   }
+}
 
-  // ---- topology, state, indices ----
+// Topology, the working state, the coordinates' q and u indices.
+void Skeleton::Impl::realizeAndIndex() {
+  const ModelData& data = model.data();
   try {
     system.realizeTopology();
     state = system.getDefaultState();
@@ -286,8 +324,11 @@ Skeleton::Impl::Impl(const Model& model_in)
     constraint.getNumConstraintEquationsInUse(state, mp, mv, ma);
     num_constraint_equations += mp;
   }
+}
 
-  // ---- defaults: q, u from the coordinates' defaults ----
+// q and u from the coordinates' defaults.
+void Skeleton::Impl::computeDefaults() {
+  const ModelData& data = model.data();
   default_q.resize(num_q);
   default_u.resize(num_u);
   for (int i = 0; i < num_q; ++i) default_q[i] = state.getQ()[i];
@@ -312,8 +353,11 @@ Skeleton::Impl::Impl(const Model& model_in)
       for (int i = 0; i < 4; ++i) default_q[slot.quaternion_q_index + i] = quaternion[i];
     }
   }
+}
 
-  // ---- mass distribution, scratch ----
+// Mass distribution and scratch sizes.
+void Skeleton::Impl::setUpMassAndScratch() {
+  const ModelData& data = model.data();
   for (std::size_t b = 0; b < data.bodies.size(); ++b) {
     if (data.bodies[b].mass <= 0) continue;
     mass_bodies.push_back(body_mobods[b + 1]);
@@ -339,8 +383,10 @@ Skeleton::Impl::Impl(const Model& model_in)
   body_scratch.setToZero();
   applied_forces.setAllMobilityForces(state, mobility_scratch);
   applied_forces.setAllBodyForces(state, body_scratch);
+}
 
-  // ---- working state: the defaults ----
+// The working state at the defaults.
+void Skeleton::Impl::setWorkingStateToDefaults() {
   SimTK::Vector& state_q = state.updQ();
   for (int i = 0; i < num_q; ++i) state_q[i] = default_q[i];
   SimTK::Vector& state_u = state.updU();

@@ -28,6 +28,17 @@ struct CoordinateSlot {
 struct Skeleton::Impl {
   explicit Impl(const Model& model);
 
+  // construction steps (skeleton_build.cpp), in this order
+  void addMobilizers();
+  SimTK::MobilizedBodyIndex addMobilizer(const Joint& joint, SimTK::MobilizedBodyIndex parent,
+                                         const Body& body);
+  void addCoordinateSlots();
+  void addConstraints();
+  void realizeAndIndex();
+  void computeDefaults();
+  void setUpMassAndScratch();
+  void setWorkingStateToDefaults();
+
   Model model;
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter;

@@ -1,0 +1,205 @@
+/// @file simulation_computations.cpp
+/// Computation kinds that run scenarios (computations.h): a forward simulation against a
+/// reference trajectory, and the convergence of a run's error with integrator tolerance.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "common/error.h"
+#include "convert/convert.h"
+#include "io/scenario_xml.h"
+#include "io/table.h"
+#include "sim/simulation.h"
+#include "validate/computation_kinds.h"
+
+namespace myospace::validate {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// the unit of a trajectory column "<element>.<quantity>" (DESIGN.md output names)
+std::string columnUnit(const Model& model, const std::string& column) {
+  const size_t dot = column.rfind('.');
+  const std::string element = dot == std::string::npos ? column : column.substr(0, dot);
+  const std::string quantity = dot == std::string::npos ? "" : column.substr(dot + 1);
+  if (quantity == "q" || quantity == "u") {
+    const int c = model.findCoordinateIndex(element);
+    const bool translational = c >= 0 && model.coordinate(c).motion == MotionType::Translational;
+    if (quantity == "q") return translational ? "m" : "rad";
+    return translational ? "m/s" : "rad/s";
+  }
+  if (quantity == "fiber_length" || quantity == "x" || quantity == "y" || quantity == "z") return "m";
+  if (quantity == "tendon_force") return "N";
+  return "1";  // excitation, activation
+}
+
+// linear interpolation of (times, values) at t; held beyond the ends
+double interpolate(const std::vector<double>& times, const std::vector<double>& values, double t) {
+  if (t <= times.front()) return values.front();
+  if (t >= times.back()) return values.back();
+  const size_t k = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+  const double w = (t - times[k - 1]) / (times[k] - times[k - 1]);
+  return values[k - 1] + w * (values[k] - values[k - 1]);
+}
+
+struct LoadedScenario {
+  Scenario scenario;
+  Model model;
+};
+
+LoadedScenario loadScenario(const Attributes& a, const std::string& root) {
+  const std::string path = resolveCasePath(a.requireString("scenario"), root);
+  Scenario scenario = readScenarioXml(path);
+  ConvertOptions options;
+  options.ignore_wrapping = a.has("ignore_wrapping") && a.requireWord("ignore_wrapping", {"true", "false"}) == "true";
+  Model model = loadModelFiles({scenario.model_file}, options);
+  return {std::move(scenario), std::move(model)};
+}
+
+Trajectory runToCompletion(const Model& model, const Scenario& scenario, RunStatistics* statistics) {
+  Simulation simulation(model, scenario);
+  Trajectory trajectory = simulation.run();
+  if (!trajectory.complete)
+    throw SimulationError("scenario \"" + scenario.name + "\" (rtol " +
+                          detail::formatNumber(scenario.integrator.relative_tolerance) + "): " + trajectory.failure);
+  if (statistics) *statistics = simulation.statistics();
+  return trajectory;
+}
+
+}  // namespace
+
+// ---- forward simulation against a reference trajectory ---------------------------------------
+
+ComputationResult computeForwardSimulation(const ValidationCase& c, const std::string& root) {
+  const Attributes& a = c.computation;
+  a.allow({"kind", "scenario", "ignore_wrapping", "columns", "reference_columns", "output_rate"});
+  LoadedScenario loaded = loadScenario(a, root);
+  const Table reference = readTable(requireReferenceFile(c));
+  const int time_col = reference.findColumn("time");
+  if (time_col < 0) throw InputError(reference.file + ": reference trajectory has no \"time\" column");
+  const std::vector<double>& ref_times = reference.data[static_cast<size_t>(time_col)];
+  if (ref_times.size() < 2) throw InputError(reference.file + ": reference trajectory has fewer than 2 rows");
+  loaded.scenario.output.rate = a.number("output_rate", loaded.scenario.output.rate);
+
+  RunStatistics statistics;
+  const Trajectory ours = runToCompletion(loaded.model, loaded.scenario, &statistics);
+  // our columns and the reference's: by the same name, or paired in order
+  std::vector<std::string> columns = a.words("columns", {});
+  std::vector<std::string> reference_columns = a.words("reference_columns", columns);
+  if (columns.empty())
+    for (const std::string& name : ours.columns)
+      if (reference.findColumn(name) >= 0) columns.push_back(name);
+  if (reference_columns.empty()) reference_columns = columns;
+  if (columns.empty()) a.fail("our trajectory and the reference share no column; name them with columns=\"...\"");
+  if (reference_columns.size() != columns.size())
+    a.fail("columns and reference_columns differ in count (" + std::to_string(columns.size()) + " and " +
+           std::to_string(reference_columns.size()) + ")");
+
+  ComputationResult r;
+  r.x_label = "time";
+  r.x_unit = "s";
+  r.reference_markers = false;
+  for (size_t k = 0; k < columns.size(); ++k) {
+    const int ours_col = ours.findColumn(columns[k]);
+    if (ours_col < 0) a.fail("columns: \"" + columns[k] + "\" is not a column of our trajectory");
+    const int ref_col = reference.findColumn(reference_columns[k]);
+    if (ref_col < 0) a.fail("reference_columns: \"" + reference_columns[k] + "\" is not a column of " + reference.file);
+    const std::vector<double> ours_values = ours.column(columns[k]);
+    r.columns.push_back({columns[k], columns[k], columnUnit(loaded.model, columns[k])});
+    Series s;
+    const size_t dot = columns[k].rfind('.');
+    s.group = dot == std::string::npos ? columns[k] : columns[k].substr(dot + 1);
+    s.name = columns[k].substr(0, dot);
+    s.column = columns[k];
+    for (size_t i = 0; i < ref_times.size(); ++i) {
+      const double t = ref_times[i];
+      if (t < ours.times.front() - 1e-12 || t > ours.times.back() + 1e-12) continue;
+      s.x.push_back(t);
+      s.reference.push_back(reference.data[static_cast<size_t>(ref_col)][i]);
+      s.computed.push_back(interpolate(ours.times, ours_values, t));
+    }
+    r.series.push_back(std::move(s));
+  }
+  r.notes.push_back("our run: " + statistics.summary() + "; ours interpolated linearly to the reference times (output at " +
+                    detail::formatNumber(loaded.scenario.output.rate) + " Hz)");
+  return r;
+}
+
+// ---- convergence with integrator tolerance -----------------------------------------------------
+
+ComputationResult computeConvergence(const ValidationCase& c, const std::string& root) {
+  const Attributes& a = c.computation;
+  a.allow({"kind", "scenario", "ignore_wrapping", "relative_tolerances", "reference_tolerance", "columns", "error_scale"});
+  const LoadedScenario loaded = loadScenario(a, root);
+  const std::vector<double> tolerances = a.requireNumbers("relative_tolerances");
+  const double reference_tolerance = a.requireNumber("reference_tolerance");
+  const double error_scale = a.number("error_scale", 1.0);
+  for (double t : tolerances)
+    if (!(t > reference_tolerance)) a.fail("relative_tolerances: " + detail::formatNumber(t) + " must exceed reference_tolerance");
+  if (!(reference_tolerance > 0) || !(error_scale > 0)) a.fail("reference_tolerance and error_scale must be > 0");
+
+  auto run_at = [&](double rtol, RunStatistics* statistics) {
+    Scenario scenario = loaded.scenario;
+    scenario.integrator.relative_tolerance = rtol;
+    scenario.integrator.absolute_tolerance = rtol;
+    return runToCompletion(loaded.model, scenario, statistics);
+  };
+  RunStatistics reference_statistics;
+  const Trajectory reference = run_at(reference_tolerance, &reference_statistics);
+  std::vector<std::string> columns = a.words("columns", {});
+  if (columns.empty())
+    for (const std::string& name : reference.columns)
+      if (endsWith(name, ".q")) columns.push_back(name);
+  std::string unit;
+  for (const std::string& name : columns) {
+    if (reference.findColumn(name) < 0) a.fail("columns: \"" + name + "\" is not a column of the trajectory");
+    const std::string u = columnUnit(loaded.model, name);
+    if (!unit.empty() && u != unit) a.fail("columns mix units (" + unit + ", " + u + "); the error is a max over them");
+    unit = u;
+  }
+
+  ComputationResult r;
+  r.x_label = "relative tolerance rtol (atol = rtol, scaled per state)";
+  r.x_unit = "1";
+  r.log_x = r.log_y = true;
+  r.reference_markers = false;
+  r.reference_label = "rtol x " + detail::formatNumber(error_scale) + " " + unit;
+  r.computed_label = "measured global error";
+  r.columns = {{"global_error", "max |q - q_ref| over time and coordinates", unit}};
+  Series s;
+  s.group = "error against tolerance";
+  s.name = loaded.scenario.name;
+  s.column = "global_error";
+  std::ostringstream work;
+  for (double rtol : tolerances) {
+    RunStatistics statistics;
+    const Trajectory run = run_at(rtol, &statistics);
+    if (run.numRows() != reference.numRows())
+      throw SimulationError("convergence: run at rtol " + detail::formatNumber(rtol) + " has " +
+                            std::to_string(run.numRows()) + " rows, the reference " + std::to_string(reference.numRows()));
+    double error = 0;
+    for (const std::string& name : columns) {
+      const int i = run.findColumn(name), j = reference.findColumn(name);
+      for (size_t row = 0; row < run.numRows(); ++row)
+        error = std::max(error, std::fabs(run.at(row, static_cast<size_t>(i)) - reference.at(row, static_cast<size_t>(j))));
+    }
+    s.x.push_back(rtol);
+    s.computed.push_back(error);
+    s.reference.push_back(rtol * error_scale);
+    work << "rtol " << detail::formatNumber(rtol) << ": " << statistics.steps << " steps, "
+         << detail::formatNumber(std::round(statistics.wall_seconds * 1000) / 1000) << " s; ";
+  }
+  r.series.push_back(std::move(s));
+  r.notes.push_back("reference: the same scenario at rtol = atol = " + detail::formatNumber(reference_tolerance) + " (" +
+                    std::to_string(reference_statistics.steps) + " steps); columns: " + std::to_string(columns.size()) +
+                    " coordinates");
+  r.notes.push_back(work.str());
+  return r;
+}
+
+}  // namespace myospace::validate

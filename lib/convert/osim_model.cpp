@@ -88,12 +88,42 @@ FrameOffset transformFrame(const Transform& X, const FrameOffset& f, bool identi
   return out;
 }
 
-// Merges each massless (mass 0, inertia 0) body that a weld joint attaches to its parent
-// into that parent: OpenSim allows such bodies (a weld has no mobility, so they carry no
-// dynamics); a myospace body needs mass > 0. Everything on the body (stations, path
-// points, wrap objects, frames of other joints and constraints) is re-expressed in the
-// parent's frame. Returns the merged bodies.
-std::vector<Body> mergeMasslessWeldedBodies(ModelData& d) {
+Eigen::Matrix3d inertiaMatrix(const Body& b) {
+  Eigen::Matrix3d I;
+  I << b.inertia_moments.x(), b.inertia_products.x(), b.inertia_products.y(), b.inertia_products.x(),
+      b.inertia_moments.y(), b.inertia_products.z(), b.inertia_products.y(), b.inertia_products.z(),
+      b.inertia_moments.z();
+  return I;
+}
+
+// inertia of a point mass m at d from the reference point: m (|d|^2 E - d d^T)
+Eigen::Matrix3d pointInertia(double m, const Vec3& d) {
+  return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+}
+
+// Adds `child` (whose frame is X in the parent's frame) to `parent`: the composite rigid
+// body's mass, centre of mass and inertia about it, in the parent's frame.
+void addRigidly(Body& parent, const Body& child, const Eigen::Matrix3d& R, const Vec3& t) {
+  const double m = parent.mass + child.mass;
+  if (m == 0) return;
+  const Vec3 child_com = R * child.mass_center + t;
+  const Vec3 com = (parent.mass * parent.mass_center + child.mass * child_com) / m;
+  const Eigen::Matrix3d I = inertiaMatrix(parent) + pointInertia(parent.mass, parent.mass_center - com) +
+                            R * inertiaMatrix(child) * R.transpose() + pointInertia(child.mass, child_com - com);
+  parent.mass = m;
+  parent.mass_center = com;
+  parent.inertia_moments = I.diagonal();
+  parent.inertia_products = Vec3(I(0, 1), I(0, 2), I(1, 2));
+}
+
+// Merges into its parent each body that a weld joint attaches to the parent and that a
+// myospace body cannot hold: a massless one (mass 0, inertia 0), which OpenSim allows (a
+// weld has no mobility), or one whose inertia is not physical (which Simbody accepts as
+// part of a composite). The parent becomes the composite rigid body (exactly the dynamics
+// of the welded pair); everything on the merged body (stations, path points, wrap objects,
+// frames of other joints and constraints) is re-expressed in the parent's frame. Returns
+// the merged bodies.
+std::vector<Body> mergeWeldedBodies(ModelData& d) {
   std::vector<Body> merged;
   for (bool changed = true; changed;) {
     changed = false;
@@ -104,7 +134,8 @@ std::vector<Body> mergeMasslessWeldedBodies(ModelData& d) {
       while (bi < d.bodies.size() && d.bodies[bi].name != weld.child_body) ++bi;
       if (bi == d.bodies.size()) continue;
       const Body& body = d.bodies[bi];
-      if (body.mass != 0 || !body.inertia_moments.isZero(0) || !body.inertia_products.isZero(0)) continue;
+      const bool massless = body.mass == 0 && body.inertia_moments.isZero(0) && body.inertia_products.isZero(0);
+      if (!massless && isPhysicalInertia(body.inertia_moments, body.inertia_products)) continue;
       const std::string name = body.name, parent = weld.parent_body;
       // X_PB = X_PF X_BM^-1 (the weld makes M coincide with F)
       const Transform F = toTransform(weld.frame_in_parent), M = toTransform(weld.frame_in_child);
@@ -148,6 +179,9 @@ std::vector<Body> mergeMasslessWeldedBodies(ModelData& d) {
         if (p.body1 == name) p.body1 = parent, p.point1 = X.apply(p.point1);
         if (p.body2 == name) p.body2 = parent, p.point2 = X.apply(p.point2);
       }
+      if (parent != "ground")
+        for (Body& p : d.bodies)
+          if (p.name == parent) addRigidly(p, d.bodies[bi], X.R, X.t);
       merged.push_back(d.bodies[bi]);
       d.joints.erase(d.joints.begin() + static_cast<long>(ji));
       d.bodies.erase(d.bodies.begin() + static_cast<long>(bi));
@@ -269,9 +303,22 @@ void OsimReader::readModel(const OsimNode& model) {
   for (const OsimNode& m : model.objects("MarkerSet")) readMarker(m);
   readForces(model);
 
-  for (const Body& b : mergeMasslessWeldedBodies(m_data))
-    m_diag.note(b.source.prefix() + "<Body name=\"" + b.name +
-                "\">: massless body welded to its parent: merged into the parent (no dynamic effect)");
+  for (const Body& b : mergeWeldedBodies(m_data))
+    m_diag.note(b.source.prefix() + "<Body name=\"" + b.name + "\">: " +
+                (b.mass == 0 ? "massless body" : "body with a non-physical inertia " + vecText(b.inertia_moments) +
+                                                     " " + vecText(b.inertia_products) + " kg m^2") +
+                " welded to its parent: merged into the parent (the composite rigid body)");
+  // a non-physical inertia that could not be merged: OpenSim 3's Body rule, a sphere's
+  // inertia with diag = |(Ixx, Iyy, Izz)| / sqrt(3)
+  for (Body& b : m_data.bodies)
+    if (!isPhysicalInertia(b.inertia_moments, b.inertia_products)) {
+      const double diag = b.inertia_moments.norm() / std::sqrt(3.0);
+      m_diag.unrepresentable(b.source, "<Body name=\"" + b.name + "\">", "inertia " + vecText(b.inertia_moments) + " " + vecText(b.inertia_products) +
+                                        " kg m^2 is not physical (triangle inequality); lenient: replaced by " +
+                                        num(diag) + " " + num(diag) + " " + num(diag) + " 0 0 0");
+      b.inertia_moments = Vec3::Constant(diag);
+      b.inertia_products.setZero();
+    }
 
   unrepresentableObjects(model, "ContactGeometrySet", "contact geometry is not represented");
   unrepresentableObjects(model, "ControllerSet", "controllers are not represented (the scenario gives excitations)");
@@ -408,20 +455,11 @@ void OsimReader::readBody(const OsimNode& b) {
     body.inertia_products = Vec3(b.number("inertia_xy", 0), b.number("inertia_xz", 0), b.number("inertia_yz", 0));
   }
   if (!b.has("mass")) m_diag.note(b, "no <mass>: OpenSim's default 0 kg");
-  // OpenSim's Body::getInertia(): a massless body gets zero inertia; an inertia that is not
-  // physical (principal moments violate the triangle inequality) is replaced by a sphere's,
-  // diag = |(Ixx, Iyy, Izz)| / sqrt(3), with a warning
+  // a massless body with inertia: zero inertia (OpenSim's Body::getInertia() does the same)
   const bool nonzero_inertia = !body.inertia_moments.isZero(0) || !body.inertia_products.isZero(0);
   if (body.mass == 0 && nonzero_inertia) {
     m_diag.warn(b, "massless body with nonzero inertia: inertia set to zero (as OpenSim does)");
     body.inertia_moments.setZero();
-    body.inertia_products.setZero();
-  } else if (nonzero_inertia && !isPhysicalInertia(body.inertia_moments, body.inertia_products)) {
-    const double diag = body.inertia_moments.norm() / std::sqrt(3.0);
-    m_diag.warn(b, "inertia " + vecText(body.inertia_moments) + " " + vecText(body.inertia_products) +
-                       " kg m^2 is not physical (triangle inequality): replaced by " + num(diag) + " " +
-                       num(diag) + " " + num(diag) + " 0 0 0, as OpenSim does");
-    body.inertia_moments = Vec3::Constant(diag);
     body.inertia_products.setZero();
   }
   m_data.bodies.push_back(std::move(body));

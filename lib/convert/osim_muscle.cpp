@@ -32,6 +32,8 @@ namespace myospace::osim {
 namespace {
 
 constexpr double kOpenSimMaxPennation = 1.4706289056333368;  // acos(0.1)
+// rad or m: OpenSim's ConditionalPathPoint is active within its range widened by this
+constexpr double kConditionalPointSlack = 1e-5;
 
 // properties every muscle class has (PathActuator, Muscle), handled by readMuscle
 const std::vector<const char*> kMuscleCommon = {
@@ -92,6 +94,13 @@ void readFields(const OsimNode& node, const std::vector<CurveField<Struct>>& fie
 std::string num(double v) { return detail::formatNumber(v); }
 
 }  // namespace
+
+const Coordinate* OsimReader::findCoordinate(const std::string& name) const {
+  for (const Joint& j : m_data.joints)
+    for (const Coordinate& c : j.coordinates)
+      if (c.name == name) return &c;
+  return nullptr;
+}
 
 void OsimReader::readForces(const OsimNode& model) {
   for (const OsimNode& force : model.objects("ForceSet")) {
@@ -323,8 +332,9 @@ void OsimReader::readPath(const OsimNode& muscle, const OsimNode& path, const st
       if (!coordinate) point.fail("missing property <socket_coordinate>");
       p.coordinate = resolveCoordinate(coordinate->text(), point_owner, *coordinate);
       const std::vector<double> range = point.has("range") ? point.numbers("range", 2) : std::vector<double>{0, 0};
-      p.range_min = range[0];
-      p.range_max = range[1];
+      // OpenSim's ConditionalPathPoint::isActive is true for range(0) - 1e-5 <= q <= range(1) + 1e-5
+      p.range_min = range[0] - kConditionalPointSlack;
+      p.range_max = range[1] + kConditionalPointSlack;
     } else if (tag == "MovingPathPoint") {
       m_diag.checkChildren(point, {"socket_parent_frame", "body", "location", "socket_x_coordinate",
                                    "socket_y_coordinate", "socket_z_coordinate", "x_coordinate", "y_coordinate",
@@ -340,7 +350,10 @@ void OsimReader::readPath(const OsimNode& muscle, const OsimNode& path, const st
         if (!coordinate || coordinate->text().empty())
           location->fail("a moving path point component without a coordinate is not supported");
         p.moving_coordinate[a] = resolveCoordinate(coordinate->text(), point_owner, *coordinate);
-        p.moving_function[a] = readFunctionProperty(*location);
+        // OpenSim's MovingPathPoint::getLocation evaluates at the coordinate clamped to its range
+        const Coordinate* c = findCoordinate(p.moving_coordinate[a]);
+        MYO_DEMAND(c != nullptr, "a resolved coordinate is in the model");
+        p.moving_function[a] = readFunctionProperty(*location).clampedArgument(c->range_min, c->range_max);
       }
     } else {
       m_diag.unrepresentable(point, "path point class " + tag + " is not represented");

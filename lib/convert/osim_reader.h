@@ -45,6 +45,8 @@ class OsimReader {
   /// A coordinate named by a socket path (4.x) or by name (1.x-3.x); returns its name.
   std::string resolveCoordinate(const std::string& path, const std::string& owner, const OsimNode& node);
   ModelData& data() { return m_data; }
+  /// A converted coordinate by name (null if none).
+  const Coordinate* findCoordinate(const std::string& name) const;
   /// Each muscle's OpenSim default_activation (the class default where the file omits it).
   const std::map<std::string, double>& defaultActivations() const { return m_default_activations; }
 

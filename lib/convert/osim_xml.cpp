@@ -143,8 +143,12 @@ bool OsimNode::flag(const char* tag, bool default_value) const {
 // ---------------------------------------------------------------------------------------
 
 void Diagnostics::unrepresentable(const OsimNode& node, const std::string& what) {
-  if (!m_options.lenient) throw InputError(node.where(), node.label(), what);
-  if (m_report) m_report->warnings.push_back(node.where().prefix() + node.label() + ": " + what + " (left out)");
+  unrepresentable(node.where(), node.label(), what + " (left out)");
+}
+
+void Diagnostics::unrepresentable(const SourceLocation& where, const std::string& element, const std::string& what) {
+  if (!m_options.lenient) throw InputError(where, element, what);
+  if (m_report) m_report->warnings.push_back(where.prefix() + element + ": " + what);
 }
 
 void Diagnostics::warn(const OsimNode& node, const std::string& what) {
@@ -203,9 +207,10 @@ Function readFunction(const OsimNode& node) {
   }
   if (tag == "SimmSpline" || tag == "NaturalCubicSpline" || tag == "PiecewiseLinearFunction") {
     std::vector<double> x = node.numbers("x"), y = node.numbers("y");
-    if (tag == "SimmSpline") return Function::simmSpline(std::move(x), std::move(y), node.where());
-    if (tag == "NaturalCubicSpline") return Function::naturalCubicSpline(std::move(x), std::move(y), node.where());
-    return Function::piecewiseLinear(std::move(x), std::move(y), node.where());
+    if (tag == "PiecewiseLinearFunction") return Function::piecewiseLinear(std::move(x), std::move(y), node.where());
+    // OpenSim's NaturalCubicSpline class computes SIMM's spline (its NaturalCubicSpline.cpp
+    // is a copy of SimmSpline's algorithm; checked against OpenSim 4.6): Function::simmSpline
+    return Function::simmSpline(std::move(x), std::move(y), node.where());
   }
   node.fail("function class " + tag +
             " is not supported; supported: Constant, LinearFunction, SimmSpline, NaturalCubicSpline, "

@@ -82,6 +82,8 @@ class Diagnostics {
   /// Strict: throws InputError "file:line: <Tag name="x">: what". Lenient: adds the same
   /// text (with " (left out)") to the report's warnings.
   void unrepresentable(const OsimNode& node, const std::string& what);
+  /// The same for an element already converted (`element` as "<Body name="x">").
+  void unrepresentable(const SourceLocation& where, const std::string& element, const std::string& what);
   /// A warning that does not leave anything out ("file:line: <Tag>: what").
   void warn(const OsimNode& node, const std::string& what);
   /// An informational note ("file:line: <Tag>: text").

@@ -123,25 +123,34 @@ MotionType builtInMotion(JointKind kind, int index) {
 // ---------------------------------------------------------------------------------------
 // reading
 
-Function readFunction(const Element& e) {
+Function readFunctionOfKind(const Element& e) {
   const std::string tag = e.tag();
   if (tag == "constant") {
-    e.allowAttributes({"value"});
+    e.allowAttributes({"value", "clamp"});
     return Function::constant(e.requireNumber("value"));
   }
   if (tag == "linear") {
-    e.allowAttributes({"slope", "intercept"});
+    e.allowAttributes({"slope", "intercept", "clamp"});
     return Function::linear(e.requireNumber("slope"), e.number("intercept", 0.0));
   }
   if (tag == "polynomial") {
-    e.allowAttributes({"coefficients"});
+    e.allowAttributes({"coefficients", "clamp"});
     return Function::polynomial(e.requireNumbers("coefficients"));
   }
-  e.allowAttributes({"x", "y"});
+  e.allowAttributes({"x", "y", "clamp"});
   std::vector<double> x = e.requireNumbers("x"), y = e.requireNumbers("y");
   if (tag == "piecewise_linear") return Function::piecewiseLinear(std::move(x), std::move(y), e.where());
   if (tag == "natural_cubic_spline") return Function::naturalCubicSpline(std::move(x), std::move(y), e.where());
   return Function::simmSpline(std::move(x), std::move(y), e.where());
+}
+
+// a function element; `clamp="lo hi"`: the value's argument is clamped (Function::clampedArgument)
+Function readFunction(const Element& e) {
+  const Function f = readFunctionOfKind(e);
+  if (!e.has("clamp")) return f;
+  const std::vector<double> clamp = e.requireNumbers("clamp", 2);
+  if (!(clamp[0] <= clamp[1])) e.fail("clamp = \"" + e.requireString("clamp") + "\": needs lo <= hi");
+  return f.clampedArgument(clamp[0], clamp[1]);
 }
 
 // the single function child of `parent`; `fallback` when absent (or an error if null)
@@ -496,6 +505,7 @@ class Writer {
         attribute("y", list(f.y()));
         break;
     }
+    if (f.hasClampedArgument()) attribute("clamp", num(f.argumentMin()) + " " + num(f.argumentMax()));
     close();
   }
 

@@ -260,6 +260,16 @@ void Function::buildSpline(bool natural_end_conditions) {
 double Function::calcValue(double x) const { return calcDerivatives(x).value; }
 
 FunctionValue Function::calcDerivatives(double x) const {
+  // a clamped argument (clampedArgument): the value at the bound, the derivatives at x
+  if (x < m_argument_min || x > m_argument_max) {
+    FunctionValue out = calcUnclampedDerivatives(x);
+    out.value = calcUnclampedDerivatives(x < m_argument_min ? m_argument_min : m_argument_max).value;
+    return out;
+  }
+  return calcUnclampedDerivatives(x);
+}
+
+FunctionValue Function::calcUnclampedDerivatives(double x) const {
   FunctionValue out;
   switch (m_kind) {
     case FunctionKind::Constant:
@@ -355,9 +365,18 @@ Function Function::scaled(double factor) const {
   return *this;
 }
 
+Function Function::clampedArgument(double lo, double hi) const {
+  MYO_DEMAND(lo <= hi, "clampedArgument needs lo <= hi");
+  Function f = *this;
+  f.m_argument_min = lo;
+  f.m_argument_max = hi;
+  return f;
+}
+
 bool Function::operator==(const Function& other) const {
   return m_kind == other.m_kind && m_x == other.m_x && m_y == other.m_y &&
-         m_coefficients == other.m_coefficients;
+         m_coefficients == other.m_coefficients && m_argument_min == other.m_argument_min &&
+         m_argument_max == other.m_argument_max;
 }
 
 }  // namespace myospace

@@ -18,6 +18,7 @@
 /// - Polynomial:         f(x) = sum_k c_k x^(n-k), coefficients highest order first
 ///                       (OpenSim PolynomialFunction order).
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -66,18 +67,33 @@ class Function {
   /// The same function scaled: g(x) = factor * f(x) (OpenSim MultiplierFunction).
   Function scaled(double factor) const;
 
+  /// OpenSim 4's MovingPathPoint convention: the value is taken at the argument clamped to
+  /// [lo, hi], g(x) = f(min(max(x, lo), hi)), while the derivatives stay those of f at x
+  /// (OpenSim's getLocation clamps the coordinate to its range; getVelocity and
+  /// getdPointdQ, hence path speeds and muscle forces, do not). Inside [lo, hi] g = f.
+  /// @pre lo <= hi.
+  Function clampedArgument(double lo, double hi) const;
+  /// Whether the value's argument is clamped, and the bounds (-inf, +inf when not).
+  bool hasClampedArgument() const { return m_argument_min > -kInfinity || m_argument_max < kInfinity; }
+  double argumentMin() const { return m_argument_min; }
+  double argumentMax() const { return m_argument_max; }
+
   /// Same kind and parameters (exact comparison: a written-then-read model compares equal).
   bool operator==(const Function& other) const;
   bool operator!=(const Function& other) const { return !(*this == other); }
 
  private:
   void buildSpline(bool natural_end_conditions);
+  FunctionValue calcUnclampedDerivatives(double x) const;
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
   FunctionKind m_kind = FunctionKind::Constant;
   std::vector<double> m_x, m_y;
   std::vector<double> m_coefficients{0.0};
   // cubic segment coefficients: on [x_i, x_{i+1}], f = y_i + b_i t + c_i t^2 + d_i t^3, t = x - x_i
   std::vector<double> m_b, m_c, m_d;
+  // argument clamp (clampedArgument); infinite: none
+  double m_argument_min = -kInfinity, m_argument_max = kInfinity;
 };
 
 }  // namespace myospace

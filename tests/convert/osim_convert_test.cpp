@@ -73,9 +73,9 @@ const SharedModel kSharedModels[] = {
     {"Gait2392_Simbody/subject01.osim", true, 0},
     {"Gait2392_Simbody/subject01_adjusted.osim", true, 0},
     {"Gait2392_Simbody/subject01_simbody_adjusted.osim", true, 0},
-    // toes_r's inertia (0 0 0.00090462) violates the triangle inequality: a warning, and
-    // OpenSim's replacement (a sphere's inertia) is applied
-    {"Leg6Dof9Musc/leg6dof9musc.osim", true, 1},
+    // toes_r's inertia (0 0 0.00090462) is not physical; it is welded (mtp_r) to calcn_r and
+    // merged into it (the composite, as Simbody simulates the pair): a note, no warning
+    {"Leg6Dof9Musc/leg6dof9musc.osim", true, 0},
     {"Pendulum/double_pendulum.osim", false, 2},  // 2 CoordinateActuators
     {"Tug_of_War/Tug_of_War.osim", true, 0},
     {"Tug_of_War/Tug_of_War_Millard.osim", true, 0},
@@ -100,6 +100,33 @@ TEST_CASE("every shared OpenSim model imports, strictly or with the listed lenie
     CHECK(report.warnings.size() == entry.warnings);
     CHECK_NOTHROW(Model(data));
   }
+}
+
+TEST_CASE("welded bodies a native body cannot hold are merged into their parent as the composite") {
+  MYO_REQUIRE_SHARED("models/opensim/Leg6Dof9Musc/leg6dof9musc.osim");
+  ConversionReport report;
+  const ModelData data = convertOsim(opensimModel("Leg6Dof9Musc/leg6dof9musc.osim"), {}, &report);
+  // the file: calcn_r 1.07224816 kg at (0.102693, 0.0308079, 0) with moments (0.00090462,
+  // 0.00361848, 0.00361848); toes_r 0.18614228 kg at (0.0359425, 0.00616157, -0.0184847)
+  // in its frame, which mtp_r welds at (0.18382, -0.00205386, 0.00102692) in calcn_r, no rotation
+  CHECK(std::none_of(data.bodies.begin(), data.bodies.end(), [](const Body& b) { return b.name == "toes_r"; }));
+  const Body& calcn = *std::find_if(data.bodies.begin(), data.bodies.end(),
+                                    [](const Body& b) { return b.name == "calcn_r"; });
+  const double m1 = 1.07224816, m2 = 0.18614228;
+  const Vec3 c1(0.102693, 0.0308079, 0), c2 = Vec3(0.0359425, 0.00616157, -0.0184847) + Vec3(0.18382, -0.00205386, 0.00102692);
+  const Vec3 com = (m1 * c1 + m2 * c2) / (m1 + m2);
+  constexpr double kRoundOff = 1e-15;  // sums of products of the file's numbers
+  CHECK(calcn.mass == Approx(m1 + m2).margin(kRoundOff));
+  CHECK((calcn.mass_center - com).norm() < kRoundOff);
+  // Izz about the composite centre: both moments plus the parallel-axis terms (x, y offsets)
+  const Vec3 d1 = c1 - com, d2 = c2 - com;
+  const double izz = 0.00361848 + 0.00090462 + m1 * (d1.x() * d1.x() + d1.y() * d1.y()) +
+                     m2 * (d2.x() * d2.x() + d2.y() * d2.y());
+  CHECK(calcn.inertia_moments.z() == Approx(izz).margin(kRoundOff));
+  CHECK(calcn.inertia_products.x() == Approx(-(m1 * d1.x() * d1.y() + m2 * d2.x() * d2.y())).margin(kRoundOff));
+  bool noted = false;
+  for (const std::string& n : report.notes) noted = noted || n.find("<Body name=\"toes_r\">") != std::string::npos;
+  CHECK(noted);
 }
 
 TEST_CASE("BothLegs.osim (OpenSim 1.9 format) imports leniently: Schutte muscles approximated") {
@@ -419,6 +446,29 @@ TEST_CASE("joint offset frames become the joint's frames on its bodies; points o
   // inertia: 6 numbers Ixx Iyy Izz Ixy Ixz Iyz
   CHECK(data.bodies[0].inertia_moments == Vec3(0.1, 0.2, 0.25));
   CHECK(data.bodies[0].inertia_products == Vec3(0.01, 0, 0));
+}
+
+TEST_CASE("moving path points take OpenSim's clamped location and unclamped derivative") {
+  MYO_REQUIRE_SHARED("models/opensim/Leg6Dof9Musc/leg6dof9musc.osim");
+  const Model model(convertOsim(opensimModel("Leg6Dof9Musc/leg6dof9musc.osim")));
+  const Muscle& rect_fem = model.muscles()[model.findMuscleIndex("rect_fem_r")];
+  const PathPoint& moving = rect_fem.path.points.back();
+  REQUIRE(moving.kind == PathPointKind::Moving);
+  CHECK(moving.moving_coordinate[0] == "knee_angle_r");
+  // knee_angle_r's range is -2.0943951 .. 0.17453293 (the file); the x_location SimmSpline has
+  // knots to 2.0944. MovingPathPoint::getLocation evaluates at the clamped coordinate,
+  // getdPointdQ at the coordinate itself.
+  const Function& f = moving.moving_function[0];
+  REQUIRE(f.hasClampedArgument());
+  CHECK(f.argumentMax() == 0.17453293);
+  const FunctionValue beyond = f.calcDerivatives(0.3);
+  CHECK(beyond.value == f.calcValue(0.17453293));
+  const Function unclamped = Function::simmSpline(f.x(), f.y());
+  CHECK(beyond.d1 == unclamped.calcDerivatives(0.3).d1);
+  CHECK(f.calcValue(-0.5) == unclamped.calcValue(-0.5));
+  // and the native format keeps the clamp
+  const ModelData back = parseModelDataXml(modelToXml(model), "leg.xml");
+  CHECK(back.muscles[model.findMuscleIndex("rect_fem_r")].path.points.back().moving_function[0] == f);
 }
 
 // ---------------------------------------------------------------------------------------

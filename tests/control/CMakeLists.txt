@@ -7,3 +7,4 @@ myospace_test(control_excitation_synthesis_test SOURCES excitation_synthesis_tes
 myospace_test(control_operational_space_test SOURCES operational_space_test.cpp control_test_models.cpp
               DEPS myospace_control)
 myospace_test(control_posture_test SOURCES posture_test.cpp control_test_models.cpp DEPS myospace_control)
+myospace_test(control_controller_test SOURCES controller_test.cpp control_test_models.cpp DEPS myospace_control)

@@ -8,3 +8,4 @@ myospace_test(control_operational_space_test SOURCES operational_space_test.cpp 
               DEPS myospace_control)
 myospace_test(control_posture_test SOURCES posture_test.cpp control_test_models.cpp DEPS myospace_control)
 myospace_test(control_controller_test SOURCES controller_test.cpp control_test_models.cpp DEPS myospace_control)
+myospace_test(control_muscle_actuation_test SOURCES muscle_actuation_test.cpp DEPS myospace_control)

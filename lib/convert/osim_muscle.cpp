@@ -21,7 +21,11 @@
 ///   norm_force_at_toe_end, curviness likewise (1.375 / e0, 2/3, 0.5).
 /// - ActivationFiberLengthMuscle / Millard: default_activation 0.05.
 /// - DeGrooteFregly2016Muscle: time constants 0.015/0.060 s, active_force_width_scale 1,
-///   fiber_damping 0.01, tendon_strain_at_one_norm_force 0.049, default_activation 0.5.
+///   fiber_damping 0, passive_fiber_strain_at_one_norm_force 0.6,
+///   tendon_strain_at_one_norm_force 0.049, default_activation 0.5; no minimum activation.
+///   Its activation law (rate (u - a) times a tanh(0.1 (u - a)) blend of 1 / (tau_a (0.5 +
+///   1.5 a)) and (0.5 + 1.5 a) / tau_d) becomes Thelen's law (the same time constants, a
+///   hard switch at u = a), with a warning.
 
 #include <cmath>
 #include <cstring>
@@ -248,27 +252,28 @@ void OsimReader::readMuscle(const OsimNode& node) {
     }
   } else if (tag == "DeGrooteFregly2016Muscle") {
     m_diag.checkChildren(node, withCommon({"activation_time_constant", "deactivation_time_constant",
-                                           "default_normalized_fiber_length", "active_force_width_scale",
-                                           "fiber_damping", "tendon_strain_at_one_norm_force",
-                                           "ignore_passive_fiber_force", "pass_force_expression",
-                                           "tendon_compliance_dynamics_mode"}));
+                                           "default_normalized_fiber_length", "default_normalized_tendon_force",
+                                           "active_force_width_scale", "fiber_damping",
+                                           "passive_fiber_strain_at_one_norm_force", "tendon_strain_at_one_norm_force",
+                                           "ignore_passive_fiber_force", "tendon_compliance_dynamics_mode"}));
     p.family = MuscleFamily::DeGrooteFregly2016;
     p.activation_time_constant = node.number("activation_time_constant", 0.015);
     p.deactivation_time_constant = node.number("deactivation_time_constant", 0.060);
+    p.minimum_activation = 0.0;  // OpenSim's DeGrooteFregly2016Muscle does not bound activation
     default_activation = 0.5;
-    const struct {
-      const char* property;
-      double opensim_default;
-    } kFixed[] = {{"active_force_width_scale", 1.0}, {"fiber_damping", 0.01}, {"tendon_strain_at_one_norm_force", 0.049}};
-    for (const auto& f : kFixed)
-      if (node.has(f.property) && node.number(f.property, f.opensim_default) != f.opensim_default)
-        m_diag.unrepresentable(*node.child(f.property), std::string(f.property) + " = " +
-                                                            num(node.number(f.property, 0)) +
-                                                            ": only OpenSim's default " + num(f.opensim_default) +
-                                                            " is represented");
+    DeGrooteFreglyCurveParameters& g = p.degroote;
+    g = DeGrooteFreglyCurveParameters{};
+    g.active_force_width_scale = node.number("active_force_width_scale", 1.0);
+    g.fiber_damping = node.number("fiber_damping", 0.0);
+    g.passive_fiber_strain_at_one_norm_force = node.number("passive_fiber_strain_at_one_norm_force", 0.6);
+    g.tendon_strain_at_one_norm_force = node.number("tendon_strain_at_one_norm_force", 0.049);
     if (node.flag("ignore_passive_fiber_force", false))
       m_diag.unrepresentable(node, "ignore_passive_fiber_force = true is not represented");
-    m_diag.note(node, "DeGrooteFregly2016 activation dynamics (smoothed) mapped to Thelen's law");
+    if (node.string("tendon_compliance_dynamics_mode", "explicit") != "explicit")
+      m_diag.note(node, "tendon_compliance_dynamics_mode = " + node.string("tendon_compliance_dynamics_mode", "") +
+                            ": the same dynamics, integrated with the fibre length as state");
+    m_diag.warn(node, "DeGrooteFregly2016's activation dynamics (tanh-smoothed switch between the time "
+                      "constants) is replaced by Thelen's law with the same time constants");
   } else if (tag == "Schutte1993Muscle" || tag == "Schutte1993Muscle_Deprecated") {
     m_diag.checkChildren(node, withCommon({"time_scale", "activation1", "activation2", "damping",
                                            "tendon_force_length_curve", "active_force_length_curve",

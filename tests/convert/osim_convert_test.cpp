@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <string>
@@ -428,6 +429,34 @@ TEST_CASE("omitted muscle properties take OpenSim 4's defaults") {
   CHECK(data.joints[0].coordinates[0].range_min == -10.0);
   CHECK(data.joints[0].coordinates[0].range_max == 10.0);
   CHECK(data.joints[0].coordinates[0].default_value == 0.3);
+}
+
+TEST_CASE("a DeGrooteFregly2016Muscle takes OpenSim's defaults; its activation law is approximated with a warning") {
+  std::string text(kOneMuscleModel);
+  const size_t begin = text.find("<Millard2012EquilibriumMuscle");
+  const size_t end = text.find("</Millard2012EquilibriumMuscle>") + std::strlen("</Millard2012EquilibriumMuscle>");
+  text.replace(begin, end - begin,
+               "<DeGrooteFregly2016Muscle name=\"degroote\"><GeometryPath><PathPointSet><objects>"
+               "<PathPoint name=\"a\"><socket_parent_frame>/ground</socket_parent_frame><location>0 1.5 0.1</location></PathPoint>"
+               "<PathPoint name=\"b\"><socket_parent_frame>/bodyset/block</socket_parent_frame><location>0 0 0</location></PathPoint>"
+               "</objects></PathPointSet></GeometryPath></DeGrooteFregly2016Muscle>");
+  ConversionReport report;
+  OsimInitialState initial;
+  const ModelData data = convertOsim(writeTemporary("degroote", text), {}, &report, &initial);
+  REQUIRE(data.muscles.size() == 2);
+  // DeGrooteFregly2016Muscle::constructProperties (OpenSim 4.x)
+  const MuscleParameters& p = data.muscles[1].parameters;
+  CHECK(p.family == MuscleFamily::DeGrooteFregly2016);
+  CHECK(p.activation_time_constant == 0.015);
+  CHECK(p.deactivation_time_constant == 0.060);
+  CHECK(p.degroote.active_force_width_scale == 1.0);
+  CHECK(p.degroote.fiber_damping == 0.0);
+  CHECK(p.degroote.passive_fiber_strain_at_one_norm_force == 0.6);
+  CHECK(p.degroote.tendon_strain_at_one_norm_force == 0.049);
+  CHECK(initial.activations.at("degroote") == 0.5);
+  REQUIRE(report.warnings.size() == 1);
+  CHECK_THAT(report.warnings[0], Contains("<DeGrooteFregly2016Muscle name=\"degroote\">") && Contains("Thelen's law"));
+  CHECK_NOTHROW(Model(data));
 }
 
 TEST_CASE("joint offset frames become the joint's frames on its bodies; points on them move to the body") {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include "control/activation_solver.h"
 
@@ -65,7 +66,11 @@ void run(int n, int r, int unactuated, double reach, int problems, std::mt19937&
 
 double timeReferenceProduct() {
   const MatrixX B = MatrixX::Random(30, 144);
-  VectorX x = VectorX::Random(144), y(30);
+  VectorX x = VectorX::Random(144);
+  // a Map cannot be resized: keeps GCC 12's -Wuse-after-free false positive in Eigen's
+  // resize path away
+  std::vector<double> y_storage(30, 0.0);
+  Eigen::Map<VectorX> y(y_storage.data(), 30);
   const int repeats = 20000;
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < repeats; ++k) {

@@ -148,7 +148,7 @@ TEST_CASE("BothLegs.osim (OpenSim 1.9 format) imports leniently: Schutte muscles
   CHECK(data.muscles.size() == 93);
   CHECK(via == 16);
   CHECK(report.warnings.size() == 93);  // one per Schutte1993Muscle
-  // the same model saved by OpenSim 2.3.2 (Version 20302) reads the same
+  // the same model as saved in 2011 (Version 20302) reads the same
   ConversionReport report_2011;
   const ModelData data_2011 =
       convertOsim(test::sharedPath("models/simm/bothlegs/BothLegs_v20302_2011.osim"), lenient(), &report_2011);

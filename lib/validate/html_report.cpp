@@ -98,6 +98,19 @@ void renderGroupPlots(std::ostringstream& html, const CaseOutcome& o, const std:
   values.log_x = errors.log_x = r.log_x;
   values.log_y = r.log_y;
   errors.log_y = m.kind == MetricKind::MaxRatio && r.log_y;
+  // legend: the two styles once (reference, ours), then one colour per series
+  PlotLine reference_style, computed_style;
+  reference_style.label = r.reference_label;
+  reference_style.color = r.shared_reference ? "#000000" : "#555555";
+  reference_style.markers = r.reference_markers;
+  if (!r.reference_markers) {
+    reference_style.width = 5;
+    reference_style.color = "#bbbbbb";
+  }
+  computed_style.label = r.computed_label;
+  computed_style.color = "#555555";
+  values.lines.push_back(reference_style);
+  values.lines.push_back(computed_style);
   int color = 0;
   bool reference_drawn = false;
   for (const Series& s : r.series) {
@@ -117,13 +130,12 @@ void renderGroupPlots(std::ostringstream& html, const CaseOutcome& o, const std:
         ref.width = 5;
         ref.color = r.shared_reference ? "#999999" : c + "55";
       }
-      ref.label = r.shared_reference ? r.reference_label : s.name + " (" + r.reference_label + ")";
-      values.lines.push_back(ref);
+      values.lines.insert(values.lines.begin(), ref);  // under the lines of ours
       reference_drawn = true;
     }
     PlotLine ours;
     ours.color = c;
-    ours.label = s.name + " (" + r.computed_label + ")";
+    ours.label = s.name;
     if (!s.curve_x.empty()) {
       ours.x = s.curve_x;
       ours.y = s.curve_y;
@@ -135,14 +147,26 @@ void renderGroupPlots(std::ostringstream& html, const CaseOutcome& o, const std:
     PlotLine error;
     error.color = c;
     error.label = s.name;
-    error.x = s.x;
     error.markers = s.x.size() <= 60;
-    for (size_t i = 0; i < s.x.size(); ++i) error.y.push_back(calcPointError(m, s.reference[i], s.computed[i]));
+    // the error where the metric looks (a transient outside its x range would set the scale)
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (s.x[i] < m.x_min || s.x[i] > m.x_max) continue;
+      error.x.push_back(s.x[i]);
+      error.y.push_back(calcPointError(m, s.reference[i], s.computed[i]));
+    }
     errors.lines.push_back(error);
   }
+  // tolerance lines where they fit the errors' scale (else they would flatten the errors)
+  double largest = 0;
+  for (const PlotLine& line : errors.lines)
+    for (double e : line.y)
+      if (std::isfinite(e)) largest = std::max(largest, std::fabs(e));
   if (m.has_tolerance && (m.kind == MetricKind::MaxAbs || m.kind == MetricKind::Relative || m.kind == MetricKind::MaxRatio)) {
-    errors.guides.push_back({m.tolerance, "tolerance", "#d62728"});
-    if (m.kind != MetricKind::MaxRatio) errors.guides.push_back({-m.tolerance, "", "#d62728"});
+    errors.title += "  (tolerance " + formatShort(m.tolerance, 3) + ")";
+    if (largest >= 0.05 * m.tolerance || m.kind == MetricKind::MaxRatio) {
+      errors.guides.push_back({m.tolerance, "tolerance", "#d62728"});
+      if (m.kind != MetricKind::MaxRatio) errors.guides.push_back({-m.tolerance, "", "#d62728"});
+    }
   }
   if (m.x_min > -1e299 || m.x_max < 1e299) {
     // the metric's x range, as a note in the title
@@ -162,7 +186,7 @@ void renderCase(std::ostringstream& html, const CaseOutcome& o) {
        << "&nbsp;</span></dd>\n";
   html << "<dt>case file</dt><dd>" << escapeXml(c.file) << "</dd>\n";
   html << "<dt>computation</dt><dd>" << escapeXml(c.kind) << "</dd>\n";
-  html << "<dt>reference</dt><dd>" << (c.reference.file.empty() ? "closed form (computed in code)" : escapeXml(c.reference.file))
+  html << "<dt>reference</dt><dd>" << (c.reference.file.empty() ? "computed in code (see source)" : escapeXml(c.reference.file))
        << "</dd>\n";
   html << "<dt>source</dt><dd>" << escapeXml(c.reference.source) << "</dd>\n";
   if (!c.reference.details.empty()) html << "<dt>details</dt><dd>" << escapeXml(c.reference.details) << "</dd>\n";

@@ -10,10 +10,12 @@
 
 #include "common/error.h"
 #include "convert/convert.h"
+#include "convert/osim_convert.h"
 #include "io/scenario_xml.h"
 #include "io/table.h"
 #include "sim/simulation.h"
 #include "validate/computation_kinds.h"
+#include "validate/svg_plot.h"
 
 namespace myospace::validate {
 namespace {
@@ -50,15 +52,30 @@ double interpolate(const std::vector<double>& times, const std::vector<double>& 
 struct LoadedScenario {
   Scenario scenario;
   Model model;
+  int osim_activations = 0;  // initial activations taken from the .osim file
 };
 
+// the scenario and its model; an OpenSim model's default activations become the initial
+// activations of the muscles the scenario leaves unset, so the run starts from OpenSim's
+// default state (a scenario otherwise starts each muscle at its excitation)
 LoadedScenario loadScenario(const Attributes& a, const std::string& root) {
   const std::string path = resolveCasePath(a.requireString("scenario"), root);
   Scenario scenario = readScenarioXml(path);
   ConvertOptions options;
   options.ignore_wrapping = a.has("ignore_wrapping") && a.requireWord("ignore_wrapping", {"true", "false"}) == "true";
-  Model model = loadModelFiles({scenario.model_file}, options);
-  return {std::move(scenario), std::move(model)};
+  if (!endsWith(scenario.model_file, ".osim")) {
+    Model model = loadModelFiles({scenario.model_file}, options);
+    return {std::move(scenario), std::move(model), 0};
+  }
+  ConversionReport report;
+  OsimInitialState initial;
+  ModelData data = convertOsim(scenario.model_file, options, &report, &initial);
+  int taken = 0;
+  for (const auto& [muscle, activation] : initial.activations)
+    if (scenario.initial_activations.emplace(muscle, activation).second) ++taken;
+  Model model(std::move(data));
+  requireNoWrapping(model);
+  return {std::move(scenario), std::move(model), taken};
 }
 
 Trajectory runToCompletion(const Model& model, const Scenario& scenario, RunStatistics* statistics) {
@@ -125,6 +142,9 @@ ComputationResult computeForwardSimulation(const ValidationCase& c, const std::s
     }
     r.series.push_back(std::move(s));
   }
+  if (loaded.osim_activations > 0)
+    r.notes.push_back(std::to_string(loaded.osim_activations) +
+                      " initial activations from the .osim file's default_activation (OpenSim's default state)");
   r.notes.push_back("our run: " + statistics.summary() + "; ours interpolated linearly to the reference times (output at " +
                     detail::formatNumber(loaded.scenario.output.rate) + " Hz)");
   return r;
@@ -191,7 +211,8 @@ ComputationResult computeConvergence(const ValidationCase& c, const std::string&
     s.x.push_back(rtol);
     s.computed.push_back(error);
     s.reference.push_back(rtol * error_scale);
-    work << "rtol " << detail::formatNumber(rtol) << ": " << statistics.steps << " steps, "
+    work << "rtol " << detail::formatNumber(rtol) << ": error " << formatShort(error, 3) << " " << unit << ", "
+         << statistics.steps << " steps, "
          << detail::formatNumber(std::round(statistics.wall_seconds * 1000) / 1000) << " s; ";
   }
   r.series.push_back(std::move(s));

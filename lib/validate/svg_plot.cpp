@@ -142,7 +142,7 @@ std::vector<double> calcLinearTicks(double lo, double hi, int target) {
 
 std::string renderSvgPlot(const PlotSpec& plot) {
   // layout: margins for tick labels and axis labels, a legend column on the right
-  const double legend_width = 190;
+  const double legend_width = 200;
   const double left = 74, right = plot.width - legend_width, top = 30, bottom = plot.height - 46;
   Axis x_axis, y_axis;
   x_axis.log = plot.log_x;
@@ -152,10 +152,12 @@ std::string renderSvgPlot(const PlotSpec& plot) {
   findRange(plot, false, y_axis.lo, y_axis.hi);
   niceRange(plot.log_x, x_axis.lo, x_axis.hi, x_ticks);
   niceRange(plot.log_y, y_axis.lo, y_axis.hi, y_ticks);
-  x_axis.pixel_lo = left;
-  x_axis.pixel_hi = right;
-  y_axis.pixel_lo = bottom;
-  y_axis.pixel_hi = top;
+  // data inset from the frame so points at the range ends stay visible
+  const double inset = 6;
+  x_axis.pixel_lo = left + inset;
+  x_axis.pixel_hi = right - inset;
+  y_axis.pixel_lo = bottom - inset;
+  y_axis.pixel_hi = top + inset;
 
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << plot.width << "\" height=\"" << plot.height
@@ -171,7 +173,7 @@ std::string renderSvgPlot(const PlotSpec& plot) {
         << "\" stroke=\"#e6e6e6\"/>\n";
     svg << "<line x1=\"" << px(p) << "\" y1=\"" << px(bottom) << "\" x2=\"" << px(p) << "\" y2=\"" << px(bottom + 5)
         << "\" stroke=\"#333\"/>\n";
-    svg << "<text x=\"" << px(p) << "\" y=\"" << px(bottom + 17) << "\" text-anchor=\"middle\">" << formatShort(t, 3)
+    svg << "<text x=\"" << px(p) << "\" y=\"" << px(bottom + 17) << "\" text-anchor=\"middle\">" << formatShort(t, 6)
         << "</text>\n";
   }
   for (double t : y_ticks) {
@@ -180,7 +182,7 @@ std::string renderSvgPlot(const PlotSpec& plot) {
         << "\" stroke=\"#e6e6e6\"/>\n";
     svg << "<line x1=\"" << px(left - 5) << "\" y1=\"" << px(p) << "\" x2=\"" << px(left) << "\" y2=\"" << px(p)
         << "\" stroke=\"#333\"/>\n";
-    svg << "<text x=\"" << px(left - 8) << "\" y=\"" << px(p + 4) << "\" text-anchor=\"end\">" << formatShort(t, 3)
+    svg << "<text x=\"" << px(left - 8) << "\" y=\"" << px(p + 4) << "\" text-anchor=\"end\">" << formatShort(t, 6)
         << "</text>\n";
   }
   svg << "<rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\"" << px(right - left) << "\" height=\""
@@ -244,7 +246,7 @@ std::string renderSvgPlot(const PlotSpec& plot) {
           << "\" stroke=\"" << line->color << "\" stroke-width=\"" << line->width << "\""
           << (line->dashed ? " stroke-dasharray=\"5 3\"" : "") << "/>";
     std::string label = line->label;
-    if (label.size() > 30) label = label.substr(0, 29) + "...";
+    if (label.size() > 32) label = label.substr(0, 31) + "...";
     svg << "<text x=\"" << px(x0 + 26) << "\" y=\"" << px(y + 4) << "\">" << escapeXml(label) << "</text>\n";
     y += 16;
     ++shown;

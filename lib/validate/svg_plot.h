@@ -10,7 +10,8 @@
 namespace myospace::validate {
 
 /// One curve of a plot. Non-finite points (and non-positive ones on a log axis) are
-/// left out.
+/// left out. A line without points but with a label appears in the legend only (a style
+/// key, e.g. "markers: reference").
 struct PlotLine {
   std::string label;          ///< legend text; empty: not in the legend
   std::string color = "#1f77b4";
@@ -35,7 +36,7 @@ struct PlotSpec {
   bool log_x = false, log_y = false;
   std::vector<PlotLine> lines;
   std::vector<PlotGuide> guides;
-  int width = 640, height = 330;  ///< px, including margins and legend
+  int width = 600, height = 330;  ///< px, including margins and legend
 };
 
 /// The <svg> element of a plot.

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
@@ -32,9 +33,9 @@ constexpr double kDegree = kPi / 180.0;
 
 std::string opensimModel(const std::string& relative) { return test::sharedPath("models/opensim/" + relative); }
 
-// a small .osim file in the build tree for the error and default tests
+// a small .osim file in the system's temporary directory for the error and default tests
 std::string writeTemporary(const std::string& name, const std::string& text) {
-  const std::string path = "osim_test_" + name + ".osim";
+  const std::string path = (std::filesystem::temp_directory_path() / ("myospace_osim_test_" + name + ".osim")).string();
   std::ofstream(path) << text;
   return path;
 }

@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
       const PlantLayout& L = plant.layout();
       VectorX a = VectorX::Constant(L.num_muscles, 0.5);
       plant.setHeldExcitations(a);
-      const VectorX y = plant.makeInitialState(plant.skeleton().defaultQ(), plant.skeleton().defaultU(), a);
+      const VectorX y = plant.makeInitialState(0.0, plant.skeleton().defaultQ(), plant.skeleton().defaultU(), a);
       VectorX ydot(y.size()), fy(y.size());
       MatrixX J = MatrixX::Zero(y.size(), y.size());
       const int inner = std::max(20, 20000 / (links * 10 + muscles * 5));

@@ -337,7 +337,7 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
 
   for (const xml::Element& child :
        root.children({"model", "time", "integrator", "output", "initial_state", "excitations",
-                      "forces", "controller"})) {
+                      "forces", "prescribed_motion", "controller"})) {
     const std::string tag = child.tag();
     if (tag == "integrator") {
       child.allowAttributes({"relative_tolerance", "absolute_tolerance", "max_step", "jacobian"});
@@ -382,6 +382,25 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
       readForces(child, scenario);
     } else if (tag == "controller") {
       readController(child, scenario);
+    } else if (tag == "prescribed_motion") {
+      child.allowAttributes({});
+      for (const xml::Element& m : child.children({"sine", "constant"})) {
+        PrescribedMotion p;
+        p.source = m.where();
+        if (std::string(m.tag()) == "sine") {
+          m.allowAttributes({"coordinate", "offset", "amplitude", "frequency", "phase"});
+          p.offset = m.requireNumber("offset");
+          p.amplitude = m.requireNumber("amplitude");
+          p.frequency = m.requireNumber("frequency");
+          p.phase = m.number("phase", 0.0);
+          if (p.frequency < 0) m.fail("frequency = " + detail::formatNumber(p.frequency) + "; must be >= 0");
+        } else {
+          m.allowAttributes({"coordinate", "value"});
+          p.offset = m.requireNumber("value");
+        }
+        p.coordinate = m.requireString("coordinate");
+        scenario.prescribed_motions.push_back(p);
+      }
     }
   }
   if (scenario.output.file.empty()) {

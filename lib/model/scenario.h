@@ -55,6 +55,15 @@ struct ExternalForce {
   SourceLocation source;
 };
 
+/// A coordinate driven as a function of time: q(t) = offset + amplitude sin(2 pi
+/// frequency t + phase) (rad or m, Hz, rad), enforced by a constraint (the rest of the
+/// model responds to it). amplitude 0 holds the coordinate at offset.
+struct PrescribedMotion {
+  std::string coordinate;
+  double offset = 0, amplitude = 0, frequency = 0, phase = 0;
+  SourceLocation source;
+};
+
 /// Integrator settings (CVODE BDF/Newton).
 struct IntegratorSettings {
   double relative_tolerance = 1e-6;
@@ -151,6 +160,7 @@ struct Scenario {
   std::map<std::string, Signal> excitations;
   Signal default_excitation = Signal::constant(0.0);
   std::vector<ExternalForce> forces;
+  std::vector<PrescribedMotion> prescribed_motions;
   ControllerSpec controller;
   SourceLocation source;
 };

@@ -30,9 +30,10 @@ double increment(double value, double scale) {
 
 }  // namespace
 
-MusculoskeletalPlant::MusculoskeletalPlant(const Model& model)
+MusculoskeletalPlant::MusculoskeletalPlant(const Model& model,
+                                           const std::vector<CoordinatePrescription>& prescriptions)
     : m_model(model),
-      m_skeleton(std::make_unique<Skeleton>(m_model)),
+      m_skeleton(std::make_unique<Skeleton>(m_model, prescriptions)),
       m_paths(std::make_unique<MusclePaths>(*m_skeleton)),
       m_muscles(std::make_unique<MuscleSet>(muscleParameters(m_model), muscleNames(m_model))) {
   m_layout.nq = m_skeleton->nq();
@@ -108,9 +109,10 @@ void MusculoskeletalPlant::setExternalForces(const std::vector<ExternalForce>& f
   m_point_forces.reserve(m_external.size());
 }
 
-VectorX MusculoskeletalPlant::makeInitialState(const VectorX& q, const VectorX& u, const VectorX& a) {
+VectorX MusculoskeletalPlant::makeInitialState(double t, const VectorX& q, const VectorX& u, const VectorX& a) {
   const PlantLayout& L = m_layout;
   MYO_DEMAND(q.size() == L.nq && u.size() == L.nu && a.size() == L.num_muscles, "state sizes");
+  m_skeleton->setTime(t);
   m_skeleton->setState(q, u);
   if (m_needs_projection) m_skeleton->project(1e-12);
   m_paths->update();
@@ -137,6 +139,7 @@ void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
   // skeleton state and muscle paths: l(q), l_dot, L(q) (Eq 2)
   m_q = y.segment(L.q_begin(), L.nq);
   m_u = y.segment(L.u_begin(), L.nu);
+  m_skeleton->setTime(t);
   m_skeleton->setState(m_q, m_u);
   m_paths->update();
   // neural inputs and muscle dynamics (Eq 4-10)
@@ -192,11 +195,12 @@ std::string MusculoskeletalPlant::getComponentName(int i) const {
   return m_model.muscles()[elasticMuscles()[i - L.lm_begin()]].name + ".fiber_length";
 }
 
-OdeStatus MusculoskeletalPlant::project(double /*t*/, const ConstVectorRef& y, VectorRef correction,
+OdeStatus MusculoskeletalPlant::project(double t, const ConstVectorRef& y, VectorRef correction,
                                         double tolerance, VectorRef /*error*/) {
   const PlantLayout& L = m_layout;
   m_q = y.segment(L.q_begin(), L.nq);
   m_u = y.segment(L.u_begin(), L.nu);
+  m_skeleton->setTime(t);
   m_skeleton->setState(m_q, m_u);
   try {
     m_skeleton->project(std::max(tolerance * 1e-3, 1e-12));

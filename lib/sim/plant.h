@@ -62,7 +62,8 @@ using TorqueFunction = std::function<void(double t, const Skeleton& skeleton, Ve
 class MusculoskeletalPlant : public OdeSystem {
  public:
   /// Builds the skeleton, the muscle paths and the muscle numerics of `model`.
-  explicit MusculoskeletalPlant(const Model& model);
+  /// `prescriptions` drive coordinates as functions of time (Skeleton).
+  explicit MusculoskeletalPlant(const Model& model, const std::vector<CoordinatePrescription>& prescriptions = {});
 
   const Model& model() const { return m_model; }
   const PlantLayout& layout() const { return m_layout; }
@@ -84,10 +85,11 @@ class MusculoskeletalPlant : public OdeSystem {
   void setExternalForces(const std::vector<ExternalForce>& forces);
 
   // ---- state ----
-  /// A consistent initial state: q, u given (size nq, nu), activations a (size r), and
-  /// fibre lengths by static fibre-tendon equilibrium at (q, u, a).
+  /// A consistent initial state at time t: q, u given (size nq, nu) projected onto the
+  /// constraints, activations a (size r), and fibre lengths by static fibre-tendon
+  /// equilibrium at (q, u, a).
   /// @throws SimulationError if an equilibrium solve fails (naming the muscle).
-  VectorX makeInitialState(const VectorX& q, const VectorX& u, const VectorX& a);
+  VectorX makeInitialState(double t, const VectorX& q, const VectorX& u, const VectorX& a);
 
   /// Evaluates everything at (t, y) into the plant's workspace (skeleton state, paths,
   /// muscle outputs, excitations, torques): what outputs read afterwards.

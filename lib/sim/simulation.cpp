@@ -60,6 +60,25 @@ void checkScenarioAgainstModel(const Model& model, const Scenario& s) {
                          detail::formatNumber(s.start_time));
 }
 
+std::vector<CoordinatePrescription> prescriptionsOf(const Model& model, const Scenario& s) {
+  std::vector<CoordinatePrescription> out;
+  for (const PrescribedMotion& p : s.prescribed_motions) {
+    CoordinatePrescription c;
+    c.coordinate = model.findCoordinateIndex(p.coordinate);
+    if (c.coordinate < 0)
+      throw InputError(p.source, element("prescribed_motion", "coordinate", p.coordinate),
+                       "coordinate = \"" + p.coordinate + "\" is not a coordinate of the model (model " +
+                           model.data().source.file + ")");
+    c.offset = p.offset;
+    c.amplitude = p.amplitude;
+    c.frequency = p.frequency;
+    c.phase = p.phase;
+    c.source = p.source;
+    out.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace
 
 struct Simulation::Impl {
@@ -75,7 +94,7 @@ struct Simulation::Impl {
   };
   std::vector<CoordinateColumn> coordinate_columns;
 
-  Impl(const Model& m, const Scenario& s) : model(m), scenario(s), plant(model) {
+  Impl(const Model& m, const Scenario& s) : model(m), scenario(s), plant(model, prescriptionsOf(model, scenario)) {
     checkScenarioAgainstModel(model, scenario);
     plant.setExternalForces(scenario.forces);
     const int r = static_cast<int>(model.muscles().size());
@@ -152,7 +171,7 @@ struct Simulation::Impl {
       const auto it = scenario.initial_activations.find(model.muscles()[i].name);
       a[i] = it != scenario.initial_activations.end() ? it->second : signals[i]->calcValue(scenario.start_time);
     }
-    return plant.makeInitialState(q, u, a);
+    return plant.makeInitialState(scenario.start_time, q, u, a);
   }
 
   std::vector<double> boundaries() const {

@@ -31,7 +31,8 @@ SimTK::Vec3 toSimTK(const Vec3& v) { return SimTK::Vec3(v[0], v[1], v[2]); }
 
 // ---- construction and state ----
 
-Skeleton::Skeleton(const Model& model) : m_impl(std::make_unique<Impl>(model)) {}
+Skeleton::Skeleton(const Model& model, const std::vector<CoordinatePrescription>& prescriptions)
+    : m_impl(std::make_unique<Impl>(model, prescriptions)) {}
 Skeleton::~Skeleton() = default;
 
 const Model& Skeleton::model() const { return m_impl->model; }
@@ -66,6 +67,12 @@ void Skeleton::setState(const VectorX& q, const VectorX& u) {
   impl.q = q;
   impl.u = u;
 }
+
+void Skeleton::setTime(double t) {
+  if (m_impl->state.getTime() != t) m_impl->state.setTime(t);
+}
+
+double Skeleton::time() const { return m_impl->state.getTime(); }
 
 void Skeleton::setSpeeds(const VectorX& u) {
   Impl& impl = *m_impl;

@@ -63,12 +63,25 @@ struct PointForce {
   Vec3 force_in_ground = Vec3::Zero();
 };
 
+/// A coordinate driven as a function of time, q(t) = offset + amplitude sin(2 pi
+/// frequency t + phase) (rad or m; frequency in Hz), by a prescribed-motion constraint:
+/// the rest of the system responds to it as to any constraint. amplitude 0 holds the
+/// coordinate at `offset`.
+struct CoordinatePrescription {
+  int coordinate = -1;  ///< model coordinate index (a scalar coordinate)
+  double offset = 0, amplitude = 0, frequency = 0, phase = 0;
+  SourceLocation source;  ///< where it was asked for (messages)
+};
+
 class Skeleton {
  public:
   /// Builds the Simbody system: bodies, mobilizers (custom joints as function-based
   /// mobilizers), constraints (couplers, welds, points), coordinate locks and gravity.
   /// @throws InputError for what Simbody cannot represent (naming the element).
-  explicit Skeleton(const Model& model);
+  /// `prescriptions` drive coordinates as functions of time (see CoordinatePrescription).
+  /// @throws InputError also for a prescription on a locked, coupled-dependent or
+  ///   non-scalar coordinate.
+  explicit Skeleton(const Model& model, const std::vector<CoordinatePrescription>& prescriptions = {});
   ~Skeleton();
   Skeleton(const Skeleton&) = delete;
   Skeleton& operator=(const Skeleton&) = delete;
@@ -92,6 +105,10 @@ class Skeleton {
   /// Sets the working state. Invalidates everything computed at the previous state.
   /// @pre q.size() == nq(), u.size() == nu().
   void setState(const VectorX& q, const VectorX& u);
+  /// Sets the time of the working state, s (prescribed motions depend on it; 0 at
+  /// construction). Invalidates everything that depends on time.
+  void setTime(double t);
+  double time() const;
   /// Sets only u (positions kept; position-level results stay valid).
   void setSpeeds(const VectorX& u);
   const VectorX& q() const;

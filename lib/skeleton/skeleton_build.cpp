@@ -125,13 +125,14 @@ SimTK::MobilizedBodyIndex addCustomMobilizer(SimTK::SimbodyMatterSubsystem& matt
 
 }  // namespace
 
-Skeleton::Impl::Impl(const Model& model_in)
+Skeleton::Impl::Impl(const Model& model_in, const std::vector<CoordinatePrescription>& prescriptions)
     : model(model_in), matter(system), forces(system), applied_forces(forces, matter) {
   const ModelData& data = model.data();
   SimTK::Force::Gravity(forces, matter, toSimTK(data.gravity));
   addMobilizers();
   addCoordinateSlots();
   addConstraints();
+  addPrescriptions(prescriptions);
   realizeAndIndex();
   computeDefaults();
   setUpMassAndScratch();
@@ -289,6 +290,59 @@ void Skeleton::Impl::addConstraints() {
         scalarSlot(coordinate.name, coordinate.source, elementName("coordinate", coordinate.name));
     constraints.push_back(SimTK::Constraint::PrescribedMotion(
         matter, new SimTK::Function::Constant(coordinate.default_value, 1), slot.mobod,
+        SimTK::MobilizerQIndex(slot.mobilizer_q)));
+  }
+}
+
+namespace {
+
+// q(t) = offset + amplitude sin(omega t + phase), for Constraint::PrescribedMotion
+class OffsetSinusoid : public SimTK::Function {
+ public:
+  OffsetSinusoid(double offset, double amplitude, double omega, double phase)
+      : m_offset(offset), m_amplitude(amplitude), m_omega(omega), m_phase(phase) {}
+  SimTK::Real calcValue(const SimTK::Vector& x) const override {
+    return m_offset + m_amplitude * std::sin(m_omega * x[0] + m_phase);
+  }
+  SimTK::Real calcDerivative(const SimTK::Array_<int>& order, const SimTK::Vector& x) const override {
+    const double angle = m_omega * x[0] + m_phase;
+    switch (order.size()) {
+      case 1: return m_amplitude * m_omega * std::cos(angle);
+      case 2: return -m_amplitude * m_omega * m_omega * std::sin(angle);
+      case 3: return -m_amplitude * m_omega * m_omega * m_omega * std::cos(angle);
+      default: return 0;
+    }
+  }
+  int getArgumentSize() const override { return 1; }
+  int getMaxDerivativeOrder() const override { return 3; }
+
+ private:
+  double m_offset, m_amplitude, m_omega, m_phase;
+};
+
+}  // namespace
+
+void Skeleton::Impl::addPrescriptions(const std::vector<CoordinatePrescription>& prescriptions) {
+  for (const CoordinatePrescription& p : prescriptions) {
+    MYO_DEMAND(p.coordinate >= 0 && p.coordinate < model.numCoordinates(), "prescription coordinate");
+    const Coordinate& coordinate = model.coordinate(p.coordinate);
+    const std::string element = elementName("prescribe", coordinate.name);
+    if (coordinate.locked)
+      throw InputError(p.source, element, "coordinate \"" + coordinate.name + "\" is locked; it cannot also be prescribed");
+    for (const CoordinateCouplerConstraint& c : model.data().couplers)
+      if (c.dependent == coordinate.name)
+        throw InputError(p.source, element,
+                         "coordinate \"" + coordinate.name + "\" is driven by coupler \"" + c.name + "\"");
+    for (const CoordinatePrescription& other : prescriptions)
+      if (&other != &p && other.coordinate == p.coordinate)
+        throw InputError(p.source, element, "coordinate \"" + coordinate.name + "\" is prescribed twice");
+    const CoordinateSlot& slot = coordinates[p.coordinate];
+    if (slot.mobilizer_q < 0)
+      throw InputError(p.source, element,
+                       "coordinate \"" + coordinate.name + "\" is a rotation of a ball or free joint; only "
+                       "scalar coordinates can be prescribed");
+    constraints.push_back(SimTK::Constraint::PrescribedMotion(
+        matter, new OffsetSinusoid(p.offset, p.amplitude, 2 * kPi * p.frequency, p.phase), slot.mobod,
         SimTK::MobilizerQIndex(slot.mobilizer_q)));
   }
 }

@@ -26,7 +26,7 @@ struct CoordinateSlot {
 };
 
 struct Skeleton::Impl {
-  explicit Impl(const Model& model);
+  Impl(const Model& model, const std::vector<CoordinatePrescription>& prescriptions);
 
   // construction steps (skeleton_build.cpp), in this order
   void addMobilizers();
@@ -34,6 +34,7 @@ struct Skeleton::Impl {
                                          const Body& body);
   void addCoordinateSlots();
   void addConstraints();
+  void addPrescriptions(const std::vector<CoordinatePrescription>& prescriptions);
   void realizeAndIndex();
   void computeDefaults();
   void setUpMassAndScratch();

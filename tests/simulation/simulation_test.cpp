@@ -201,3 +201,85 @@ TEST_CASE("The structured Jacobian gives the same trajectory as CVODE's dense di
   CHECK(per_jacobian_a == Approx(6.0));   // nq + nu = 6 for the three-link arm
   CHECK(per_jacobian_b == Approx(24.0));  // n = 6 + 9 activations + 9 fibre lengths
 }
+
+namespace {
+
+// The Millard (2013) sinusoidal-stretch benchmark as OpenSim 4.6 ran it (SOURCE.txt):
+// F_iso 1 N, l_opt 0.02 m, alpha_o 30 deg, l_ts 0.20 m, v_max 10 l_opt/s, path length
+// l(t) = l_p0 + 0.5 l_opt sin(2 pi t) with l_p0 = l_opt cos(alpha_o) + l_ts, constant
+// excitation. Here the path runs from a ground point to a block on a slider whose
+// coordinate is prescribed as that sinusoid.
+std::string stretchModelXml(const std::string& family, const std::string& tendon) {
+  return R"(<myospace_model version="1" name="stretch">
+  <gravity value="0 0 0"/>
+  <bodies><body name="block" mass="1" mass_center="0 0 0" inertia="0.01 0.01 0.01"/></bodies>
+  <joints>
+    <joint name="slide" kind="slider" parent="ground" child="block">
+      <coordinate name="x" motion="translational" range="-0.1 0.1"/>
+    </joint>
+  </joints>
+  <muscles>
+    <muscle name="m" family=")" + family + R"(" tendon=")" + tendon + R"(" max_isometric_force="1"
+            optimal_fiber_length="0.02" tendon_slack_length="0.2" pennation_angle_at_optimal="0.5235987755982988"
+            max_contraction_velocity="10">
+      <path>
+        <fixed_point name="origin" body="ground" location="-0.21732050807568877 0 0"/>
+        <fixed_point name="insertion" body="block" location="0 0 0"/>
+      </path>
+    </muscle>
+  </muscles>
+</myospace_model>)";
+}
+
+}  // namespace
+
+TEST_CASE("A muscle on a prescribed sinusoidal slider reproduces OpenSim 4.6's stretch benchmark",
+          "[simulation]") {
+  const std::string file = "data/published/opensim46_reference_outputs/opensim46_sinusoidal_stretch_benchmark.csv";
+  MYO_REQUIRE_SHARED(file);
+  const auto table = test::readCsv(test::sharedPath(file));
+  struct Case {
+    std::string reference_model, reference_tendon, family, tendon;
+  };
+  for (const Case& c : std::vector<Case>{{"millard", "elastic", "millard2012", "elastic"},
+                                         {"millard", "rigid", "millard2012", "stiff"},
+                                         {"thelen", "elastic", "thelen2003", "elastic"}})
+    for (const double activation : {0.1, 0.5, 1.0}) {
+      INFO(c.reference_model << " " << c.reference_tendon << " activation " << activation);
+      const Model model = parseModelXml(stretchModelXml(c.family, c.tendon), "stretch.xml");
+      Scenario s;
+      s.end_time = 2.0;
+      s.integrator.relative_tolerance = 1e-8;
+      s.integrator.absolute_tolerance = 1e-8;
+      s.output.rate = 100;
+      s.default_excitation = Signal::constant(activation);
+      PrescribedMotion stretch;
+      stretch.coordinate = "x";
+      stretch.amplitude = 0.5 * 0.02;
+      stretch.frequency = 1.0;
+      s.prescribed_motions.push_back(stretch);
+      Simulation simulation(model, s);
+      const Trajectory t = simulation.run();
+      REQUIRE(t.complete);
+      const auto force = t.column("m.tendon_force");
+      const auto x = t.column("x.q");
+      double sum = 0;
+      int n = 0;
+      for (const auto& row : table.rows) {
+        if (row[0] != c.reference_model || row[1] != c.reference_tendon || std::stod(row[2]) != activation) continue;
+        const double time = std::stod(row[3]);
+        if (time < 1.0 - 1e-9) continue;  // the second cycle: periodic steady state
+        const size_t i = static_cast<size_t>(std::lround(time * 100));
+        REQUIRE(std::abs(t.times[i] - time) < 1e-9);
+        // the prescribed path length is OpenSim's
+        REQUIRE(0.21732050807568877 + x[i] == Approx(std::stod(row[4])).margin(1e-7));
+        const double error = force[i] - std::stod(row[5]);
+        sum += error * error;
+        ++n;
+      }
+      REQUIRE(n > 90);
+      const double rms = std::sqrt(sum / n);
+      INFO("RMS tendon-force difference over t in [1, 2]: " << rms << " N (F_iso = 1 N)");
+      CHECK(rms < 0.01);  // the issue's bound: 1% of F_iso
+    }
+}

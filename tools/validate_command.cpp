@@ -46,7 +46,7 @@ int runValidate(const ValidateOptions& options) {
         o.spec = validate::readValidationCase(file, root);
         return o;
       }();
-      std::printf("%-28s %-20s %s\n", probe.spec.name.c_str(), probe.spec.kind.c_str(), probe.spec.title.c_str());
+      std::printf("%-34s %-20s %s\n", probe.spec.name.c_str(), probe.spec.kind.c_str(), probe.spec.title.c_str());
     }
     return 0;
   }
@@ -54,7 +54,7 @@ int runValidate(const ValidateOptions& options) {
   const std::vector<validate::CaseOutcome> outcomes = validate::runSuite(
       files, root, [](size_t index, size_t count, const validate::CaseOutcome& outcome, bool done) {
         if (!done) {
-          std::fprintf(stderr, "[%zu/%zu] %-28s ", index + 1, count, outcome.spec.name.c_str());
+          std::fprintf(stderr, "[%zu/%zu] %-34s ", index + 1, count, outcome.spec.name.c_str());
           std::fflush(stderr);
           return;
         }

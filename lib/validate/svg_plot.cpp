@@ -135,8 +135,9 @@ std::vector<double> calcLinearTicks(double lo, double hi, int target) {
       break;
     }
   std::vector<double> ticks;
-  const double first = std::ceil(lo / step - 1e-9) * step;
-  for (double t = first; t <= hi + 1e-9 * step; t += step) ticks.push_back(std::fabs(t) < 1e-12 * step ? 0.0 : t);
+  // k * step, not an accumulated sum: no drift (and an exact 0)
+  const double first = std::ceil(lo / step - 1e-9);
+  for (double k = first; k * step <= hi + 1e-9 * step; k += 1) ticks.push_back(k * step);
   return ticks;
 }
 

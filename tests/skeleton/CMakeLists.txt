@@ -8,9 +8,10 @@ myospace_test(cvode_simbody_link_test SOURCES cvode_simbody_link_test.cpp
               DEPS SUNDIALS::cvode_static myospace_skeleton)
 target_link_options(cvode_simbody_link_test PRIVATE "LINKER:--exclude-libs,ALL")
 
-# Muscle paths, the muscle Jacobian and muscle torques (helpers: arm26 from ../shared/ CSVs,
-# path test models, an allocation counter).
-myospace_test(test_muscle_path SOURCES muscle_path_test.cpp arm26_model.cpp path_test_models.cpp
-              allocation_counter.cpp DEPS myospace_skeleton)
-myospace_test(test_muscle_torques SOURCES muscle_torques_test.cpp arm26_model.cpp path_test_models.cpp
-              allocation_counter.cpp DEPS myospace_skeleton)
+# Muscle paths, the muscle Jacobian and muscle torques (helpers: path test models, an
+# allocation counter; arm26 from ../shared/ CSVs comes from lib/validate/arm26_model.h, the
+# builder the validation suite uses; myospace_validate brings myospace_sim's link order).
+myospace_test(test_muscle_path SOURCES muscle_path_test.cpp path_test_models.cpp
+              allocation_counter.cpp DEPS myospace_validate myospace_skeleton)
+myospace_test(test_muscle_torques SOURCES muscle_torques_test.cpp path_test_models.cpp
+              allocation_counter.cpp DEPS myospace_validate myospace_skeleton)

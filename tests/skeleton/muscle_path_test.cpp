@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "skeleton/allocation_counter.h"
-#include "skeleton/arm26_model.h"
+#include "validate/arm26_model.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/path_test_models.h"
 #include "skeleton/skeleton.h"
@@ -21,7 +21,7 @@
 namespace myospace {
 namespace {
 
-using test::Arm26JointStyle;
+using validate::Arm26JointStyle;
 
 const std::string kReferenceDir = "data/published/opensim46_reference_outputs/";
 constexpr double kDegree = kPi / 180.0;
@@ -43,7 +43,7 @@ struct Arm26 {
 };
 
 Arm26 loadArm26(Arm26JointStyle style) {
-  Model model = test::buildArm26NoWrapModel(test::sharedPath(kReferenceDir + "arm26_bodies_joints.csv"),
+  Model model = validate::buildArm26NoWrapModel(test::sharedPath(kReferenceDir + "arm26_bodies_joints.csv"),
                                             test::sharedPath(kReferenceDir + "arm26_muscles_and_paths.csv"),
                                             style);
   const int shoulder = model.findCoordinateIndex("r_shoulder_elev");
@@ -190,15 +190,15 @@ TEST_CASE("The Catmull-Rom length gradient equals central differences of the len
 
 TEST_CASE("arm26 without wrapping: lengths and moment arms match OpenSim 4.6 at every tabulated posture") {
   MYO_REQUIRE_SHARED(kReferenceDir + "opensim46_arm26_nowrap_moment_arms.csv");
-  const std::vector<test::Arm26Reference> reference =
-      test::readArm26Reference(test::sharedPath(kReferenceDir + "opensim46_arm26_nowrap_moment_arms.csv"));
+  const std::vector<validate::Arm26Reference> reference =
+      validate::readArm26Reference(test::sharedPath(kReferenceDir + "opensim46_arm26_nowrap_moment_arms.csv"));
   REQUIRE(reference.size() == 252);
   for (Arm26JointStyle style : {Arm26JointStyle::Custom, Arm26JointStyle::RotatedPin}) {
     const Arm26 arm = loadArm26(style);
     Skeleton skeleton(arm.model);
     MusclePaths paths(skeleton);
     double worst_length = 0, worst_elbow = 0, worst_shoulder = 0;
-    for (const test::Arm26Reference& row : reference) {
+    for (const validate::Arm26Reference& row : reference) {
       setArm(skeleton, arm, row.shoulder_deg * kDegree, row.elbow_deg * kDegree);
       paths.updatePositions();
       const int m = arm.model.findMuscleIndex(row.muscle);
@@ -252,8 +252,8 @@ TEST_CASE("arm26: the elbow is crossed by all six muscles, the shoulder only by 
 
 TEST_CASE("calcMomentArmSweep reproduces OpenSim's elbow table at shoulder 0 and restores the state") {
   MYO_REQUIRE_SHARED(kReferenceDir + "opensim46_arm26_nowrap_moment_arms.csv");
-  const std::vector<test::Arm26Reference> reference =
-      test::readArm26Reference(test::sharedPath(kReferenceDir + "opensim46_arm26_nowrap_moment_arms.csv"));
+  const std::vector<validate::Arm26Reference> reference =
+      validate::readArm26Reference(test::sharedPath(kReferenceDir + "opensim46_arm26_nowrap_moment_arms.csv"));
   const Arm26 arm = loadArm26(Arm26JointStyle::Custom);
   Skeleton skeleton(arm.model);
   MusclePaths paths(skeleton);
@@ -268,7 +268,7 @@ TEST_CASE("calcMomentArmSweep reproduces OpenSim's elbow table at shoulder 0 and
   REQUIRE(sweep.muscles.size() == 6);
   REQUIRE(sweep.lengths.rows() == 14);
   int compared = 0;
-  for (const test::Arm26Reference& row : reference) {
+  for (const validate::Arm26Reference& row : reference) {
     if (row.shoulder_deg != 0.0) continue;
     const int v = static_cast<int>(std::lround(row.elbow_deg / 10));
     const int column = static_cast<int>(

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "skeleton/allocation_counter.h"
-#include "skeleton/arm26_model.h"
+#include "validate/arm26_model.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/muscle_torques.h"
 #include "skeleton/path_test_models.h"
@@ -53,9 +53,9 @@ std::vector<PointForce> tensionPointForces(const Skeleton& skeleton, const Muscl
 }
 
 Model loadArm26() {
-  return test::buildArm26NoWrapModel(test::sharedPath(kReferenceDir + "arm26_bodies_joints.csv"),
+  return validate::buildArm26NoWrapModel(test::sharedPath(kReferenceDir + "arm26_bodies_joints.csv"),
                                      test::sharedPath(kReferenceDir + "arm26_muscles_and_paths.csv"),
-                                     test::Arm26JointStyle::Custom);
+                                     validate::Arm26JointStyle::Custom);
 }
 
 TEST_CASE("Muscle torques equal the generalized forces of the tensions applied along the paths") {

@@ -1,0 +1,211 @@
+// Tests of the built `myospace validate` command: the whole suite passes within its budget
+// and writes a self-contained report, a broken reference fails with the case named, and
+// the report renders in a headless browser.
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "png_check.h"
+#include "support/test_support.h"
+
+namespace fs = std::filesystem;
+using namespace myospace;
+
+namespace {
+
+// the brief's budget for the whole suite on the 2-core CI machine (it measures ~3 s)
+constexpr double kSuiteBudgetSeconds = 120;
+
+// a fresh directory under /tmp, removed at the end
+struct TemporaryDirectory {
+  std::string path;
+  TemporaryDirectory() {
+    char name[] = "/tmp/myospace_validate_XXXXXX";
+    REQUIRE(::mkdtemp(name) != nullptr);
+    path = name;
+  }
+  ~TemporaryDirectory() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+struct CommandResult {
+  int status = -1;
+  std::string output;  // stdout and stderr
+  double seconds = 0;
+};
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+CommandResult runCommand(const std::string& command, const std::string& output_file) {
+  const auto start = std::chrono::steady_clock::now();
+  const int raw = std::system((command + " > " + quoted(output_file) + " 2>&1").c_str());
+  CommandResult r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.output = test::readFile(output_file);
+  return r;
+}
+
+CommandResult runValidate(const std::string& arguments, const TemporaryDirectory& tmp) {
+  return runCommand(std::string(MYOSPACE_CLI) + " validate --root " + quoted(test::sourceRoot()) + " " + arguments,
+                    tmp.path + "/output.txt");
+}
+
+size_t countCaseFiles() {
+  size_t n = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(test::repoPath("validation/cases")))
+    n += e.path().extension() == ".xml";
+  return n;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+bool sharedDataPresent() {
+  return test::fileExists(test::sharedPath("data/published/opensim46_reference_outputs/SOURCE.txt")) &&
+         test::fileExists(test::sharedPath("models/opensim/Tug_of_War/Tug_of_War.osim"));
+}
+
+}  // namespace
+
+TEST_CASE("myospace validate passes the whole suite within its budget and writes a self-contained report") {
+  MYO_REQUIRE_SHARED("data/published/opensim46_reference_outputs/SOURCE.txt");
+  MYO_REQUIRE_SHARED("models/opensim/Tug_of_War/Tug_of_War.osim");
+  const TemporaryDirectory tmp;
+  const CommandResult r = runValidate("-o " + quoted(tmp.path + "/report"), tmp);
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(r.seconds < kSuiteBudgetSeconds);
+  // progress: one line per case on stderr
+  const size_t cases = countCaseFiles();
+  CHECK(r.output.find("[" + std::to_string(cases) + "/" + std::to_string(cases) + "]") != std::string::npos);
+
+  // summary.csv: a header and one row per case, each passed or report-only
+  const std::vector<std::string> rows = lines(test::readFile(tmp.path + "/report/summary.csv"));
+  REQUIRE(rows.size() == cases + 1);
+  CHECK(rows[0].rfind("case,kind,status,metric,", 0) == 0);
+  for (size_t i = 1; i < rows.size(); ++i) {
+    INFO(rows[i]);
+    CHECK((rows[i].find(",pass,") != std::string::npos || rows[i].find(",report,") != std::string::npos));
+  }
+
+  // index.html: a summary row per case, inline SVG plots, nothing fetched from elsewhere
+  const std::string html = test::readFile(tmp.path + "/report/index.html");
+  CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
+  for (const fs::directory_entry& e : fs::directory_iterator(test::repoPath("validation/cases")))
+    CHECK(html.find("<section id=\"" + e.path().stem().string() + "\">") != std::string::npos);
+  CHECK(html.find("<svg") != std::string::npos);
+  CHECK(html.find("<script") == std::string::npos);
+  CHECK(html.find("<link") == std::string::npos);
+  CHECK(html.find("@import") == std::string::npos);
+  CHECK(html.find(" src=") == std::string::npos);
+  // the only URL is the SVG namespace name (an identifier, never fetched)
+  const std::string without_namespace = std::regex_replace(html, std::regex("xmlns=\"http://www.w3.org/2000/svg\""), "");
+  CHECK(without_namespace.find("http://") == std::string::npos);
+  CHECK(without_namespace.find("https://") == std::string::npos);
+}
+
+TEST_CASE("A deliberately broken reference makes myospace validate fail and name the case") {
+  MYO_REQUIRE_SHARED("data/published/opensim46_reference_outputs/opensim46_millard_default_curves.csv");
+  const TemporaryDirectory tmp;
+  // a copy of OpenSim's Millard curves with f_L(1) = 1 changed to 1.01
+  std::string reference =
+      test::readFile(test::sharedPath("data/published/opensim46_reference_outputs/opensim46_millard_default_curves.csv"));
+  const std::string good = "\nactive_force_length,1.0,1.0,";
+  const size_t at = reference.find(good);
+  REQUIRE(at != std::string::npos);
+  reference.replace(at, good.size(), "\nactive_force_length,1.0,1.01,");
+  std::ofstream(tmp.path + "/broken_curves.csv") << reference;
+  std::ofstream(tmp.path + "/broken_millard_curves.xml")
+      << "<?xml version=\"1.0\"?>\n<validation_case version=\"1\" title=\"Millard curves against a broken copy\">\n"
+         "  <computation kind=\"millard_curves\"/>\n"
+         "  <reference file=\"" << tmp.path << "/broken_curves.csv\" source=\"OpenSim 4.6, one value changed by a test\"/>\n"
+         "  <metric kind=\"max_abs\" columns=\"y dydx\" tolerance=\"1e-6\" reason=\"as validation/cases/millard_curves.xml\"/>\n"
+         "</validation_case>\n";
+
+  const CommandResult r =
+      runValidate(quoted(tmp.path + "/broken_millard_curves.xml") + " millard_curves -o " + quoted(tmp.path + "/report"), tmp);
+  INFO(r.output);
+  CHECK(r.status == 1);
+  // the progress line of the broken case says FAIL with the size of the break; the intact case passes
+  CHECK(std::regex_search(r.output, std::regex("broken_millard_curves +FAIL +max_abs = 0\\.01 > 1e-06")));
+  CHECK(std::regex_search(r.output, std::regex("millard_curves +pass")));
+  CHECK(r.output.find("FAILED: broken_millard_curves") != std::string::npos);
+  const std::string summary = test::readFile(tmp.path + "/report/summary.csv");
+  CHECK(summary.find("broken_millard_curves,millard_curves,FAIL,") != std::string::npos);
+  CHECK(summary.find("\nmillard_curves,millard_curves,pass,") != std::string::npos);
+}
+
+TEST_CASE("A case that cannot be evaluated fails the suite with the case named and the reason") {
+  const TemporaryDirectory tmp;
+  std::ofstream(tmp.path + "/missing_reference.xml")
+      << "<?xml version=\"1.0\"?>\n<validation_case version=\"1\" title=\"reference file absent\">\n"
+         "  <computation kind=\"millard_curves\"/>\n"
+         "  <reference file=\"" << tmp.path << "/absent.csv\" source=\"none\"/>\n"
+         "  <metric kind=\"max_abs\" tolerance=\"1e-6\" reason=\"test\"/>\n</validation_case>\n";
+  const CommandResult r = runValidate(quoted(tmp.path + "/missing_reference.xml") + " -o " + quoted(tmp.path + "/report"), tmp);
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK(std::regex_search(r.output, std::regex("missing_reference +ERROR +bad input: .*absent\\.csv: cannot open")));
+}
+
+TEST_CASE("An unknown case name is refused with the list of cases") {
+  const TemporaryDirectory tmp;
+  const CommandResult r = runValidate("no_such_case -o " + quoted(tmp.path + "/report"), tmp);
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK(r.output.find("no case \"no_such_case\"") != std::string::npos);
+  CHECK(r.output.find("millard_curves") != std::string::npos);
+  CHECK_FALSE(test::fileExists(tmp.path + "/report/index.html"));
+}
+
+TEST_CASE("The report renders in headless chromium: a screenshot of the expected size that is not blank") {
+  if (std::system("command -v chromium > /dev/null 2>&1") != 0) {
+    if (test::runningInCi()) FAIL("chromium is not installed under CI=true (.ci/run installs it)");
+    WARN("SKIPPED: chromium is not installed; the report was not rendered (apt-get install chromium)");
+    return;
+  }
+  const TemporaryDirectory tmp;
+  // the whole suite's report where ../shared is present, else the cases that need nothing else
+  const std::string cases = sharedDataPresent() ? "" : "activation_step convergence_planar_arm ";
+  const CommandResult r = runValidate(cases + "-o " + quoted(tmp.path + "/report"), tmp);
+  INFO(r.output);
+  REQUIRE(test::fileExists(tmp.path + "/report/index.html"));
+  const std::string png = tmp.path + "/shot.png";
+  const CommandResult shot = runCommand(
+      "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+      "--disable-component-update --disable-sync --no-first-run --user-data-dir=" + quoted(tmp.path + "/chromium") +
+          " --screenshot=" + quoted(png) + " --window-size=1280,2000 " + quoted("file://" + tmp.path + "/report/index.html"),
+      tmp.path + "/chromium.txt");
+  INFO(shot.output);
+  REQUIRE(test::fileExists(png));
+  const test::PngSummary s = test::summarizePng(png);
+  INFO(s.error);
+  REQUIRE(s.valid);
+  CHECK(s.width == 1280);
+  CHECK(s.height == 2000);
+  if (s.decoded) {
+    INFO("distinct colours " << s.distinct_colors << ", non-background pixels " << s.non_background_fraction);
+    // a blank page is one colour; text, tables and plots give hundreds of anti-aliased shades
+    // and cover several percent of the page (measured: ~9%)
+    CHECK(s.distinct_colors >= 50);
+    CHECK(s.non_background_fraction >= 0.02);
+  } else {
+    // without zlib: a blank 1280x2000 page compresses to a few kB; the report to ~300 kB
+    CHECK(s.idat_bytes > 50000);
+  }
+}

@@ -459,6 +459,12 @@ class Builder {
 
   // ---- bodies ----
   void bodies() {
+    double total_mass = 0;
+    for (const SimmSegment& s : m_jnt.segments)
+      if (s.name != m_ground && !m_dropped_segments.count(s.name)) total_mass += std::max(s.mass, 0.0);
+    m_kinematic = total_mass == 0;
+    m_placeholder_mass = m_kinematic ? kSimmKinematicPlaceholderMass : kSimmPlaceholderMass;
+    m_placeholder_inertia = m_kinematic ? kSimmKinematicPlaceholderInertia : kSimmPlaceholderInertia;
     for (const SimmSegment& s : m_jnt.segments) {
       if (s.name == m_ground || m_dropped_segments.count(s.name)) continue;
       const std::string e = simmElement("segment", s.name);
@@ -481,9 +487,9 @@ class Builder {
       if (!(s.mass > 0)) {
         if (s.mass < 0) throw InputError(s.where, e, "mass = " + num(s.mass) + " kg; must be >= 0");
         m_massless.push_back(s.name);
-        b.mass = kSimmPlaceholderMass;
+        b.mass = m_placeholder_mass;
         b.mass_center = Vec3::Zero();
-        b.inertia_moments = Vec3::Constant(kSimmPlaceholderInertia);
+        b.inertia_moments = Vec3::Constant(m_placeholder_inertia);
         b.inertia_products = Vec3::Zero();
         if (I.cwiseAbs().maxCoeff() > 0 || s.mass_center.norm() > 0)
           note(s.where.prefix() + e + ": mass 0 with a non-zero inertia or mass centre; both replaced by the placeholder");
@@ -750,9 +756,13 @@ class Builder {
     }
     std::string bodies;
     for (const std::string& b : m_massless) bodies += (bodies.empty() ? "" : ", ") + b;
-    const std::string placeholder = "a placeholder mass of " + num(kSimmPlaceholderMass) + " kg and inertia " +
-                                    num(kSimmPlaceholderInertia) + " kg m^2";
-    if (!singular.empty()) {
+    const std::string placeholder = "a placeholder mass of " + num(m_placeholder_mass) + " kg and inertia " +
+                                    num(m_placeholder_inertia) + " kg m^2";
+    if (m_kinematic) {
+      issue(SourceLocation{m_jnt.path, 0}, "<" + baseName(m_jnt.path) + ">",
+            "every segment has mass 0 (a kinematic SIMM model, whose dynamics are undefined); native bodies need "
+            "mass > 0, so each gets " + placeholder + ": simulated motion of this model is not physiological");
+    } else if (!singular.empty()) {
       std::string list;
       for (const std::string& n : singular) list += (list.empty() ? "" : ", ") + n;
       issue(SourceLocation{m_jnt.path, 0}, "<" + baseName(m_jnt.path) + ">",
@@ -1159,6 +1169,8 @@ class Builder {
   std::map<std::string, bool> m_owner_is_identity;
   std::set<int> m_msl_overrides, m_gcv_reported, m_step_reported;
   std::vector<std::string> m_massless;
+  bool m_kinematic = false;
+  double m_placeholder_mass = kSimmPlaceholderMass, m_placeholder_inertia = kSimmPlaceholderInertia;
   std::map<std::string, double> m_body_mass;
   std::map<std::string, const SimmWrapObject*> m_wrap_objects;
   std::map<std::string, Aggregate> m_aggregates, m_note_aggregates;

@@ -31,9 +31,16 @@ namespace myospace {
 
 /// Segments whose mass is 0 get this mass (kg), and a central inertia of
 /// kSimmPlaceholderInertia (kg m^2) about each axis, since native bodies need mass > 0
-/// (reported).
+/// (reported): negligible next to the model's real segments.
 constexpr double kSimmPlaceholderMass = 1e-5;
 constexpr double kSimmPlaceholderInertia = 1e-7;
+/// In a purely kinematic model (every segment of mass 0: BothLegs, mocap) there is no
+/// mass scale to be negligible against, and tiny placeholders would make the dynamics
+/// needlessly stiff (muscle forces on 1e-5 kg); each segment then gets 1 kg and 0.01 kg m^2
+/// (radius of gyration 0.1 m), reported as a warning: such a model's simulated motion
+/// shows the conversion works, not how the body moves.
+constexpr double kSimmKinematicPlaceholderMass = 1.0;
+constexpr double kSimmKinematicPlaceholderInertia = 0.01;
 
 /// Builds the native model. `muscles` may be null (no muscle file).
 /// @throws InputError naming file:line (strict), see file comment.

@@ -165,8 +165,8 @@ OsimReference readOsim(const std::string& path, const Rounding& r) {
     if (name == "ground") continue;
     Body body;
     body.name = name;
-    body.mass = kSimmPlaceholderMass;
-    body.inertia_moments = Vec3::Constant(kSimmPlaceholderInertia);
+    body.mass = kSimmKinematicPlaceholderMass;
+    body.inertia_moments = Vec3::Constant(kSimmKinematicPlaceholderInertia);
     d.bodies.push_back(body);
     const auto* custom = b->FirstChildElement("Joint")->FirstChildElement("CustomJoint");
     REQUIRE(custom != nullptr);
@@ -437,12 +437,12 @@ TEST_CASE("BothLegs bodies: masses, mass centres and inertias agree with the .os
     }
   CHECK(inertia_values == 14 * 6);
   // named difference: native bodies need mass > 0, so the converted model has placeholders,
-  // and the report says so (a warning: the coordinates move massless segments only)
+  // and the report says so (a warning: a kinematic model, every segment massless)
   ConversionReport report;
   const ModelData converted = convertBothLegs(report);
-  for (const Body& b : converted.bodies) CHECK(b.mass == kSimmPlaceholderMass);
+  for (const Body& b : converted.bodies) CHECK(b.mass == kSimmKinematicPlaceholderMass);
   bool placeholder_warned = false;
-  for (const std::string& w : report.warnings) placeholder_warned |= w.find("placeholder mass") != std::string::npos;
+  for (const std::string& w : report.warnings) placeholder_warned |= w.find("kinematic SIMM model") != std::string::npos;
   CHECK(placeholder_warned);
 }
 

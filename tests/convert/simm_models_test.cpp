@@ -136,7 +136,7 @@ TEST_CASE("dynamic converts (preprocessor options, {} arithmetic) and falls free
   requireFreeFall(simulatePassively(model));
 }
 
-TEST_CASE("mocap converts with mocap.msl, leg_r.msl and leg_l.msl and falls freely for 0.2 s") {
+TEST_CASE("mocap converts with mocap.msl, leg_r.msl and leg_l.msl and builds a Skeleton") {
   MYO_REQUIRE_SHARED("models/simm/mocap/mocap.jnt");
   for (const char* msl : {"models/simm/mocap/leg_r.msl", "models/simm/mocap/leg_l.msl", "models/simm/mocap/mocap.msl"}) {
     INFO(msl);
@@ -147,7 +147,15 @@ TEST_CASE("mocap converts with mocap.msl, leg_r.msl and leg_l.msl and falls free
     CHECK(model.muscles().size() == (std::string(msl).find("leg_") != std::string::npos ? 44u : 88u));
     Skeleton skeleton(model);
     CHECK(skeleton.nu() == model.numCoordinates());
+    CHECK(mentions(report.warnings, "kinematic SIMM model"));
   }
+}
+
+// Hidden from the default run (tag [.slow]): mocap's 71 coordinate couplers (fingers) make
+// every right-hand side a constrained Simbody solve, about 1.5 min CPU for 0.2 s. Run with
+// test_convert_simm "[slow]".
+TEST_CASE("mocap with leg_r.msl falls freely for 0.2 s with zero excitation", "[.slow]") {
+  MYO_REQUIRE_SHARED("models/simm/mocap/mocap.jnt");
   ConversionReport report;
   const Model model(convertShared("models/simm/mocap/mocap.jnt", "models/simm/mocap/leg_r.msl", report, true));
   requireFreeFall(simulatePassively(model));

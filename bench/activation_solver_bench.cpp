@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -36,7 +37,9 @@ MatrixX muscleGains(int n, int r, std::mt19937& rng) {
 
 void run(int n, int r, int unactuated, double reach, int problems, std::mt19937& rng) {
   std::uniform_real_distribution<double> activation(0.05, 0.95);
-  myospace::ActivationSolver solver(n, r);
+  myospace::ActivationSolverOptions cold;
+  cold.warm_start = false;  // independent problems: measure the two-phase solve
+  myospace::ActivationSolver solver(n, r, cold);
   const VectorX weights = VectorX::Ones(r), lower = VectorX::Constant(r, 0.01),
                 upper = VectorX::Ones(r);
   VectorX a(r), a_true(r);
@@ -80,6 +83,35 @@ double timeReferenceProduct() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / repeats;
 }
 
+// A control loop: one K and target drifting ~1% per step, so each solve can start from
+// the previous active set.
+void runSequence(int n, int r, int steps, std::mt19937& rng) {
+  std::uniform_real_distribution<double> activation(0.05, 0.95), drift(-0.3, 0.3);
+  myospace::ActivationSolver solver(n, r);
+  const VectorX weights = VectorX::Ones(r), lower = VectorX::Constant(r, 0.01),
+                upper = VectorX::Ones(r);
+  const MatrixX K0 = muscleGains(n, r, rng);
+  VectorX a(r), a_path(r), a_drift(r);
+  for (int j = 0; j < r; ++j) {
+    a_path(j) = activation(rng);
+    a_drift(j) = drift(rng);
+  }
+  double seconds = 0;
+  long warm = 0, iterations = 0;
+  for (int step = 0; step < steps; ++step) {
+    const MatrixX K = K0 * (1.0 + 0.01 * std::sin(0.3 * step));
+    const VectorX target = K * (a_path + 0.001 * step * a_drift).cwiseMax(0.02).cwiseMin(0.98);
+    const auto start = std::chrono::steady_clock::now();
+    const auto& report = solver.solve(K, target, weights, lower, upper, a);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    warm += report.warm_started ? 1 : 0;
+    iterations += report.phase1_iterations + report.phase2_iterations;
+  }
+  std::printf("n=%3d r=%3d control-loop sequence  %8.1f us/solve  warm-started %ld/%d  "
+              "%.1f iterations/solve\n",
+              n, r, 1e6 * seconds / steps, warm, steps, double(iterations) / steps);
+}
+
 }  // namespace
 
 int main() {
@@ -92,5 +124,6 @@ int main() {
   run(36, 144, 6, 1.0, 50, rng);   // 30 joints + a 6-dof floating base
   run(30, 144, 0, 3.0, 50, rng);   // partly out of reach
   run(60, 300, 0, 1.0, 20, rng);
+  runSequence(30, 144, 1000, rng);
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "control/activation_solver.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
@@ -28,6 +29,9 @@ Givens makeGivens(double x, double y) {
 // Overshoot of a bound, relative to the bounds' magnitude, that counts as roundoff in
 // the ratio tests (about 100 ulp).
 constexpr double kBoundSlack = 1e-14;
+// A shortfall below this times the torque scale counts as "t reached" (roundoff of the
+// solves is ~1e-15 of it).
+constexpr double kReachedTolerance = 1e-11;
 
 // Q <- Q G^T on columns (i, j): keeps K_F = Q R when G is applied to rows (i, j) of R.
 void rotateColumns(MatrixX& Q, int i, int j, const Givens& g) {
@@ -70,9 +74,11 @@ ActivationSolver::ActivationSolver(int num_rows, int num_columns, ActivationSolv
   m_work.setZero(n);
   m_work2.setZero(n);
   m_basis.setZero(n, n);
+  m_gathered.setZero(n, r);
   m_multipliers.setZero(n);
   m_phase1_residual.setZero(n);
   m_pinned.assign(r, 0);
+  m_previous_bound.assign(r, Bound::Lower);
 }
 
 const ActivationSolverReport& ActivationSolver::solve(const MatrixX& K, const VectorX& target,
@@ -92,17 +98,30 @@ const ActivationSolverReport& ActivationSolver::solve(const MatrixX& K, const Ve
 
   m_report = ActivationSolverReport{};
   m_lambda.setZero();
-  for (int j = 0; j < m_r; ++j) m_column_norm(j) = K.col(j).norm();
+  m_torque_scale = target.norm();
+  for (int j = 0; j < m_r; ++j) {
+    m_column_norm(j) = K.col(j).norm();
+    m_torque_scale += m_column_norm(j) * std::max(std::abs(lower(j)), std::abs(upper(j)));
+  }
 
-  solveBoundedLeastSquares(K, target, lower, upper, activations);
-  const bool phase1_converged = m_report.converged;
-  solveMinimumEffort(K, weights, lower, upper, activations);
-  m_report.converged = m_report.converged && phase1_converged;
+  m_report.warm_started =
+      m_options.warm_start && m_have_warm_start && tryWarmStart(K, target, weights, lower, upper, activations);
+  if (!m_report.warm_started) {
+    m_report = ActivationSolverReport{};
+    solveBoundedLeastSquares(K, target, lower, upper, activations);
+    const bool phase1_converged = m_report.converged;
+    solveMinimumEffort(K, weights, lower, upper, activations);
+    m_report.converged = m_report.converged && phase1_converged;
+  }
 
   // report the result as it is
   m_residual.noalias() = K * activations;
   m_residual -= target;
   m_report.shortfall = m_residual.norm();
+  // the next solve may start from this active set if t was reached
+  m_have_warm_start = m_report.converged &&
+                      m_report.shortfall <= kReachedTolerance * std::max(m_torque_scale, 1e-300);
+  if (m_have_warm_start) m_previous_bound = m_bound;
   for (int j = 0; j < m_r; ++j) {
     if (activations(j) == lower(j))
       ++m_report.num_at_lower;
@@ -167,12 +186,10 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
   // start at the lower bounds with nothing free
   m_free.clear();
   m_Q.setIdentity();
-  m_torque_scale = target.norm();
   for (int j = 0; j < m_r; ++j) {
     m_bound[j] = lower(j) == upper(j) ? Bound::Fixed : Bound::Lower;
     a(j) = lower(j);
     m_rejected[j] = 0;
-    m_torque_scale += m_column_norm(j) * std::max(std::abs(lower(j)), std::abs(upper(j)));
   }
   const double scale = m_torque_scale;
   const int max_iterations = m_options.max_iterations_factor * (m_r + m_n);
@@ -304,6 +321,18 @@ void ActivationSolver::selectIndependentRows(const MatrixX& K, const VectorX& we
   // Orthonormal basis U of range(K W^-1/2) by Gram-Schmidt (twice) over the columns,
   // the free columns first: the columns that extend the basis become the initial free
   // set, so B_F spans R^rho. B = U^T K W^-1/2 has full row rank rho.
+  // fast path: when the free columns alone span R^n (K of full row rank, the common
+  // case), U = I and B = K W^-1/2 with no projection; B_F B_F^T is factored here
+  m_factor_valid = false;
+  if (static_cast<int>(m_free.size()) >= m_n) {
+    m_report.rank = m_n;
+    m_basis.setIdentity();
+    for (int j = 0; j < m_r; ++j) m_B.col(j) = K.col(j) / std::sqrt(weights(j));
+    if (factorFreeGram()) {
+      m_factor_valid = true;
+      return;
+    }
+  }
   int rho = 0;
   auto tryExtend = [&](int j) {
     if (rho >= m_n || m_column_norm(j) == 0) return false;
@@ -337,24 +366,17 @@ void ActivationSolver::selectIndependentRows(const MatrixX& K, const VectorX& we
 bool ActivationSolver::factorFreeGram() {
   const int rho = m_report.rank;
   auto L = m_L.topLeftCorner(rho, rho);
-  L.setZero();
-  for (int j : m_free)
-    for (int c = 0; c < rho; ++c)
-      L.col(c).tail(rho - c) += m_B(c, j) * m_B.col(j).segment(c, rho - c);
-  // in-place lower Cholesky; a pivot lost to roundoff means B_F does not span R^rho
+  // B_F B_F^T as one product of the gathered free columns
+  const int m = static_cast<int>(m_free.size());
+  for (int k = 0; k < m; ++k) m_gathered.col(k).head(rho) = m_B.col(m_free[k]).head(rho);
+  L.noalias() = m_gathered.topLeftCorner(rho, m) * m_gathered.topLeftCorner(rho, m).transpose();
+  // in-place lower Cholesky (Eigen's blocked LLT on the block); a pivot lost to
+  // roundoff means B_F does not span R^rho
   double largest = 0;
   for (int c = 0; c < rho; ++c) largest = std::max(largest, L(c, c));
-  bool regular = true;
-  for (int c = 0; c < rho; ++c) {
-    double d = L(c, c) - L.row(c).head(c).squaredNorm();
-    if (!(d > 1e-14 * largest)) regular = false;
-    d = std::sqrt(std::max(d, 0.0));
-    L(c, c) = d;
-    for (int i = c + 1; i < rho; ++i) {
-      const double v = L(i, c) - L.row(i).head(c).dot(L.row(c).head(c));
-      L(i, c) = d > 0 ? v / d : 0;
-    }
-  }
+  Eigen::LLT<Eigen::Ref<MatrixX>> llt(L);
+  bool regular = llt.info() == Eigen::Success;
+  for (int c = 0; c < rho && regular; ++c) regular = L(c, c) * L(c, c) > 1e-14 * largest;
   m_updates_since_factor = 0;
   return regular;
 }
@@ -430,7 +452,7 @@ void ActivationSolver::solveMinimumEffort(const MatrixX& K, const VectorX& weigh
   }
   // the constraint B z = y through the phase-1 point
   m_y.head(rho).noalias() = m_B.topRows(rho) * m_scaled;
-  if (!factorFreeGram()) return finishMinimumEffort(K, weights, lower, upper, a);
+  if (!m_factor_valid && !factorFreeGram()) return finishMinimumEffort(K, weights, lower, upper, a);
 
   const int max_iterations = m_options.max_iterations_factor * (m_r + m_n);
   auto rhs = m_rhs.head(rho);
@@ -550,6 +572,104 @@ void ActivationSolver::solveMinimumEffort(const MatrixX& K, const VectorX& weigh
     ++m_report.phase2_iterations;
   }
   finishMinimumEffort(K, weights, lower, upper, a);
+}
+
+bool ActivationSolver::tryWarmStart(const MatrixX& K, const VectorX& target, const VectorX& weights,
+                                    const VectorX& lower, const VectorX& upper, VectorX& a) {
+  // Primal-dual active-set iterations (Hintermueller, Ito & Kunisch 2002) on
+  // min |z|^2 s.t. B z = t, box, from the previous solution's active set. Accepted only
+  // with the full optimality certificate (t reached, z in the box, multiplier signs);
+  // otherwise the cold two-phase solve runs.
+  m_free.clear();
+  std::fill(m_pinned.begin(), m_pinned.end(), 0);
+  for (int j = 0; j < m_r; ++j) {
+    const double s = std::sqrt(weights(j));
+    m_scaled_lower(j) = s * lower(j);
+    m_scaled_upper(j) = s * upper(j);
+    Bound bound = m_previous_bound[j];
+    if (lower(j) == upper(j)) bound = Bound::Fixed;
+    else if (bound == Bound::Fixed) bound = Bound::Lower;
+    m_bound[j] = bound;
+    a(j) = bound == Bound::Upper ? upper(j) : lower(j);
+    m_scaled(j) = s * a(j);
+    if (bound == Bound::Free) m_free.push_back(j);
+  }
+  selectIndependentRows(K, weights);
+  const int rho = m_report.rank;
+  // t - K_fixed a_fixed must lie in range(U) (else t is out of reach in some direction)
+  m_work = target;
+  for (int j = 0; j < m_r; ++j)
+    if (m_bound[j] == Bound::Fixed) m_work -= a(j) * K.col(j);
+  m_y.head(rho).noalias() = m_basis.leftCols(rho).transpose() * m_work;
+  m_work.noalias() -= m_basis.leftCols(rho) * m_y.head(rho);
+  if (m_work.norm() > kReachedTolerance * std::max(m_torque_scale, 1e-300)) return false;
+
+  const auto B = m_B.topRows(rho);
+  auto rhs = m_rhs.head(rho);
+  auto lambda = m_lambda.head(rho);
+  for (int iteration = 0; iteration < m_options.warm_start_iterations; ++iteration) {
+    ++m_report.phase2_iterations;
+    if (!(iteration == 0 && m_factor_valid) && !factorFreeGram()) return false;
+    // the equality-constrained minimiser for this active set (refined once)
+    for (int j = 0; j < m_r; ++j) m_masked(j) = m_bound[j] == Bound::Free ? 0.0 : m_scaled(j);
+    for (int j = 0; j < m_r; ++j)
+      if (m_bound[j] == Bound::Fixed) m_masked(j) = 0.0;  // already in y
+    rhs = m_y.head(rho);
+    rhs.noalias() -= B * m_masked;
+    lambda = rhs;
+    solveFreeGram(lambda);
+    m_target_z.noalias() = B.transpose() * lambda;
+    for (int j = 0; j < m_r; ++j) m_masked(j) = m_bound[j] == Bound::Free ? m_target_z(j) : 0.0;
+    m_work2.head(rho) = rhs;
+    m_work2.head(rho).noalias() -= B * m_masked;
+    solveFreeGram(m_work2.head(rho));
+    lambda += m_work2.head(rho);
+    m_target_z.noalias() = B.transpose() * lambda;
+    // primal violations leave the free set, dual violations join it
+    const double tolerance = m_options.multiplier_tolerance *
+                             std::max(m_target_z.lpNorm<Eigen::Infinity>(), 1e-300);
+    int changes = 0;
+    for (int j = 0; j < m_r; ++j) {
+      const double slack = kBoundSlack * (std::abs(m_scaled_lower(j)) + std::abs(m_scaled_upper(j)));
+      const double z = m_target_z(j);
+      switch (m_bound[j]) {
+        case Bound::Free:
+          if (z < m_scaled_lower(j) - slack) {
+            m_bound[j] = Bound::Lower;
+            m_scaled(j) = m_scaled_lower(j);
+            ++changes;
+          } else if (z > m_scaled_upper(j) + slack) {
+            m_bound[j] = Bound::Upper;
+            m_scaled(j) = m_scaled_upper(j);
+            ++changes;
+          }
+          break;
+        case Bound::Lower:
+          if (m_scaled(j) - z < -tolerance) {
+            m_bound[j] = Bound::Free;
+            ++changes;
+          }
+          break;
+        case Bound::Upper:
+          if (m_scaled(j) - z > tolerance) {
+            m_bound[j] = Bound::Free;
+            ++changes;
+          }
+          break;
+        case Bound::Fixed: break;
+      }
+    }
+    if (changes == 0) {
+      for (int j : m_free) m_scaled(j) = std::clamp(m_target_z(j), m_scaled_lower(j), m_scaled_upper(j));
+      finishMinimumEffort(K, weights, lower, upper, a);
+      m_report.converged = true;
+      return true;
+    }
+    m_free.clear();
+    for (int j = 0; j < m_r; ++j)
+      if (m_bound[j] == Bound::Free) m_free.push_back(j);
+  }
+  return false;
 }
 
 void ActivationSolver::finishMinimumEffort(const MatrixX& K, const VectorX& weights,

@@ -31,6 +31,12 @@
 ///   of B_F B_F^T (B = scaled, row-selected K) is kept by rank-one updates and downdates
 ///   and refactored from scratch when a downdate is ill-conditioned.
 ///
+/// Warm start: in a control loop consecutive problems differ little, so solve() first
+/// tries the previous solution's active set with a few primal-dual active-set
+/// iterations (Hintermueller, Ito & Kunisch 2002), and keeps the result only if it
+/// carries the complete optimality certificate; otherwise (and always when the previous
+/// target was out of reach) it runs the two phases above from scratch.
+///
 /// Sizes are fixed at construction; solve() allocates nothing (a test proves it).
 ///
 /// References:
@@ -42,6 +48,8 @@
 /// - Lawson CL, Hanson RJ (1974) Solving Least Squares Problems. Prentice-Hall, ch. 23.
 /// - Nocedal J, Wright SJ (2006) Numerical Optimization, 2nd ed., Sect. 16.5 (primal
 ///   active-set method for convex QP).
+/// - Hintermueller M, Ito K, Kunisch K (2002) The primal-dual active set strategy as a
+///   semismooth Newton method. SIAM J Optim 13(3):865-888.
 /// - Golub GH, Van Loan CF (2013) Matrix Computations, 4th ed., Sect. 6.5 (updating QR and
 ///   Cholesky factorisations).
 ///
@@ -67,6 +75,13 @@ struct ActivationSolverOptions {
   double multiplier_tolerance = 1e-11;
   /// Each phase stops (converged = false) after this many iterations times (r + n).
   int max_iterations_factor = 6;
+  /// Start from the previous solve's active set (when it reached its target): a few
+  /// primal-dual active-set iterations, accepted only with the full optimality
+  /// certificate, else the cold solve runs. For control loops, where consecutive
+  /// problems differ little.
+  bool warm_start = true;
+  /// Primal-dual iterations the warm start may take before giving up.
+  int warm_start_iterations = 6;
 };
 
 /// What one ActivationSolver::solve() did.
@@ -75,7 +90,8 @@ struct ActivationSolverReport {
   double shortfall = 0;        ///< |K a - t|, in t's units (N·m for joint torques).
   int rank = 0;                ///< numerical row rank rho of K used in phase 2.
   int phase1_iterations = 0;   ///< active-set changes in phase 1.
-  int phase2_iterations = 0;   ///< active-set changes in phase 2.
+  int phase2_iterations = 0;   ///< active-set changes in phase 2 (or warm-start iterations).
+  bool warm_started = false;   ///< solved from the previous active set (phase 1 skipped).
   int num_at_lower = 0;        ///< activations at their lower bound at the solution.
   int num_at_upper = 0;        ///< activations at their upper bound at the solution.
 };
@@ -124,6 +140,8 @@ class ActivationSolver {
   // phase 2: minimum weighted effort on the fibre of y* = K a
   void solveMinimumEffort(const MatrixX& K, const VectorX& weights, const VectorX& lower,
                           const VectorX& upper, VectorX& a);
+  bool tryWarmStart(const MatrixX& K, const VectorX& target, const VectorX& weights,
+                    const VectorX& lower, const VectorX& upper, VectorX& a);
   void finishMinimumEffort(const MatrixX& K, const VectorX& weights, const VectorX& lower, const VectorX& upper,
                            VectorX& a);
   void selectIndependentRows(const MatrixX& K, const VectorX& weights);
@@ -157,6 +175,7 @@ class ActivationSolver {
   VectorX m_target_z;             // r, B^T lambda: the EQP solution on the free entries
   VectorX m_masked;               // r, a or z with the free (or bound) entries zeroed
   MatrixX m_L;                    // n x n, lower Cholesky factor of B_F B_F^T
+  MatrixX m_gathered;             // n x r, the free columns of B side by side
   VectorX m_lambda, m_rhs, m_work, m_work2;  // n
   VectorX m_multipliers;          // n, lambda of K a = y*
   VectorX m_phase1_residual;      // n, t - K a after phase 1
@@ -164,6 +183,9 @@ class ActivationSolver {
   MatrixX m_basis;                // n x n, orthonormal basis U of range(K) (rho columns)
   int m_updates_since_factor = 0;
   double m_torque_scale = 0;      // |t| + sum_j |k_j| max(|lower_j|, |upper_j|)
+  bool m_have_warm_start = false;
+  bool m_factor_valid = false;    // selectIndependentRows() factored B_F B_F^T already
+  std::vector<Bound> m_previous_bound;  // r, the active set of the last reached target
 };
 
 }  // namespace myospace

@@ -347,3 +347,38 @@ TEST_CASE("a muscle with equal bounds is held at its value") {
 }
 
 }  // namespace myospace
+
+namespace myospace {
+
+TEST_CASE("warm starts along a slowly varying sequence give the cold solutions") {
+  std::mt19937 rng(99);
+  const int n = 30, r = 144;
+  const Problem base = randomProblem(n, r, rng, 1.0);
+  ActivationSolverOptions cold_options;
+  cold_options.warm_start = false;
+  ActivationSolver warm(n, r), cold(n, r, cold_options);
+  int warm_started = 0;
+  const VectorX a_path = uniformVector(r, 0.05, 0.95, rng), a_drift = uniformVector(r, -0.3, 0.3, rng);
+  for (int step = 0; step < 40; ++step) {
+    // a control loop: gains and target drift by ~1% per step
+    Problem p = base;
+    p.K *= 1.0 + 0.01 * std::sin(0.3 * step);
+    p.K.row(step % n) *= 1.0 + 0.02 * std::cos(0.7 * step);
+    p.target = p.K * (a_path + 0.02 * step * a_drift).cwiseMax(0.02).cwiseMin(0.98);
+    if (step == 25) p.target *= 50.0;  // one step out of reach, then back
+    VectorX a_warm, a_cold;
+    const auto& report = warm.solve(p.K, p.target, p.weights, p.lower, p.upper, a_warm);
+    cold.solve(p.K, p.target, p.weights, p.lower, p.upper, a_cold);
+    INFO("step " << step);
+    CHECK(report.converged);
+    warm_started += report.warm_started ? 1 : 0;
+    CHECK((a_warm - a_cold).lpNorm<Eigen::Infinity>() <= 1e-9);
+    CHECK(std::abs(report.shortfall - cold.getReport().shortfall) <= 1e-9 * (1 + p.target.norm()));
+    requireKkt(p, a_warm, warm.getMultipliers());
+    if (step == 25 || step == 26) CHECK_FALSE(report.warm_started);  // no warm start from/into out of reach
+  }
+  // most steps reuse the previous active set
+  CHECK(warm_started >= 30);
+}
+
+}  // namespace myospace

@@ -34,11 +34,13 @@ TEST_CASE("an activation solve allocates nothing after construction") {
                 upper = VectorX::Ones(r);
   ActivationSolver solver(n, r);
   VectorX a(r);
-  for (const VectorX* target : {&reachable, &unreachable}) {
+  const VectorX nearby = 1.01 * reachable;  // the next step of a control loop: warm start
+  for (const VectorX* target : {&reachable, &nearby, &unreachable}) {
     const std::size_t before = test::controlAllocationCount();
     const auto& report = solver.solve(K, *target, weights, lower, upper, a);
     const std::size_t after = test::controlAllocationCount();
     CHECK(report.converged);
+    CHECK(report.warm_started == (target == &nearby));
     CHECK(after - before == 0);
   }
 }

@@ -147,6 +147,7 @@ class Builder {
     wrapObjects();
     if (m_msl) muscles();
     summary();
+    if (m_options.ignore_wrapping) stripWrapping(m_data, &m_report);
     return std::move(m_data);
   }
 
@@ -804,7 +805,56 @@ class Builder {
   }
 
   void wrapObjects() {
-    for (const SimmWrapObject& w : m_jnt.wrap_objects) m_wrap_objects[w.name] = &w;
+    for (const SimmWrapObject& w : m_jnt.wrap_objects) {
+      const std::string e = simmElement("wrapobject", w.name);
+      if (m_wrap_objects.count(w.name))
+        throw InputError(w.where, e, "wrap object defined twice (first at " + m_wrap_objects.at(w.name)->where.prefix() + "...)");
+      m_wrap_objects[w.name] = &w;
+      WrapObject o;
+      o.name = w.name;
+      o.source = w.where;
+      const std::string segment = w.segment.empty() ? m_jnt.segments.front().name : w.segment;
+      if (!m_segment_index.count(segment))
+        throw InputError(w.where, e, "segment " + quote(segment) + " is not defined");
+      if (m_dropped_segments.count(segment))
+        throw InputError(w.where, e, "segment " + quote(segment) + " was left out (not connected to ground)");
+      o.body = bodyName(segment);
+      const std::vector<double>& r = w.radius;
+      auto radii = [&](size_t count, std::vector<double> defaults) {
+        if (!r.empty() && r.size() != count)
+          throw InputError(w.where, e, "a " + w.type + " needs " + std::to_string(count) + " radius value(s), got " +
+                                           std::to_string(r.size()));
+        return r.empty() ? defaults : r;
+      };
+      if (w.type == "sphere") {
+        o.kind = WrapKind::Sphere;
+        o.dimensions = Vec3(radii(1, {0.05})[0], 0, 0);
+      } else if (w.type == "cylinder") {
+        o.kind = WrapKind::Cylinder;
+        o.dimensions = Vec3(radii(1, {0.05})[0], w.height, 0);
+      } else if (w.type == "ellipsoid") {
+        o.kind = WrapKind::Ellipsoid;
+        const std::vector<double> v = radii(3, {0.05, 0.1, 0.05});
+        o.dimensions = Vec3(v[0], v[1], v[2]);
+      } else {
+        o.kind = WrapKind::Torus;
+        const std::vector<double> v = radii(2, {0.05, 0.1});
+        o.dimensions = Vec3(v[0], v[1], 0);
+      }
+      o.dimensions *= m_length;
+      for (int i = 0; i < 3; ++i)
+        if (o.dimensions[i] < 0 || (o.dimensions[i] == 0 && (i == 0 || (i == 1 && o.kind != WrapKind::Sphere) ||
+                                                             (i == 2 && o.kind == WrapKind::Ellipsoid))))
+          throw InputError(w.where, e, "radius/height must be > 0");
+      o.frame.position = w.translation * m_length;
+      o.frame.orientation = bodyFixedXyz(w.rotation);
+      o.quadrant = w.quadrant;
+      o.active = w.active;
+      m_data.wrap_objects.push_back(o);
+    }
+    if (!m_data.wrap_objects.empty())
+      note(m_jnt.path + ": " + std::to_string(m_data.wrap_objects.size()) +
+           " wrap objects kept in the model; simulation does not wrap yet (running needs --ignore-wrapping)");
     for (const auto& [name, where] : m_jnt.constraint_objects)
       note(where.prefix() + simmElement("constraintobject", name) +
            ": SIMM constraint objects are IK-solver surfaces; not converted (OpenSim's import drops them too)");
@@ -865,9 +915,18 @@ class Builder {
                               " is not defined in the joint file (SIMM ignores it with a warning); left out");
         continue;
       }
-      issue(w.where, e, "wrapobject " + quote(w.name) + " (a " + it->second->type + " on segment " +
-                            quote(it->second->segment) + ", " + it->second->where.prefix() +
-                            "...): wrapping surfaces are not converted from SIMM files; the path ignores it");
+      PathWrap pw;
+      pw.wrap_object = w.name;
+      pw.method = w.method.empty() ? it->second->method : w.method;
+      pw.source = w.where;
+      // SIMM: 1-based point indices, < 1 = unspecified, start > end means start = end - 1
+      if (w.range_start >= 1 || w.range_end >= 1) {
+        const int points = static_cast<int>(m.points.size());
+        pw.range_end = w.range_end >= 1 ? std::min(w.range_end, points) : points;
+        pw.range_begin = w.range_start >= 1 ? w.range_start : 1;
+        if (pw.range_begin > pw.range_end) pw.range_begin = std::max(1, pw.range_end - 1);
+      }
+      muscle.path.wraps.push_back(pw);
     }
 
     MuscleParameters& p = muscle.parameters;

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <set>
 
+#include <Eigen/Geometry>
+
 #include "convert/simm_lexer.h"
 
 namespace myospace {
@@ -489,12 +491,68 @@ class JointFileParser : public Parser {
     const SimmToken name = m_lex.next("wrap object name");
     w.name = name.text;
     w.where = name.where;
+    const std::string e = simmElement("wrapobject", w.name);
+    Vec3 axis = Vec3::UnitX();
+    double axis_angle = 0;  // radians (SIMM reads rotationangle as radians)
+    bool axis_rotation = false;
     for (;;) {
       const SimmToken t = m_lex.next("a wrap object keyword or endwrapobject (started at " + begin.where.prefix() + "...)");
-      if (t.text == "endwrapobject") break;
-      if (t.text == "wraptype") w.type = word("wrap type");
-      else if (t.text == "segment") w.segment = word("segment name");
-      else m_lex.skipLine();
+      const std::string& k = t.text;
+      if (k == "endwrapobject") break;
+      if (k[0] == '#') {
+        m_lex.skipLine();
+      } else if (k == "wraptype") {
+        const SimmToken v = m_lex.next("wrap type");
+        w.type = v.text;
+        if (w.type != "sphere" && w.type != "cylinder" && w.type != "ellipsoid" && w.type != "torus")
+          throw InputError(v.where, e, "wraptype = \"" + w.type + "\"; must be sphere, cylinder, ellipsoid or torus");
+      } else if (k == "segment") {
+        w.segment = word("segment name");
+      } else if (k == "radius") {
+        // the number of values depends on the type: read what is on the line
+        for (const std::string& v : splitBlanks(m_lex.restOfLine())) w.radius.push_back(parseSimmNumber(v, t.where, e, "radius"));
+        if (w.radius.empty() || w.radius.size() > 3) throw InputError(t.where, e, "radius needs 1 to 3 numbers");
+      } else if (k == "height") {
+        w.height = number(e, "height");
+      } else if (k == "translation" || k == "translate") {
+        w.translation = vec3(e, k);
+      } else if (k == "xyz_body_rotation" || k == "xyz_space_rotation") {
+        const Vec3 a = vec3(e, k) * (kPi / 180.0);
+        const Eigen::Matrix3d rx = Eigen::AngleAxisd(a[0], Vec3::UnitX()).toRotationMatrix();
+        const Eigen::Matrix3d ry = Eigen::AngleAxisd(a[1], Vec3::UnitY()).toRotationMatrix();
+        const Eigen::Matrix3d rz = Eigen::AngleAxisd(a[2], Vec3::UnitZ()).toRotationMatrix();
+        // body-fixed X then Y then Z, or space-fixed X, Y, Z (= body-fixed Z, Y, X)
+        w.rotation = k == "xyz_body_rotation" ? Eigen::Matrix3d(rx * ry * rz) : Eigen::Matrix3d(rz * ry * rx);
+      } else if (k == "rotationaxis") {
+        axis = vec3(e, k);
+        axis_rotation = true;
+      } else if (k == "rotationangle") {
+        axis_angle = number(e, k);
+        axis_rotation = true;
+      } else if (k == "rotation") {
+        throw InputError(t.where, e, "\"rotation\" is obsolete SIMM syntax (SIMM refuses it); use xyz_body_rotation");
+      } else if (k == "quadrant") {
+        const SimmToken v = m_lex.next("quadrant");
+        std::string q = v.text;
+        if (q == "x" || q == "+x" || q == "y" || q == "+y" || q == "z" || q == "+z") q = q[0] == '+' ? q : "+" + q;
+        else if (q == "none" || q == "full" || q == "all") q = "all";
+        else if (q != "-x" && q != "-y" && q != "-z")
+          throw InputError(v.where, e, "quadrant = \"" + v.text + "\"; must be x, -x, y, -y, z, -z, none or full");
+        w.quadrant = q;
+      } else if (k == "wrapmethod") {
+        w.method = word("wrap method");
+      } else if (k == "active") {
+        const SimmToken v = m_lex.next("yes/no");
+        w.active = parseSimmBool(v.text, v.where, e, "active");
+      } else if (k == "visible" || k == "show_wrap_pts") {
+        word(k + " value");
+      } else {
+        unknown(t, e, "in a wrap object");
+      }
+    }
+    if (axis_rotation) {
+      if (!(axis.norm() > 0)) throw InputError(w.where, e, "rotationaxis has no direction");
+      w.rotation = Eigen::AngleAxisd(axis_angle, axis.normalized()).toRotationMatrix();
     }
     m_file.wrap_objects.push_back(std::move(w));
   }

@@ -93,8 +93,15 @@ struct SimmGencoord {
 /// beginwrapobject in a joint file (read and named; not simulated).
 struct SimmWrapObject {
   std::string name;
-  std::string type = "sphere";
-  std::string segment;
+  std::string type = "sphere";       ///< sphere | cylinder | ellipsoid | torus
+  std::string segment;               ///< empty: SIMM's segment 0 (the ground)
+  std::vector<double> radius;        ///< as given (1, 2 or 3 numbers); empty: SIMM's default
+  double height = 0.1;               ///< cylinder length
+  Vec3 translation = Vec3::Zero();   ///< in the segment frame, length units
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< object axes in the segment frame
+  std::string quadrant = "all";      ///< all, +x, -x, +y, -y, +z, -z
+  std::string method = "hybrid";     ///< wrapmethod (ellipsoids)
+  bool active = true;
   SourceLocation where;
 };
 

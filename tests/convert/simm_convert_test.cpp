@@ -509,6 +509,62 @@ endmuscle
   CHECK(named);
 }
 
+TEST_CASE("wrap objects defined in the joint file are kept with the muscles' path wraps") {
+  const std::string jnt = std::string(kSegments) + kJointsAndFunctions + R"(
+beginwrapobject hum_cyl
+wraptype cylinder
+segment a
+radius 0.02
+height 0.3
+translation 0.01 0.02 0.03
+xyz_body_rotation 90.0 0.0 0.0
+quadrant -y
+active yes
+endwrapobject
+)";
+  const std::string msl = R"(
+beginmuscle m1
+beginpoints
+0.0 0.1 0.0 segment ground
+0.0 0.0 0.0 segment a
+0.0 -0.1 0.0 segment b
+endpoints
+max_force 100
+optimal_fiber_length 0.1
+tendon_slack_length 0.2
+muscle_model 9
+wrapobject hum_cyl midpoint range 3 2
+endmuscle
+)";
+  const Files f = write(jnt, msl);
+  const ModelData d = convert(f);
+  REQUIRE(d.wrap_objects.size() == 1);
+  const WrapObject& w = d.wrap_objects[0];
+  CHECK(w.body == "a");
+  CHECK(w.kind == WrapKind::Cylinder);
+  CHECK(w.dimensions.isApprox(Vec3(0.02, 0.3, 0)));
+  CHECK(w.frame.position.isApprox(Vec3(0.01, 0.02, 0.03)));
+  CHECK(w.frame.orientation.isApprox(Vec3(kPi / 2, 0, 0)));
+  CHECK(w.quadrant == "-y");
+  REQUIRE(d.muscles[0].path.wraps.size() == 1);
+  const PathWrap& pw = d.muscles[0].path.wraps[0];
+  CHECK(pw.wrap_object == "hum_cyl");
+  CHECK(pw.method == "midpoint");
+  CHECK(pw.range_begin == 1);  // SIMM: start > end becomes end - 1
+  CHECK(pw.range_end == 2);
+  CHECK(pw.source.line == 12);
+  // with ignore_wrapping they are dropped, with a warning naming the wrap
+  ConvertOptions options;
+  options.ignore_wrapping = true;
+  ConversionReport report;
+  const ModelData stripped = convertSimm(f.jnt, f.msl, options, &report);
+  CHECK(stripped.wrap_objects.empty());
+  CHECK(stripped.muscles[0].path.wraps.empty());
+  bool named = false;
+  for (const std::string& warning : report.warnings) named |= warning.find("hum_cyl") != std::string::npos;
+  CHECK(named);
+}
+
 TEST_CASE("step and GCV functions are not native: errors, or leniently approximations with warnings") {
   const std::string base = std::string(kSegments).substr(0, std::string(kSegments).find("beginsegment b")) + R"(
 beginjoint j

@@ -10,8 +10,9 @@ myospace_module(validate
     muscle_computations.cpp
     skeleton_computations.cpp
     simulation_computations.cpp
+    control_computations.cpp
     arm26_model.cpp
     svg_plot.cpp
     html_report.cpp
     suite.cpp
-  DEPS myospace_sim myospace_convert)
+  DEPS myospace_sim myospace_convert myospace_control)

@@ -21,6 +21,7 @@ std::vector<ComputationKindInfo> listComputationKinds() {
       {"moment_arms", "arm26 lengths and moment arms over elbow and shoulder angles"},
       {"forward_simulation", "a scenario run against a reference trajectory"},
       {"convergence", "global error of a scenario run against integrator tolerance"},
+      {"opspace_identities", "operational-space identities (Eq 20-27) against Simbody's forward dynamics"},
   };
 }
 
@@ -36,6 +37,7 @@ ComputationResult runComputation(const ValidationCase& c, const std::string& roo
   if (kind == "moment_arms") return computeMomentArms(c, root);
   if (kind == "forward_simulation") return computeForwardSimulation(c, root);
   if (kind == "convergence") return computeConvergence(c, root);
+  if (kind == "opspace_identities") return computeOpspaceIdentities(c, root);
   std::string kinds;
   for (const ComputationKindInfo& k : listComputationKinds()) kinds += (kinds.empty() ? "" : ", ") + std::string(k.name);
   c.computation.fail("kind = \"" + kind + "\" is not a computation kind; kinds: " + kinds);

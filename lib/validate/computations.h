@@ -7,6 +7,7 @@
 /// activation_step, digitized_curve, static_equilibrium, sinusoidal_stretch.
 /// Skeleton (skeleton_computations.cpp): moment_arms.
 /// Simulation (simulation_computations.cpp): forward_simulation, convergence.
+/// Control (control_computations.cpp): opspace_identities.
 
 #include <string>
 #include <vector>

@@ -9,5 +9,5 @@
       source="OpenSim 4.6 (PyPI opensim==4.6): Thelen2003Muscle and Millard2012EquilibriumMuscle on a ground-slider path, Model.equilibrateMuscles (SOURCE.txt of opensim46_reference_outputs)"
       details="OpenSim defaults otherwise (Thelen e0T = 0.04, e0M = 0.6, gamma = 0.45, kPE = 5; Millard fiber_damping = 0.1); 8 significant digits"/>
   <metric kind="relative" columns="tendon_force_N fiber_length_m pennation_rad tendon_length_m" tolerance="1e-5"
-      reason="OpenSim 4.6 ends its equilibrium solve at a force residual of about 1e-8 F_iso-scale tolerances (observed differences up to 1.3e-6 relative, in the low-force rows); 1e-5 keeps a margin of 8 and still catches any change of the curves or the geometry"/>
+      reason="OpenSim 4.6 stops its equilibrium solve at a force error of 1e-8 F_iso = 1e-5 N (computeInitialFiberEquilibrium of Thelen2003Muscle and Millard2012EquilibriumMuscle); at the smallest tendon forces (7 N, a = 0.01) that is 1.4e-6 relative, as observed (1.25e-6); 1e-5 keeps a margin of 7 and still catches any change of the curves or the geometry"/>
 </validation_case>

@@ -488,3 +488,28 @@ TEST_CASE("BothLegs coordinates: ranges and defaults agree with the .osim; clamp
     CHECK(found);
   }
 }
+
+TEST_CASE("BothLegs.osim imported by convertOsim agrees with the SIMM conversion up to the .jnt's six decimals") {
+  MYO_REQUIRE_SHARED(kOsim);
+  ConversionReport simm_report, osim_report;
+  const Model converted(convertBothLegs(simm_report));
+  ConvertOptions options;
+  options.lenient = true;
+  ModelData osim_data = convertOsim(myospace::test::sharedPath(kOsim), options, &osim_report);
+  // the OpenSim importer's own choice for massless bodies is not under test here
+  for (Body& b : osim_data.bodies)
+    if (!(b.mass > 0)) {
+      b.mass = kSimmKinematicPlaceholderMass;
+      b.inertia_moments = Vec3::Constant(kSimmKinematicPlaceholderInertia);
+    }
+  const Model imported(osim_data);
+  const Comparison c = compare(converted, imported, kPoses);
+  INFO("convertOsim vs convertSimm: position " << c.position << " m, rotation " << c.rotation << " rad, length "
+                                             << c.length << " m, moment arm " << c.moment_arm << " m");
+  CHECK(c.bodies == kPoses * 13);
+  CHECK(c.muscles == kPoses * 93);
+  CHECK(c.position < kUnroundedPoseBound);
+  CHECK(c.rotation < kUnroundedPoseBound);
+  CHECK(c.length < kUnroundedPoseBound);
+  CHECK(c.moment_arm < kUnroundedPoseBound);
+}

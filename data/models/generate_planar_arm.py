@@ -11,7 +11,9 @@ the closed form given there. The muscles are Millard (2013) elastic-tendon muscl
 curves, damped fibres: what a stiff BDF integrator handles best). The muscle strengths are ten times those of the toy arm (so
 that the muscles can hold the arm against gravity), and the Hill-type parameters are ours:
 at the reference pose (60, 70, 50 deg) each fibre is at its optimal length with the
-tendon at slack length (l_opt = 0.55 l_ref, l_ts = 0.45 l_ref).
+tendon at slack length (l_opt = 0.8 l_ref, l_ts = 0.2 l_ref: short tendons, whose
+force follows activation within ~10 ms, so the task servo's loop is not slowed by tendon
+compliance).
 
 Variants:
   planar_arm.xml                  nominal strengths
@@ -96,7 +98,7 @@ def model_xml(name, description, scale_of, coupled):
                    % (mname, fmt(f)))
         out.append('            optimal_fiber_length="%s" tendon_slack_length="%s"'
                    ' activation_time_constant="0.01" deactivation_time_constant="0.04">'
-                   % (fmt(0.55 * lref), fmt(0.45 * lref)))
+                   % (fmt(0.8 * lref), fmt(0.2 * lref)))
         out.append("      <path>")
         out.append('        <fixed_point name="origin" body="%s" location="%s 0 0"/>' % (ob, fmt(ox)))
         out.append('        <fixed_point name="insertion" body="%s" location="%s 0 0"/>' % (ib, fmt(ix)))

@@ -29,63 +29,63 @@
   </stations>
   <muscles>
     <muscle name="m1_shoulder_flexor" family="millard2012" tendon="elastic" max_isometric_force="1500"
-            optimal_fiber_length="0.064669" tendon_slack_length="0.052911" activation_time_constant="0.01" deactivation_time_constant="0.04">
+            optimal_fiber_length="0.094064" tendon_slack_length="0.023516" activation_time_constant="0.01" deactivation_time_constant="0.04">
       <path>
         <fixed_point name="origin" body="ground" location="-0.055 0 0"/>
         <fixed_point name="insertion" body="upper_arm" location="0.08 0 0"/>
       </path>
     </muscle>
     <muscle name="m2_shoulder_extensor" family="millard2012" tendon="elastic" max_isometric_force="1500"
-            optimal_fiber_length="0.05239465" tendon_slack_length="0.04286835" activation_time_constant="0.01" deactivation_time_constant="0.04">
+            optimal_fiber_length="0.0762104" tendon_slack_length="0.0190526" activation_time_constant="0.01" deactivation_time_constant="0.04">
       <path>
         <fixed_point name="origin" body="ground" location="0.055 0 0"/>
         <fixed_point name="insertion" body="upper_arm" location="0.11 0 0"/>
       </path>
     </muscle>
     <muscle name="m3_elbow_flexor" family="millard2012" tendon="elastic" max_isometric_force="500"
-            optimal_fiber_length="0.0572814" tendon_slack_length="0.0468666" activation_time_constant="0.01" deactivation_time_constant="0.04">
+            optimal_fiber_length="0.0833184" tendon_slack_length="0.0208296" activation_time_constant="0.01" deactivation_time_constant="0.04">
       <path>
         <fixed_point name="origin" body="upper_arm" location="0.22 0 0"/>
         <fixed_point name="insertion" body="forearm" location="0.03 0 0"/>
       </path>
     </muscle>
     <muscle name="m4_elbow_extensor" family="millard2012" tendon="elastic" max_isometric_force="500"
-            optimal_fiber_length="0.03633135" tendon_slack_length="0.02972565" activation_time_constant="0.01" deactivation_time_constant="0.04">
+            optimal_fiber_length="0.0528456" tendon_slack_length="0.0132114" activation_time_constant="0.01" deactivation_time_constant="0.04">
       <path>
         <fixed_point name="origin" body="upper_arm" location="0.24 0 0"/>
         <fixed_point name="insertion" body="forearm" location="-0.03 0 0"/>
       </path>
     </muscle>
     <muscle name="m5_biarticular_flexor" family="millard2012" tendon="elastic" max_isometric_force="750"
-            optimal_fiber_length="0.1900118" tendon_slack_length="0.1554642" activation_time_constant="0.01" deactivation_time_constant="0.04">
+            optimal_fiber_length="0.2763808" tendon_slack_length="0.0690952" activation_time_constant="0.01" deactivation_time_constant="0.04">
       <path>
         <fixed_point name="origin" body="ground" location="-0.04 0 0"/>
         <fixed_point name="insertion" body="forearm" location="0.045 0 0"/>
       </path>
     </muscle>
     <muscle name="m6_biarticular_extensor" family="millard2012" tendon="elastic" max_isometric_force="750"
-            optimal_fiber_length="0.15109325" tendon_slack_length="0.12362175" activation_time_constant="0.01" deactivation_time_constant="0.04">
+            optimal_fiber_length="0.219772" tendon_slack_length="0.054943" activation_time_constant="0.01" deactivation_time_constant="0.04">
       <path>
         <fixed_point name="origin" body="ground" location="0.04 0 0"/>
         <fixed_point name="insertion" body="forearm" location="-0.045 0 0"/>
       </path>
     </muscle>
     <muscle name="m7_wrist_flexor" family="millard2012" tendon="elastic" max_isometric_force="500"
-            optimal_fiber_length="0.0488521" tendon_slack_length="0.0399699" activation_time_constant="0.01" deactivation_time_constant="0.04">
+            optimal_fiber_length="0.0710576" tendon_slack_length="0.0177644" activation_time_constant="0.01" deactivation_time_constant="0.04">
       <path>
         <fixed_point name="origin" body="forearm" location="0.22 0 0"/>
         <fixed_point name="insertion" body="hand" location="0.048 0 0"/>
       </path>
     </muscle>
     <muscle name="m8_wrist_extensor" family="millard2012" tendon="elastic" max_isometric_force="500"
-            optimal_fiber_length="0.1000659" tendon_slack_length="0.0818721" activation_time_constant="0.01" deactivation_time_constant="0.04">
+            optimal_fiber_length="0.1455504" tendon_slack_length="0.0363876" activation_time_constant="0.01" deactivation_time_constant="0.04">
       <path>
         <fixed_point name="origin" body="forearm" location="0.06 0 0"/>
         <fixed_point name="insertion" body="hand" location="-0.05 0 0"/>
       </path>
     </muscle>
     <muscle name="m9_elbow_wrist_flexor" family="millard2012" tendon="elastic" max_isometric_force="250"
-            optimal_fiber_length="0.16902765" tendon_slack_length="0.13829535" activation_time_constant="0.01" deactivation_time_constant="0.04">
+            optimal_fiber_length="0.2458584" tendon_slack_length="0.0614646" activation_time_constant="0.01" deactivation_time_constant="0.04">
       <path>
         <fixed_point name="origin" body="upper_arm" location="0.26 0 0"/>
         <fixed_point name="insertion" body="hand" location="0.03 0 0"/>

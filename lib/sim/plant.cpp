@@ -148,7 +148,10 @@ void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
   m_muscles->calcDynamics(y.segment(L.a_begin(), L.num_muscles), m_excitation, m_paths->getLengths(),
                           m_paths->getLengtheningSpeeds(), m_fiber_length, m_out);
   // joint torques Gamma = -L^T f_T (Eq 3) plus applied torques
-  calcMuscleTorques(m_paths->getMuscleJacobian(), m_out.tendon_force, m_tau);
+  if (m_muscle_forces)
+    calcMuscleTorques(m_paths->getMuscleJacobian(), m_out.tendon_force, m_tau);
+  else
+    m_tau.setZero();
   m_tau += m_applied_torque;
   if (m_torque_function) {
     m_torque_function(t, *m_skeleton, m_extra_torque);
@@ -271,7 +274,10 @@ OdeStatus MusculoskeletalPlant::calcJacobian(double t, const ConstVectorRef& y, 
                      : calcStiffTendonContraction(muscle, activation, lengths[i], speeds[i]);
     };
     // du'/df_T,i = G (-L_i^T)  (Eq 3)
-    m_column.noalias() = -(m_accel_gain * muscle_jacobian.row(i).transpose());
+    if (m_muscle_forces)
+      m_column.noalias() = -(m_accel_gain * muscle_jacobian.row(i).transpose());
+    else
+      m_column.setZero();
     // activation column
     const int ca = L.a_begin() + i;
     const double ha = increment(a, 1.0);

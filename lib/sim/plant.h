@@ -81,6 +81,8 @@ class MusculoskeletalPlant : public OdeSystem {
   /// Held applied torques (size nu), added to the muscle torques.
   void setAppliedTorques(const VectorX& torque) { m_applied_torque = torque; }
   void setTorqueFunction(TorqueFunction f) { m_torque_function = std::move(f); }
+  /// With false the muscles still evolve but apply no force (ideal-torque control).
+  void setMuscleForcesEnabled(bool enabled) { m_muscle_forces = enabled; }
   /// External forces, each active for start <= t < end.
   void setExternalForces(const std::vector<ExternalForce>& forces);
 
@@ -152,6 +154,7 @@ class MusculoskeletalPlant : public OdeSystem {
   VectorX m_y_perturbed, m_f_perturbed, m_unit_torque, m_udot0, m_column;
   MatrixX m_accel_gain;  // G = d u' / d Gamma
   long m_jacobian_rhs_evaluations = 0;
+  bool m_muscle_forces = true;
 };
 
 }  // namespace myospace

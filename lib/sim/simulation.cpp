@@ -7,6 +7,7 @@
 
 #include "sim/cvode_integrator.h"
 #include "sim/plant.h"
+#include "sim/scenario_controller.h"
 
 namespace myospace {
 
@@ -93,9 +94,15 @@ struct Simulation::Impl {
     int q = -1, u = -1;
   };
   std::vector<CoordinateColumn> coordinate_columns;
+  std::unique_ptr<ScenarioController> controller;
 
   Impl(const Model& m, const Scenario& s) : model(m), scenario(s), plant(model, prescriptionsOf(model, scenario)) {
     checkScenarioAgainstModel(model, scenario);
+    if (scenario.controller.enabled && scenario.controller.actuation == ControllerSpec::Actuation::Muscles &&
+        !scenario.excitations.empty())
+      throw InputError(scenario.controller.source, "<controller>",
+                       "the controller drives the muscles; the scenario's <excitations> for \"" +
+                           scenario.excitations.begin()->first + "\" would conflict (remove one of them)");
     plant.setExternalForces(scenario.forces);
     const int r = static_cast<int>(model.muscles().size());
     signals.resize(r, &scenario.default_excitation);
@@ -150,6 +157,7 @@ struct Simulation::Impl {
         const Vec3 p = plant.skeleton().calcStationPosition(model.findBodyIndex(st.body), st.location);
         for (int k = 0; k < 3; ++k) out.values.push_back(p[k]);
       }
+    if (controller) controller->appendOutputs(t, y, out.values);
   }
 
   VectorX initialState() {
@@ -231,6 +239,19 @@ Trajectory Simulation::run(const ProgressCallback& progress) {
   Trajectory out;
   out.columns = im.columns;
   const VectorX y0 = im.initialState();
+  std::vector<double> boundaries = im.boundaries();
+  BoundaryCallback on_boundary;
+  if (s.controller.enabled) {
+    // the task-level controller: an update at the start and at every control time
+    im.controller = std::make_unique<ScenarioController>(s.controller, im.plant, s.start_time, y0);
+    for (const std::string& c : im.controller->columns()) out.columns.push_back(c);
+    im.controller->update(s.start_time, y0);
+    const std::vector<double> updates = im.controller->updateTimes(s.start_time, s.end_time);
+    boundaries.insert(boundaries.end(), updates.begin(), updates.end());
+    std::sort(boundaries.begin(), boundaries.end());
+    boundaries.erase(std::unique(boundaries.begin(), boundaries.end()), boundaries.end());
+    on_boundary = [&im](double t, VectorX& y) { im.controller->update(t, y); };
+  }
   CvodeIntegrator integrator(im.plant, im.settings());
   const std::vector<double> output_times =
       CvodeIntegrator::makeUniformTimes(s.start_time, s.end_time, s.output.rate);
@@ -239,11 +260,12 @@ Trajectory Simulation::run(const ProgressCallback& progress) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
   try {
-    integrator.integrate(s.start_time, y0, s.end_time, output_times, im.boundaries(),
+    integrator.integrate(s.start_time, y0, s.end_time, output_times, boundaries,
                          [&](double t, const VectorX& y) {
                            im.appendRow(t, y, out);
                            if (progress) progress(t, s.end_time, wall());
-                         });
+                         },
+                         on_boundary);
   } catch (const SimulationError& e) {
     out.complete = false;
     out.failure = e.what();

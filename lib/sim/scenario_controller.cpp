@@ -1,0 +1,294 @@
+#include "sim/scenario_controller.h"
+
+#include <cmath>
+#include <limits>
+
+#include "control/excitation_synthesis.h"
+#include "control/muscle_actuation.h"
+#include "control/posture.h"
+#include "control/task.h"
+#include "control/task_servo.h"
+
+namespace myospace {
+namespace {
+
+std::string taskElement(const TaskSpec& t) { return "<task name=\"" + t.name + "\">"; }
+
+// x_d(t) along a scenario's goals: hold x0 until the first goal starts; each goal is a
+// minimum-jerk move (a step when its duration is 0) from where the previous one ended,
+// held at its end until the next one starts.
+class GoalSequence : public TaskTrajectory {
+ public:
+  GoalSequence(const std::shared_ptr<const Task>& task, const VectorX& x0, const std::vector<TaskSpec::Goal>& goals) {
+    m_segments.push_back({-std::numeric_limits<double>::infinity(), std::make_shared<FixedTarget>(x0)});
+    VectorX from = x0;
+    for (const TaskSpec::Goal& goal : goals) {
+      const VectorX to = Eigen::Map<const VectorX>(goal.value.data(), static_cast<Eigen::Index>(goal.value.size()));
+      if (goal.duration > 0)
+        m_segments.push_back({goal.start, std::make_shared<MinimumJerkMove>(task, from, to, goal.start,
+                                                                             goal.start + goal.duration)});
+      else
+        m_segments.push_back({goal.start, std::make_shared<FixedTarget>(to)});
+      from = to;
+    }
+  }
+  void evaluate(double t, VectorX& x, VectorX& xdot, VectorX& xddot) const override {
+    size_t k = 0;
+    while (k + 1 < m_segments.size() && m_segments[k + 1].start <= t) ++k;
+    m_segments[k].trajectory->evaluate(t, x, xdot, xddot);
+  }
+
+ private:
+  struct Segment {
+    double start;
+    std::shared_ptr<const TaskTrajectory> trajectory;
+  };
+  std::vector<Segment> m_segments;
+};
+
+ServoGains makeGains(const TaskSpec& t, int dimension) {
+  auto matrix = [&](const std::vector<double>& g) {
+    MatrixX m = MatrixX::Zero(dimension, dimension);
+    for (int i = 0; i < dimension; ++i) m(i, i) = g.size() == 1 ? g[0] : g[static_cast<size_t>(i)];
+    return m;
+  };
+  ServoGains gains;
+  gains.stiffness = matrix(t.kx);
+  gains.damping = matrix(t.kv);
+  return gains;
+}
+
+const char* axisName(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
+
+// The muscles as the controller realises torques with them: an incremental model
+// around the plant's actual muscle torque,
+//   Gamma(a') = Gamma_actual + K_Gamma (a' - a),
+// with K_Gamma = -L^T K_f of the stiff-tendon model (Eq 15) and Gamma_actual = -L^T f_T
+// the torque of the elastic-tendon plant at its current activation a (Eq 3). The
+// stiff-tendon model alone (Eq 16) misses the tendon's stretch and the fibre state, a
+// torque error the task servo sees as a steady disturbance; anchoring the affine model at
+// the measured torque removes that bias while keeping the paper's gains. Reads the
+// plant's last evaluate().
+class IncrementalActuation : public MuscleActuation {
+ public:
+  IncrementalActuation(MusculoskeletalPlant& plant, StiffTendonActuation& stiff) : m_plant(plant), m_stiff(stiff) {}
+  int getNumMuscles() const override { return m_stiff.getNumMuscles(); }
+  const VectorX& getMinimumActivations() const override { return m_stiff.getMinimumActivations(); }
+  void calcActivationGains(const Skeleton& skeleton, MatrixX& gain, VectorX& passive) override {
+    m_stiff.calcActivationGains(skeleton, gain, passive);
+    const MatrixX& L = m_plant.paths().getMuscleJacobian();
+    const MuscleSetOutputs& out = m_plant.muscleOutputs();
+    passive.noalias() = -(L.transpose() * out.tendon_force);  // Eq 3 at the plant's state
+    passive.noalias() -= gain * out.activation;                 // out.activation: clamp(a, a_min, 1)
+  }
+
+ private:
+  MusculoskeletalPlant& m_plant;
+  StiffTendonActuation& m_stiff;
+};
+
+}  // namespace
+
+struct ScenarioController::Impl {
+  MusculoskeletalPlant& plant;
+  ControllerSpec spec;
+  std::unique_ptr<StiffTendonActuation> actuation;  // posture potentials (the paper's model)
+  std::unique_ptr<IncrementalActuation> realisation; // torques to activations
+  std::unique_ptr<TaskController> controller;
+  std::vector<std::shared_ptr<const Task>> tasks;
+  std::vector<std::shared_ptr<const TaskTrajectory>> trajectories;
+  std::vector<TaskKinematics> kinematics;
+  std::vector<ActivationModel> activation_models;
+  PosturePotential potential;
+  VectorX q, u, activation, excitation, x_desired, xdot_desired, xddot_desired, error;
+  double period = 0;
+
+  Impl(const ControllerSpec& s, MusculoskeletalPlant& p) : plant(p), spec(s) {}
+
+  void setState(double t, const VectorX& y) {
+    const PlantLayout& L = plant.layout();
+    q = y.segment(L.q_begin(), L.nq);
+    u = y.segment(L.u_begin(), L.nu);
+    plant.skeleton().setTime(t);
+    plant.skeleton().setState(q, u);
+  }
+
+  std::shared_ptr<const Task> makeTask(const TaskSpec& t) {
+    const Model& model = plant.model();
+    Skeleton& skeleton = plant.skeleton();
+    switch (t.kind) {
+      case TaskSpec::Kind::Station: {
+        int body = -1;
+        Vec3 point = t.point;
+        if (!t.station.empty()) {
+          const int s = model.findStationIndex(t.station);
+          if (s < 0) throw InputError(t.source, taskElement(t), "station = \"" + t.station + "\" is not a station of the model");
+          body = model.findBodyIndex(model.stations()[s].body);
+          point = model.stations()[s].location;
+        } else {
+          body = model.findBodyIndex(t.body);
+          if (body < 0) throw InputError(t.source, taskElement(t), "body = \"" + t.body + "\" is not a body of the model");
+        }
+        return std::make_shared<StationTask>(t.name, skeleton, body, point, t.axes);
+      }
+      case TaskSpec::Kind::Orientation: {
+        const int body = model.findBodyIndex(t.body);
+        if (body <= 0)
+          throw InputError(t.source, taskElement(t), "body = \"" + t.body + "\" is not a moving body of the model");
+        return std::make_shared<OrientationTask>(t.name, skeleton, body);
+      }
+      case TaskSpec::Kind::CenterOfMass:
+        return std::make_shared<CenterOfMassTask>(t.name, t.axes);
+      case TaskSpec::Kind::Coordinate: {
+        const int c = model.findCoordinateIndex(t.coordinate);
+        if (c < 0)
+          throw InputError(t.source, taskElement(t), "coordinate = \"" + t.coordinate + "\" is not a coordinate of the model");
+        return std::make_shared<CoordinateTask>(t.name, skeleton, c);
+      }
+    }
+    return nullptr;
+  }
+};
+
+ScenarioController::ScenarioController(const ControllerSpec& spec, MusculoskeletalPlant& plant, double start_time,
+                                       const VectorX& y0)
+    : m_impl(std::make_unique<Impl>(spec, plant)) {
+  Impl& im = *m_impl;
+  const Model& model = plant.model();
+  Skeleton& skeleton = plant.skeleton();
+  const bool muscles = spec.actuation == ControllerSpec::Actuation::Muscles;
+  const bool muscle_potential = spec.posture.potential == PostureSpec::Potential::GravityBounds ||
+                                spec.posture.potential == PostureSpec::Potential::GravityEffort;
+  if ((muscles || muscle_potential) && model.muscles().empty())
+    throw InputError(spec.source, "<controller>",
+                     muscles ? "actuation = \"muscles\" but the model has no muscles"
+                             : "a muscle-effort posture potential needs muscles; the model has none");
+  im.setState(start_time, y0);
+  if (muscles || muscle_potential) im.actuation = std::make_unique<StiffTendonActuation>(skeleton);
+
+  TaskControllerOptions options;
+  options.mode = muscles ? ActuationMode::Muscles : ActuationMode::IdealTorque;
+  options.posture.stiffness = spec.posture.kp;
+  options.posture.damping = spec.posture.kd;
+  options.posture_gravity_compensation = true;
+  if (muscles) {
+    options.effort_weights = VectorX::Ones(static_cast<Eigen::Index>(model.muscles().size()));
+    for (const auto& [name, w] : spec.effort_weights) {
+      const int m = model.findMuscleIndex(name);
+      if (m < 0) throw InputError(spec.source, "<effort_weight muscle=\"" + name + "\">", "muscle = \"" + name + "\" is not a muscle of the model");
+      options.effort_weights[m] = w;
+    }
+  }
+  if (muscles) im.realisation = std::make_unique<IncrementalActuation>(plant, *im.actuation);
+  im.controller = std::make_unique<TaskController>(skeleton, options, muscles ? im.realisation.get() : nullptr);
+
+  for (const TaskSpec& t : spec.tasks) {
+    const std::shared_ptr<const Task> task = im.makeTask(t);
+    const int m = task->getDimension();
+    for (const TaskSpec::Goal& g : t.goals)
+      if (static_cast<int>(g.value.size()) != m)
+        throw InputError(g.source, "<target>", "value has " + std::to_string(g.value.size()) +
+                                                   " numbers; the task has " + std::to_string(m) + " coordinates");
+    TaskKinematics kin;
+    kin.resize(m, plant.layout().nu);
+    task->calcKinematics(skeleton, kin);
+    auto trajectory = std::make_shared<GoalSequence>(task, kin.x, t.goals);
+    im.controller->addTask(task, makeGains(t, m), trajectory, t.priority);
+    im.tasks.push_back(task);
+    im.trajectories.push_back(trajectory);
+    im.kinematics.push_back(kin);
+    // columns: coordinates, targets, error
+    std::vector<std::string> names;
+    if (t.kind == TaskSpec::Kind::Orientation)
+      names = {"rx", "ry", "rz"};
+    else if (t.kind == TaskSpec::Kind::Coordinate)
+      names = {"value"};
+    else
+      for (int axis : t.axes) names.push_back(axisName(axis));
+    for (const std::string& n : names) m_columns.push_back(t.name + "." + n);
+    for (const std::string& n : names) m_columns.push_back(t.name + ".target_" + n);
+    m_columns.push_back(t.name + ".error");
+  }
+  switch (spec.posture.potential) {
+    case PostureSpec::Potential::None:
+      break;
+    case PostureSpec::Potential::GravityBounds:
+      im.potential = makeMuscleEffortPotential(skeleton, *im.actuation, MuscleEffortMeasure::JointStrength);
+      break;
+    case PostureSpec::Potential::GravityEffort:
+      im.potential = makeMuscleEffortPotential(skeleton, *im.actuation, MuscleEffortMeasure::MuscleEffort);
+      break;
+    case PostureSpec::Potential::JointCentering:
+      im.potential = JointCenteringPotential(skeleton).asPotential();
+      break;
+  }
+  if (im.potential) im.controller->setPosturePotential(im.potential);
+  m_columns.push_back("posture.effort");
+  m_columns.push_back("control.torque_shortfall");
+  if (muscles)
+    for (const Muscle& mu : model.muscles()) m_columns.push_back(mu.name + ".desired_activation");
+  for (const Muscle& mu : model.muscles()) im.activation_models.push_back(ActivationModel::of(mu.parameters));
+  im.excitation = VectorX::Zero(static_cast<Eigen::Index>(model.muscles().size()));
+  im.period = spec.rate > 0 ? 1.0 / spec.rate : 0.0;
+  // torque mode checks the control law alone: the muscles produce no force
+  if (!muscles) plant.setMuscleForcesEnabled(false);
+  if (spec.rate == 0)
+    plant.setTorqueFunction([this](double t, const Skeleton&, VectorX& torque) {
+      torque = m_impl->controller->compute(t).torque;
+    });
+}
+
+ScenarioController::~ScenarioController() = default;
+
+std::vector<double> ScenarioController::updateTimes(double start, double end) const {
+  std::vector<double> times;
+  if (m_impl->spec.rate <= 0) return times;
+  for (long k = 1;; ++k) {
+    const double t = start + static_cast<double>(k) / m_impl->spec.rate;
+    if (t >= end - 1e-12) break;
+    times.push_back(t);
+  }
+  return times;
+}
+
+void ScenarioController::update(double t, const VectorX& y) {
+  Impl& im = *m_impl;
+  if (im.spec.rate == 0) return;  // continuous: inside the right-hand side
+  im.plant.evaluate(t, y);  // the muscles' current state, for PlantStateActuation
+  im.setState(t, y);
+  const ControlOutput& out = im.controller->compute(t);
+  if (im.spec.actuation == ControllerSpec::Actuation::Torques) {
+    im.plant.setAppliedTorques(out.torque);
+    return;
+  }
+  // excitations that reach the desired activations over one control period
+  const PlantLayout& L = im.plant.layout();
+  im.activation = y.segment(L.a_begin(), L.num_muscles);
+  VectorX desired = out.activations.cwiseMax(0.0).cwiseMin(1.0);
+  VectorX current = im.activation.cwiseMax(0.0).cwiseMin(1.0);
+  calcExcitations(im.activation_models, current, desired, im.period, im.excitation);
+  im.plant.setHeldExcitations(im.excitation);
+}
+
+void ScenarioController::appendOutputs(double t, const VectorX& y, std::vector<double>& out) {
+  Impl& im = *m_impl;
+  im.setState(t, y);
+  for (size_t k = 0; k < im.tasks.size(); ++k) {
+    TaskKinematics& kin = im.kinematics[k];
+    im.tasks[k]->calcKinematics(im.plant.skeleton(), kin);
+    im.trajectories[k]->evaluate(t, im.x_desired, im.xdot_desired, im.xddot_desired);
+    im.error.resize(kin.x.size());
+    im.tasks[k]->calcError(kin.x, im.x_desired, im.error);
+    for (int i = 0; i < kin.x.size(); ++i) out.push_back(kin.x[i]);
+    for (int i = 0; i < im.x_desired.size(); ++i) out.push_back(im.x_desired[i]);
+    out.push_back(im.error.norm());
+  }
+  out.push_back(im.potential ? im.potential(im.q) : 0.0);
+  if (im.spec.rate == 0) im.controller->compute(t);
+  const ControlOutput& control = im.controller->getOutput();
+  out.push_back(control.torque_shortfall);
+  if (im.spec.actuation == ControllerSpec::Actuation::Muscles)
+    for (int i = 0; i < control.activations.size(); ++i) out.push_back(control.activations[i]);
+}
+
+}  // namespace myospace

@@ -532,6 +532,43 @@ ComputationResult computeStaticEquilibrium(const ValidationCase& c) {
 
 // ---- sinusoidal stretch ----------------------------------------------------------------------
 
+namespace {
+
+// the stretch at constant activation: tendon force and fibre length at `times` (elastic
+// tendon: the ODE (a, l_M) by CVODE from static equilibrium; rigid: algebraic)
+void simulateStretch(const Musculotendon& m, double activation, const std::vector<double>& times,
+                     const std::function<double(double)>& length, const std::function<double(double)>& speed,
+                     const CvodeSettings& settings, Series& force, Series& fiber) {
+  auto record = [&](double t, double tendon_force, double fiber_length) {
+    force.x.push_back(t);
+    force.computed.push_back(tendon_force);
+    fiber.x.push_back(t);
+    fiber.computed.push_back(fiber_length);
+  };
+  if (m.getTendonModel() == TendonModel::Stiff) {
+    for (double t : times) {
+      const ContractionInfo info = calcStiffTendonContraction(m, activation, length(t), speed(t));
+      record(t, info.tendon_force, info.fiber_length);
+    }
+    return;
+  }
+  // initial fibre length by static equilibrium at the first time, as OpenSim's
+  // equilibrateMuscles; the activation state starts at the excitation and stays there
+  StretchedMuscle ode(m, activation, length, speed);
+  VectorX y0(2);
+  y0 << activation, calcEquilibriumFiberLength(m, activation, length(times.front())).fiber_length;
+  CvodeIntegrator integrator(ode, settings);
+  integrator.integrate(times.front(), y0, times.back(), times, {}, [&](double t, const VectorX& y) {
+    const ContractionInfo info = calcElasticTendonContraction(m, y[0], length(t), speed(t), y[1]);
+    record(t, info.tendon_force, y[1]);
+  });
+  if (force.x.size() != times.size())
+    throw SimulationError("sinusoidal stretch " + m.getName() + ": integrator delivered " + std::to_string(force.x.size()) +
+                          " of " + std::to_string(times.size()) + " outputs");
+}
+
+}  // namespace
+
 ComputationResult computeSinusoidalStretch(const ValidationCase& c) {
   const Attributes& a = c.computation;
   a.allow({"kind", "amplitude", "frequency", "relative_tolerance", "absolute_tolerance"});
@@ -577,8 +614,8 @@ ComputationResult computeSinusoidalStretch(const ValidationCase& c) {
     // l(t) = l0 + A sin(2 pi f t), l0 = l_M^o cos(alpha_o) + l_T^s (the benchmark's SOURCE.txt)
     const double l0 = p.optimal_fiber_length * std::cos(p.pennation_angle_at_optimal) + p.tendon_slack_length;
     const double omega = 2 * kPi * frequency;
-    auto length = [=](double t) { return l0 + amplitude * std::sin(omega * t); };
-    auto speed = [=](double t) { return amplitude * omega * std::cos(omega * t); };
+    const std::function<double(double)> length = [=](double t) { return l0 + amplitude * std::sin(omega * t); };
+    const std::function<double(double)> speed = [=](double t) { return amplitude * omega * std::cos(omega * t); };
     const std::string group = modelGroup(family, tendon_model);
     const std::string name = "a = " + detail::formatNumber(activation);
     seriesFor(r, group, name, force_name);
@@ -592,32 +629,7 @@ ComputationResult computeSinusoidalStretch(const ValidationCase& c) {
       force.reference.push_back(table.number(block, i, force_col));
       fiber.reference.push_back(table.number(block, i, fiber_col));
     }
-    auto record = [&](double t, double tendon_force, double fiber_length) {
-      force.x.push_back(t);
-      force.computed.push_back(tendon_force);
-      fiber.x.push_back(t);
-      fiber.computed.push_back(fiber_length);
-    };
-    if (tendon_model == TendonModel::Stiff) {
-      for (double t : times) {
-        const ContractionInfo info = calcStiffTendonContraction(m, activation, length(t), speed(t));
-        record(t, info.tendon_force, info.fiber_length);
-      }
-      continue;
-    }
-    // initial fibre length by static equilibrium at t = 0, as OpenSim's equilibrateMuscles;
-    // the activation state starts at the excitation and stays there
-    StretchedMuscle ode(m, activation, length, speed);
-    VectorX y0(2);
-    y0 << activation, calcEquilibriumFiberLength(m, activation, length(times.front())).fiber_length;
-    CvodeIntegrator integrator(ode, settings);
-    integrator.integrate(times.front(), y0, times.back(), times, {}, [&](double t, const VectorX& y) {
-      const ContractionInfo info = calcElasticTendonContraction(m, y[0], length(t), speed(t), y[1]);
-      record(t, info.tendon_force, y[1]);
-    });
-    if (force.x.size() != times.size())
-      throw SimulationError("sinusoidal stretch " + key + ": integrator delivered " + std::to_string(force.x.size()) +
-                            " of " + std::to_string(times.size()) + " outputs");
+    simulateStretch(m, activation, times, length, speed, settings, force, fiber);
   }
   r.notes.push_back("single-muscle ODE (a, l_M) of lib/muscle with the path length prescribed, integrated by CVODE (BDF, rtol " +
                     detail::formatNumber(settings.relative_tolerance) + ") from static equilibrium at t = 0");

@@ -141,126 +141,151 @@ std::vector<double> calcLinearTicks(double lo, double hi, int target) {
   return ticks;
 }
 
-std::string renderSvgPlot(const PlotSpec& plot) {
-  // layout: margins for tick labels and axis labels, a legend column on the right
-  const double legend_width = 200;
-  const double left = 74, right = plot.width - legend_width, top = 30, bottom = plot.height - 46;
-  Axis x_axis, y_axis;
-  x_axis.log = plot.log_x;
-  y_axis.log = plot.log_y;
+namespace {
+
+// the plot frame (px) and both axes, fitted to the data
+struct Frame {
+  double left = 74, right = 0, top = 30, bottom = 0;
+  Axis x, y;
   std::vector<double> x_ticks, y_ticks;
-  findRange(plot, true, x_axis.lo, x_axis.hi);
-  findRange(plot, false, y_axis.lo, y_axis.hi);
-  niceRange(plot.log_x, x_axis.lo, x_axis.hi, x_ticks);
-  niceRange(plot.log_y, y_axis.lo, y_axis.hi, y_ticks);
+};
+
+Frame layoutFrame(const PlotSpec& plot) {
+  // margins for tick and axis labels, a legend column on the right
+  const double legend_width = 200;
+  Frame f;
+  f.right = plot.width - legend_width;
+  f.bottom = plot.height - 46;
+  f.x.log = plot.log_x;
+  f.y.log = plot.log_y;
+  findRange(plot, true, f.x.lo, f.x.hi);
+  findRange(plot, false, f.y.lo, f.y.hi);
+  niceRange(plot.log_x, f.x.lo, f.x.hi, f.x_ticks);
+  niceRange(plot.log_y, f.y.lo, f.y.hi, f.y_ticks);
   // data inset from the frame so points at the range ends stay visible
   const double inset = 6;
-  x_axis.pixel_lo = left + inset;
-  x_axis.pixel_hi = right - inset;
-  y_axis.pixel_lo = bottom - inset;
-  y_axis.pixel_hi = top + inset;
+  f.x.pixel_lo = f.left + inset;
+  f.x.pixel_hi = f.right - inset;
+  f.y.pixel_lo = f.bottom - inset;
+  f.y.pixel_hi = f.top + inset;
+  return f;
+}
 
-  std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << plot.width << "\" height=\"" << plot.height
-      << "\" viewBox=\"0 0 " << plot.width << " " << plot.height << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
-  svg << "<title>" << escapeXml(plot.title) << "</title>\n";
-  svg << "<rect x=\"0\" y=\"0\" width=\"" << plot.width << "\" height=\"" << plot.height << "\" fill=\"#ffffff\"/>\n";
-  svg << "<text x=\"" << px((left + right) / 2) << "\" y=\"18\" text-anchor=\"middle\" font-size=\"12\" font-weight=\"bold\">"
-      << escapeXml(plot.title) << "</text>\n";
+void drawAxes(std::ostringstream& svg, const PlotSpec& plot, const Frame& f) {
+  svg << "<text x=\"" << px((f.left + f.right) / 2) << "\" y=\"18\" text-anchor=\"middle\" font-size=\"12\" "
+      << "font-weight=\"bold\">" << escapeXml(plot.title) << "</text>\n";
   // grid, ticks and tick labels
-  for (double t : x_ticks) {
-    const double p = x_axis.toPixel(t);
-    svg << "<line x1=\"" << px(p) << "\" y1=\"" << px(top) << "\" x2=\"" << px(p) << "\" y2=\"" << px(bottom)
-        << "\" stroke=\"#e6e6e6\"/>\n";
-    svg << "<line x1=\"" << px(p) << "\" y1=\"" << px(bottom) << "\" x2=\"" << px(p) << "\" y2=\"" << px(bottom + 5)
-        << "\" stroke=\"#333\"/>\n";
-    svg << "<text x=\"" << px(p) << "\" y=\"" << px(bottom + 17) << "\" text-anchor=\"middle\">" << formatShort(t, 6)
+  for (double t : f.x_ticks) {
+    const double p = f.x.toPixel(t);
+    svg << "<line x1=\"" << px(p) << "\" y1=\"" << px(f.top) << "\" x2=\"" << px(p) << "\" y2=\"" << px(f.bottom)
+        << "\" stroke=\"#e6e6e6\"/>\n"
+        << "<line x1=\"" << px(p) << "\" y1=\"" << px(f.bottom) << "\" x2=\"" << px(p) << "\" y2=\"" << px(f.bottom + 5)
+        << "\" stroke=\"#333\"/>\n"
+        << "<text x=\"" << px(p) << "\" y=\"" << px(f.bottom + 17) << "\" text-anchor=\"middle\">" << formatShort(t, 6)
         << "</text>\n";
   }
-  for (double t : y_ticks) {
-    const double p = y_axis.toPixel(t);
-    svg << "<line x1=\"" << px(left) << "\" y1=\"" << px(p) << "\" x2=\"" << px(right) << "\" y2=\"" << px(p)
-        << "\" stroke=\"#e6e6e6\"/>\n";
-    svg << "<line x1=\"" << px(left - 5) << "\" y1=\"" << px(p) << "\" x2=\"" << px(left) << "\" y2=\"" << px(p)
-        << "\" stroke=\"#333\"/>\n";
-    svg << "<text x=\"" << px(left - 8) << "\" y=\"" << px(p + 4) << "\" text-anchor=\"end\">" << formatShort(t, 6)
+  for (double t : f.y_ticks) {
+    const double p = f.y.toPixel(t);
+    svg << "<line x1=\"" << px(f.left) << "\" y1=\"" << px(p) << "\" x2=\"" << px(f.right) << "\" y2=\"" << px(p)
+        << "\" stroke=\"#e6e6e6\"/>\n"
+        << "<line x1=\"" << px(f.left - 5) << "\" y1=\"" << px(p) << "\" x2=\"" << px(f.left) << "\" y2=\"" << px(p)
+        << "\" stroke=\"#333\"/>\n"
+        << "<text x=\"" << px(f.left - 8) << "\" y=\"" << px(p + 4) << "\" text-anchor=\"end\">" << formatShort(t, 6)
         << "</text>\n";
   }
-  svg << "<rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\"" << px(right - left) << "\" height=\""
-      << px(bottom - top) << "\" fill=\"none\" stroke=\"#333\"/>\n";
+  svg << "<rect x=\"" << px(f.left) << "\" y=\"" << px(f.top) << "\" width=\"" << px(f.right - f.left) << "\" height=\""
+      << px(f.bottom - f.top) << "\" fill=\"none\" stroke=\"#333\"/>\n";
   // axis labels
-  svg << "<text x=\"" << px((left + right) / 2) << "\" y=\"" << px(plot.height - 10) << "\" text-anchor=\"middle\">"
-      << escapeXml(plot.x_label) << "</text>\n";
-  svg << "<text transform=\"translate(14 " << px((top + bottom) / 2) << ") rotate(-90)\" text-anchor=\"middle\">"
+  svg << "<text x=\"" << px((f.left + f.right) / 2) << "\" y=\"" << px(plot.height - 10) << "\" text-anchor=\"middle\">"
+      << escapeXml(plot.x_label) << "</text>\n"
+      << "<text transform=\"translate(14 " << px((f.top + f.bottom) / 2) << ") rotate(-90)\" text-anchor=\"middle\">"
       << escapeXml(plot.y_label) << "</text>\n";
+}
 
-  // data, clipped to the plot area
+// guides and lines, clipped to the frame
+void drawData(std::ostringstream& svg, const PlotSpec& plot, const Frame& f) {
   const std::string clip = "clip-" + (plot.id.empty() ? std::string("plot") : plot.id);
-  svg << "<clipPath id=\"" << clip << "\"><rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\""
-      << px(right - left) << "\" height=\"" << px(bottom - top) << "\"/></clipPath>\n";
-  svg << "<g clip-path=\"url(#" << clip << ")\">\n";
+  svg << "<clipPath id=\"" << clip << "\"><rect x=\"" << px(f.left) << "\" y=\"" << px(f.top) << "\" width=\""
+      << px(f.right - f.left) << "\" height=\"" << px(f.bottom - f.top) << "\"/></clipPath>\n"
+      << "<g clip-path=\"url(#" << clip << ")\">\n";
   for (const PlotGuide& g : plot.guides) {
     if (!usable(g.y, plot.log_y)) continue;
-    const double p = y_axis.toPixel(g.y);
-    svg << "<line x1=\"" << px(left) << "\" y1=\"" << px(p) << "\" x2=\"" << px(right) << "\" y2=\"" << px(p)
+    const double p = f.y.toPixel(g.y);
+    svg << "<line x1=\"" << px(f.left) << "\" y1=\"" << px(p) << "\" x2=\"" << px(f.right) << "\" y2=\"" << px(p)
         << "\" stroke=\"" << g.color << "\" stroke-dasharray=\"6 4\" stroke-width=\"1.2\"/>\n";
   }
   for (const PlotLine& line : plot.lines) {
     std::vector<std::pair<double, double>> points;
     for (size_t i = 0; i < line.x.size() && i < line.y.size(); ++i)
       if (usable(line.x[i], plot.log_x) && usable(line.y[i], plot.log_y))
-        points.emplace_back(x_axis.toPixel(line.x[i]), y_axis.toPixel(line.y[i]));
+        points.emplace_back(f.x.toPixel(line.x[i]), f.y.toPixel(line.y[i]));
     if (points.empty()) continue;
     if (line.markers) {
       svg << "<g fill=\"none\" stroke=\"" << line.color << "\" stroke-width=\"1.3\">";
       for (const auto& [a, b] : points) svg << "<circle cx=\"" << px(a) << "\" cy=\"" << px(b) << "\" r=\"3\"/>";
       svg << "</g>\n";
-    } else {
-      std::sort(points.begin(), points.end());
-      svg << "<polyline fill=\"none\" stroke=\"" << line.color << "\" stroke-width=\"" << line.width << "\""
-          << (line.dashed ? " stroke-dasharray=\"5 3\"" : "") << " points=\"";
-      for (const auto& [a, b] : points) svg << px(a) << "," << px(b) << " ";
-      svg << "\"/>\n";
+      continue;
     }
+    std::sort(points.begin(), points.end());
+    svg << "<polyline fill=\"none\" stroke=\"" << line.color << "\" stroke-width=\"" << line.width << "\""
+        << (line.dashed ? " stroke-dasharray=\"5 3\"" : "") << " points=\"";
+    for (const auto& [a, b] : points) svg << px(a) << "," << px(b) << " ";
+    svg << "\"/>\n";
   }
   svg << "</g>\n";
+}
 
-  // legend
-  double y = top + 8;
-  int shown = 0;
-  const int max_entries = static_cast<int>((bottom - top) / 16);
+// one legend row: a marker or line sample and its label
+void drawLegendEntry(std::ostringstream& svg, double x0, double y, const std::string& color, bool marker, double width,
+                     const char* dash, const std::string& text) {
+  if (marker)
+    svg << "<circle cx=\"" << px(x0 + 10) << "\" cy=\"" << px(y) << "\" r=\"3\" fill=\"none\" stroke=\"" << color
+        << "\" stroke-width=\"1.3\"/>";
+  else
+    svg << "<line x1=\"" << px(x0) << "\" y1=\"" << px(y) << "\" x2=\"" << px(x0 + 20) << "\" y2=\"" << px(y)
+        << "\" stroke=\"" << color << "\" stroke-width=\"" << width << "\"" << (dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "")
+        << "/>";
+  const std::string label = text.size() > 32 ? text.substr(0, 31) + "..." : text;
+  svg << "<text x=\"" << px(x0 + 26) << "\" y=\"" << px(y + 4) << "\">" << escapeXml(label) << "</text>\n";
+}
+
+void drawLegend(std::ostringstream& svg, const PlotSpec& plot, const Frame& f) {
+  const double x0 = f.right + 12;
+  const int max_entries = static_cast<int>((f.bottom - f.top) / 16);
   std::vector<const PlotLine*> entries;
   for (const PlotLine& line : plot.lines)
     if (!line.label.empty()) entries.push_back(&line);
+  double y = f.top + 8;
+  int shown = 0;
   for (const PlotLine* line : entries) {
     if (shown == max_entries - 1 && static_cast<int>(entries.size()) > max_entries) {
-      svg << "<text x=\"" << px(right + 14) << "\" y=\"" << px(y + 4) << "\">... " << entries.size() - shown
-          << " more</text>\n";
-      break;
+      svg << "<text x=\"" << px(x0 + 2) << "\" y=\"" << px(y + 4) << "\">... " << entries.size() - shown << " more</text>\n";
+      return;
     }
-    const double x0 = right + 12;
-    if (line->markers)
-      svg << "<circle cx=\"" << px(x0 + 10) << "\" cy=\"" << px(y) << "\" r=\"3\" fill=\"none\" stroke=\"" << line->color
-          << "\" stroke-width=\"1.3\"/>";
-    else
-      svg << "<line x1=\"" << px(x0) << "\" y1=\"" << px(y) << "\" x2=\"" << px(x0 + 20) << "\" y2=\"" << px(y)
-          << "\" stroke=\"" << line->color << "\" stroke-width=\"" << line->width << "\""
-          << (line->dashed ? " stroke-dasharray=\"5 3\"" : "") << "/>";
-    std::string label = line->label;
-    if (label.size() > 32) label = label.substr(0, 31) + "...";
-    svg << "<text x=\"" << px(x0 + 26) << "\" y=\"" << px(y + 4) << "\">" << escapeXml(label) << "</text>\n";
+    drawLegendEntry(svg, x0, y, line->color, line->markers, line->width, line->dashed ? "5 3" : nullptr, line->label);
     y += 16;
     ++shown;
   }
   for (const PlotGuide& g : plot.guides) {
     if (g.label.empty() || shown >= max_entries) continue;
-    const double x0 = right + 12;
-    svg << "<line x1=\"" << px(x0) << "\" y1=\"" << px(y) << "\" x2=\"" << px(x0 + 20) << "\" y2=\"" << px(y)
-        << "\" stroke=\"" << g.color << "\" stroke-dasharray=\"6 4\"/>";
-    svg << "<text x=\"" << px(x0 + 26) << "\" y=\"" << px(y + 4) << "\">" << escapeXml(g.label) << "</text>\n";
+    drawLegendEntry(svg, x0, y, g.color, false, 1.2, "6 4", g.label);
     y += 16;
     ++shown;
   }
+}
+
+}  // namespace
+
+std::string renderSvgPlot(const PlotSpec& plot) {
+  const Frame frame = layoutFrame(plot);
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << plot.width << "\" height=\"" << plot.height
+      << "\" viewBox=\"0 0 " << plot.width << " " << plot.height << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
+      << "<title>" << escapeXml(plot.title) << "</title>\n"
+      << "<rect x=\"0\" y=\"0\" width=\"" << plot.width << "\" height=\"" << plot.height << "\" fill=\"#ffffff\"/>\n";
+  drawAxes(svg, plot, frame);
+  drawData(svg, plot, frame);
+  drawLegend(svg, plot, frame);
   svg << "</svg>\n";
   return svg.str();
 }

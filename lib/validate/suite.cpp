@@ -67,6 +67,7 @@ CaseOutcome runCase(const std::string& case_file, const std::string& root) {
   try {
     outcome.spec = readValidationCase(case_file, root);
     outcome.result = runComputation(outcome.spec, root);
+    if (!outcome.spec.reference.label.empty()) outcome.result.reference_label = outcome.spec.reference.label;
     evaluateMetric(outcome);
   } catch (const InputError& e) {
     outcome.status = CaseStatus::Error;

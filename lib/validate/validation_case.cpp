@@ -226,12 +226,13 @@ ValidationCase readValidationCase(const std::string& path, const std::string& ro
   if (computation_children.count("muscle")) c.muscle = collectAttributes(computation_children.at("muscle"), path);
 
   const Attributes reference = collectAttributes(children.at("reference"), path);
-  reference.allow({"file", "source", "details"});
+  reference.allow({"file", "source", "details", "label"});
   c.reference.where = reference.where();
   c.reference.file = reference.string("file", "");
   c.reference.resolved_file = resolveCasePath(c.reference.file, root);
   c.reference.source = reference.requireString("source");
   c.reference.details = reference.string("details", "");
+  c.reference.label = reference.string("label", "");
   collectChildren(children.at("reference"), reference, {}, path);
 
   const Attributes metric = collectAttributes(children.at("metric"), path);

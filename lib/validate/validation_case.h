@@ -96,6 +96,7 @@ struct ReferenceSpec {
   std::string resolved_file;  ///< absolute or root-relative path that is opened
   std::string source;         ///< publication (table/figure) or simulator+version+script
   std::string details;        ///< optional: units, normalisation, what was done to it
+  std::string label;          ///< optional: the reference's legend word in plots (e.g. "OpenSim 4.6")
   SourceLocation where;
 };
 

@@ -3,7 +3,7 @@
     description="OpenSim's Leg6Dof9Musc (one leg, nine muscles; pelvis free in the sagittal plane) converted from its .osim file, every muscle excited at 0.5 for 1 s from OpenSim's default state, integrated by CVODE at rtol 1e-8; the rotational coordinates against OpenSim 4.6's run.">
   <computation kind="forward_simulation" scenario="validation/scenarios/leg6dof9musc_constant_excitation.xml"
       columns="pelvis_tilt.q hip_flexion_r.q knee_angle_r.q ankle_angle_r.q"/>
-  <reference file="validation/reference/opensim46_forward_leg6dof9musc.csv"
+  <reference label="OpenSim 4.6" file="validation/reference/opensim46_forward_leg6dof9musc.csv"
       source="OpenSim 4.6 (PyPI opensim==4.6): validation/reference/generate_osim_forward.py, PrescribedController with constant excitation 0.5, Manager with Runge-Kutta-Merson at accuracy 1e-8, 100 Hz output"
       details="10 significant digits"/>
   <metric kind="max_abs" tolerance="1e-3"

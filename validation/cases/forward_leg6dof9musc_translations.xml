@@ -3,7 +3,7 @@
     description="The run of forward_leg6dof9musc_rotations; the pelvis translations against OpenSim 4.6's run.">
   <computation kind="forward_simulation" scenario="validation/scenarios/leg6dof9musc_constant_excitation.xml"
       columns="pelvis_tx.q pelvis_ty.q"/>
-  <reference file="validation/reference/opensim46_forward_leg6dof9musc.csv"
+  <reference label="OpenSim 4.6" file="validation/reference/opensim46_forward_leg6dof9musc.csv"
       source="OpenSim 4.6 (PyPI opensim==4.6): validation/reference/generate_osim_forward.py, PrescribedController with constant excitation 0.5, Manager with Runge-Kutta-Merson at accuracy 1e-8, 100 Hz output"
       details="10 significant digits"/>
   <metric kind="max_abs" tolerance="1e-4"

@@ -5,7 +5,7 @@
     <muscle max_isometric_force="1" optimal_fiber_length="0.02" tendon_slack_length="0.2" pennation_angle="0.5235987755982988"
         max_contraction_velocity="10"/>
   </computation>
-  <reference file="../shared/data/published/opensim46_reference_outputs/opensim46_sinusoidal_stretch_benchmark.csv"
+  <reference label="OpenSim 4.6" file="../shared/data/published/opensim46_reference_outputs/opensim46_sinusoidal_stretch_benchmark.csv"
       source="OpenSim 4.6 (PyPI opensim==4.6), integrator accuracy 1e-8, output every 0.01 s (SOURCE.txt of opensim46_reference_outputs); benchmark of Millard M, Uchida T, Seth A, Delp SL (2013) J Biomech Eng 135(2):021005"
       details="t in [1, 2] is the periodic steady state (cycle 1 holds the initialisation transient)"/>
   <metric kind="rms" columns="tendon_force_N(Fiso=1)" x_min="1" x_max="2" tolerance="0.01"

@@ -5,7 +5,7 @@
     <muscle max_isometric_force="1000" optimal_fiber_length="0.1" tendon_slack_length="0.2" pennation_angle="0.3"
         max_contraction_velocity="10"/>
   </computation>
-  <reference file="../shared/data/published/opensim46_reference_outputs/opensim46_single_muscle_static_equilibrium.csv"
+  <reference label="OpenSim 4.6" file="../shared/data/published/opensim46_reference_outputs/opensim46_single_muscle_static_equilibrium.csv"
       source="OpenSim 4.6 (PyPI opensim==4.6): Thelen2003Muscle and Millard2012EquilibriumMuscle on a ground-slider path, Model.equilibrateMuscles (SOURCE.txt of opensim46_reference_outputs)"
       details="OpenSim defaults otherwise (Thelen e0T = 0.04, e0M = 0.6, gamma = 0.45, kPE = 5; Millard fiber_damping = 0.1); 8 significant digits"/>
   <metric kind="relative" columns="tendon_force_N fiber_length_m pennation_rad tendon_length_m" tolerance="1e-5"

@@ -18,13 +18,15 @@ namespace fs = std::filesystem;
 
 std::string findRepositoryRoot(const std::string& start, const std::string& fallback) {
   std::error_code error;
-  fs::path dir = fs::absolute(start.empty() ? fs::path(".") : fs::path(start), error);
+  fs::path dir = fs::absolute(start.empty() ? fs::path(".") : fs::path(start), error).lexically_normal();
+  // a missing directory is an answer (false), not a reason to stop climbing
+  std::error_code absent;
   while (!error && !dir.empty()) {
-    if (fs::is_directory(dir / kCaseDirectory, error)) return dir.lexically_normal().string();
-    if (dir == dir.root_path()) break;
+    if (fs::is_directory(dir / kCaseDirectory, absent)) return dir.string();
+    if (dir == dir.root_path() || dir.parent_path() == dir) break;
     dir = dir.parent_path();
   }
-  if (!fallback.empty() && fs::is_directory(fs::path(fallback) / kCaseDirectory, error)) return fallback;
+  if (!fallback.empty() && fs::is_directory(fs::path(fallback) / kCaseDirectory, absent)) return fallback;
   return "";
 }
 

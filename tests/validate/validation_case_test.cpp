@@ -105,3 +105,16 @@ TEST_CASE("A case that cannot be read becomes an error outcome naming the case, 
                                 Catch::Contains("thelen_curves"));
   CHECK_FALSE(allPassed({outcome}));
 }
+
+TEST_CASE("The repository root is found from the root itself and from any directory below it") {
+  const std::string root = MYOSPACE_SOURCE_ROOT;
+  CHECK(findRepositoryRoot(root, "") == findRepositoryRoot(root + "/data/models", ""));
+  CHECK(findRepositoryRoot(root + "/data/models/", "").find("/data") == std::string::npos);
+  // nothing above /: the fallback, else empty
+  CHECK(findRepositoryRoot("/", "") == "");
+  CHECK(findRepositoryRoot("/", root) == root);
+  const std::vector<std::string> all = findCaseFiles(findRepositoryRoot(root, ""), {});
+  CHECK(all.size() >= 10);
+  CHECK_THROWS_WITH(findCaseFiles(root, {"no_such_case"}), Catch::Contains("no case \"no_such_case\"") &&
+                                                              Catch::Contains("thelen_curves"));
+}

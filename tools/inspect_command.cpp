@@ -111,7 +111,8 @@ void printSummary(const Model& model, std::ostream& out) {
         << num(p.optimal_fiber_length) << " m  l_ts "
         << num(p.tendon_slack_length) << " m  alpha_o "
         << num(p.pennation_angle_at_optimal) << " rad  path "
-        << m.path.points.size() << " points ("
+        << m.path.points.size() << " points"
+        << (m.path.wraps.empty() ? "" : ", " + std::to_string(m.path.wraps.size()) + " wraps") << " ("
         << (m.path.interpolation == PathInterpolation::Straight ? "straight" : "catmull_rom")
         << ")\n";
   }
@@ -129,6 +130,7 @@ int runInspect(const InspectOptions& options) {
     printSummary(model, std::cout);
     return 0;
   }
+  requireNoWrapping(model);  // paths do not wrap yet: moment arms would be wrong
   return writeMomentArmTable(model, options.moment_arm_coordinate, options.at, options.points,
                              options.output);
 }
@@ -153,7 +155,8 @@ void registerInspectCommand(CLI::App& app, std::function<int()>& action) {
                   "it, M.length (m) and M.moment_arm (m or N per N), as CSV");
   cmd->add_option("--at", options->at,
                   "coord=value: hold another coordinate at value (rad or m) during the sweep "
-                  "(repeatable; others stay at their defaults)");
+                  "(repeatable; others stay at their defaults)")
+      ->allow_extra_args(false);
   cmd->add_option("--points", options->points,
                   "Number of sweep points (default: 1 degree or 1 mm steps, at least 11)");
   cmd->add_option("-o,--output", options->output, "Write the CSV here (default: stdout)");

@@ -1,7 +1,7 @@
 # Control tests. One myospace_test() per test program.
 myospace_test(control_activation_solver_test SOURCES activation_solver_test.cpp DEPS myospace_control)
 # malloc is interposed in this executable only (allocation_counter.cpp)
-myospace_test(control_allocation_test SOURCES control_allocation_test.cpp allocation_counter.cpp
+myospace_test(control_allocation_test SOURCES control_allocation_test.cpp ../support/allocation_counter.cpp
               DEPS myospace_control)
 myospace_test(control_excitation_synthesis_test SOURCES excitation_synthesis_test.cpp DEPS myospace_control)
 myospace_test(control_operational_space_test SOURCES operational_space_test.cpp control_test_models.cpp

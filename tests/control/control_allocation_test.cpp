@@ -5,14 +5,14 @@
 #include <random>
 
 #include "control/activation_solver.h"
-#include "control/allocation_counter.h"
+#include "support/allocation_counter.h"
 
 namespace myospace {
 
 TEST_CASE("the allocation counter sees an Eigen heap allocation") {
-  const std::size_t before = test::controlAllocationCount();
+  const std::size_t before = test::allocationCount();
   VectorX v = VectorX::Zero(1000);
-  const std::size_t after = test::controlAllocationCount();
+  const std::size_t after = test::allocationCount();
   CHECK(v.size() == 1000);
   CHECK(after - before >= 1);
 }
@@ -36,9 +36,9 @@ TEST_CASE("an activation solve allocates nothing after construction") {
   VectorX a(r);
   const VectorX nearby = 1.01 * reachable;  // the next step of a control loop: warm start
   for (const VectorX* target : {&reachable, &nearby, &unreachable}) {
-    const std::size_t before = test::controlAllocationCount();
+    const std::size_t before = test::allocationCount();
     const auto& report = solver.solve(K, *target, weights, lower, upper, a);
-    const std::size_t after = test::controlAllocationCount();
+    const std::size_t after = test::allocationCount();
     CHECK(report.converged);
     CHECK(report.warm_started == (target == &nearby));
     CHECK(after - before == 0);

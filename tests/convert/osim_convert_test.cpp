@@ -18,7 +18,7 @@
 #include "convert/convert.h"
 #include "convert/osim_convert.h"
 #include "io/model_xml.h"
-#include "muscle/csv_table.h"
+#include "support/csv_table.h"
 #include "sim/simulation.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/skeleton.h"

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "csv_table.h"
+#include "support/csv_table.h"
 #include "support/test_support.h"
 
 using namespace myospace;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common/error.h"
-#include "csv_table.h"
+#include "support/csv_table.h"
 #include "muscle/contraction_dynamics.h"
 #include "muscle/stiff_tendon.h"
 #include "support/test_support.h"

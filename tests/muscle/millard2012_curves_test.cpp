@@ -7,7 +7,7 @@
 #include <cmath>
 #include <functional>
 
-#include "csv_table.h"
+#include "support/csv_table.h"
 #include "support/test_support.h"
 
 using namespace myospace;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "common/math.h"
-#include "csv_table.h"
+#include "support/csv_table.h"
 #include "muscle/contraction_dynamics.h"
 #include "muscle/equilibrium.h"
 #include "muscle/stiff_tendon.h"

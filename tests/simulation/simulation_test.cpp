@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "io/model_xml.h"
-#include "muscle/csv_table.h"
+#include "support/csv_table.h"
 #include "sim/simulation.h"
 #include "support/test_support.h"
 

@@ -12,6 +12,6 @@ target_link_options(cvode_simbody_link_test PRIVATE "LINKER:--exclude-libs,ALL")
 # allocation counter; arm26 from ../shared/ CSVs comes from lib/validate/arm26_model.h, the
 # builder the validation suite uses; myospace_validate brings myospace_sim's link order).
 myospace_test(test_muscle_path SOURCES muscle_path_test.cpp path_test_models.cpp
-              allocation_counter.cpp DEPS myospace_validate myospace_skeleton)
+              ../support/allocation_counter.cpp DEPS myospace_validate myospace_skeleton)
 myospace_test(test_muscle_torques SOURCES muscle_torques_test.cpp path_test_models.cpp
-              allocation_counter.cpp DEPS myospace_validate myospace_skeleton)
+              ../support/allocation_counter.cpp DEPS myospace_validate myospace_skeleton)

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "skeleton/allocation_counter.h"
+#include "support/allocation_counter.h"
 #include "validate/arm26_model.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/path_test_models.h"

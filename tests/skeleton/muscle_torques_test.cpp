@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "skeleton/allocation_counter.h"
+#include "support/allocation_counter.h"
 #include "validate/arm26_model.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/muscle_torques.h"

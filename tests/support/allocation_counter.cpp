@@ -1,7 +1,7 @@
 // Test helper: malloc/calloc/realloc interposed to count allocations (test executables
 // only, glibc; see allocation_counter.h).
 
-#include "skeleton/allocation_counter.h"
+#include "support/allocation_counter.h"
 
 #include <atomic>
 

@@ -6,9 +6,12 @@
 
 #include <cmath>
 
+#include "control/muscle_actuation.h"
+#include "control/posture.h"
 #include "io/model_xml.h"
 #include "io/scenario_xml.h"
 #include "sim/simulation.h"
+#include "skeleton/skeleton.h"
 #include "support/test_support.h"
 
 using namespace myospace;
@@ -88,4 +91,100 @@ TEST_CASE("After a push the hand returns to within 1 mm of its target", "[contro
   INFO("largest error after the push " << during << " m, final " << error.back() << " m");
   CHECK(during > 0.01);  // the push really knocked the hand off the target
   CHECK(error.back() < 1e-3);
+}
+
+namespace {
+
+// The planar arm's self-motion manifold at a hand target: for a shoulder angle q1 the
+// wrist lies where the circles |W - E| = L2 (around the elbow E) and |T - W| = L3
+// (around the target T) meet; `branch` picks one of the two intersections.
+constexpr double kL1 = 0.31, kL2 = 0.27, kL3 = 0.15;  // data/models/generate_planar_arm.py
+
+bool postureOnManifold(double q1, const Vec3& target, int branch, Eigen::Vector3d& q) {
+  const Eigen::Vector2d E(kL1 * std::cos(q1), kL1 * std::sin(q1)), T(target.x(), target.y());
+  const double d = (T - E).norm();
+  if (d > kL2 + kL3 || d < std::abs(kL2 - kL3)) return false;
+  const double a = (kL2 * kL2 - kL3 * kL3 + d * d) / (2 * d);
+  const double h = std::sqrt(std::max(0.0, kL2 * kL2 - a * a));
+  const Eigen::Vector2d along = (T - E) / d, across(-along.y(), along.x());
+  const Eigen::Vector2d W = E + a * along + branch * h * across;
+  const double phi2 = std::atan2(W.y() - E.y(), W.x() - E.x());
+  const double phi3 = std::atan2(T.y() - W.y(), T.x() - W.x());
+  auto wrap = [](double angle) { return std::atan2(std::sin(angle), std::cos(angle)); };
+  q = Eigen::Vector3d(q1, wrap(phi2 - q1), wrap(phi3 - phi2));
+  return true;
+}
+
+struct ReachResult {
+  Eigen::Vector3d final_q;
+  Eigen::Vector3d minimum_q;
+  double hand_error = 0;
+};
+
+// Reaches the target of reach.xml on `model_file` with posture gains kp, kd, then finds by
+// brute force the minimum of the same U_p (Eq 33, stiff-tendon K_Gamma) along the
+// self-motion manifold through the final posture.
+ReachResult reachAndFindMinimum(const std::string& model_file, double kp, double kd) {
+  Scenario s = readScenarioXml(test::repoPath("data/scenarios/reach.xml"));
+  s.model_file = test::repoPath("data/models/" + model_file);
+  s.end_time = 5.0;
+  s.controller.posture.kp = kp;
+  s.controller.posture.kd = kd;
+  const Model model = readModelXml(s.model_file);
+  Simulation simulation(model, s);
+  const Trajectory t = simulation.run();
+  REQUIRE(t.complete);
+  ReachResult r;
+  r.final_q = Eigen::Vector3d(t.column("shoulder.q").back(), t.column("elbow.q").back(), t.column("wrist.q").back());
+  r.hand_error = t.column("hand.error").back();
+  // U_p along the manifold, 0.01 deg steps in the shoulder angle within the joint ranges
+  Skeleton skeleton(model);
+  StiffTendonActuation muscles(skeleton);
+  const PosturePotential effort = makeMuscleEffortPotential(skeleton, muscles, MuscleEffortMeasure::MuscleEffort);
+  const Vec3 target(0.172, 0.5399, 0);
+  Eigen::Vector3d q_branch;
+  int branch = 1;
+  postureOnManifold(r.final_q[0], target, 1, q_branch);
+  if ((q_branch - r.final_q).norm() > 1e-3) branch = -1;
+  double best = 1e300;
+  for (double q1 = 5 * kPi / 180; q1 <= 175 * kPi / 180; q1 += 0.01 * kPi / 180) {
+    Eigen::Vector3d q;
+    if (!postureOnManifold(q1, target, branch, q)) continue;
+    bool in_range = true;
+    for (int j = 0; j < 3; ++j)
+      in_range = in_range && q[j] >= model.coordinate(j).range_min && q[j] <= model.coordinate(j).range_max;
+    if (!in_range) continue;
+    const double u = effort(VectorX(q));
+    if (u < best) {
+      best = u;
+      r.minimum_q = q;
+    }
+  }
+  REQUIRE(best < 1e300);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("The reaching arm settles at the effort minimum of its self-motion manifold, "
+          "and the two strength variants settle on opposite sides of the nominal posture",
+          "[controller][posture]") {
+  // posture gains large enough for the null-space motion to settle within the run: U_p of
+  // these arms is O(0.01-0.1), so the paper's K_p = 0.3 moves the posture by well under a
+  // degree per second (reach.xml keeps the paper's gains for the task itself)
+  const ReachResult nominal = reachAndFindMinimum("planar_arm.xml", 30, 3);
+  const ReachResult distal = reachAndFindMinimum("planar_arm_distal_strong.xml", 30, 3);
+  const ReachResult proximal = reachAndFindMinimum("planar_arm_proximal_strong.xml", 240, 4);
+  const double degree = kPi / 180;
+  for (const ReachResult* r : {&nominal, &distal, &proximal}) {
+    INFO("final posture " << r->final_q.transpose() / degree << " deg; manifold minimum "
+                          << r->minimum_q.transpose() / degree << " deg");
+    CHECK(r->hand_error < 1e-3);
+    CHECK((r->final_q - r->minimum_q).cwiseAbs().maxCoeff() < 1.0 * degree);
+  }
+  // Fig 7: stronger distal muscles raise the shoulder, stronger proximal ones lower it
+  INFO("shoulder: nominal " << nominal.final_q[0] / degree << ", distal " << distal.final_q[0] / degree
+                            << ", proximal " << proximal.final_q[0] / degree << " deg");
+  CHECK(distal.final_q[0] - nominal.final_q[0] > 1.0 * degree);
+  CHECK(nominal.final_q[0] - proximal.final_q[0] > 1.0 * degree);
 }

@@ -75,6 +75,18 @@ MusculoskeletalPlant::MusculoskeletalPlant(const Model& model,
   m_udot0.resize(nu);
   m_column.resize(nu);
   m_accel_gain.resize(nu, nu);
+  // which muscles a q or u entry moves: those crossing its coordinate (quaternion q: all)
+  std::vector<int> all(r);
+  for (int i = 0; i < r; ++i) all[i] = i;
+  m_muscles_of_q.assign(m_layout.nq, all);
+  m_muscles_of_u.assign(nu, all);
+  for (int c = 0; c < m_model.numCoordinates(); ++c) {
+    const std::vector<int> crossing = m_paths->findMusclesCrossing(c);
+    const int qi = m_skeleton->coordinateQIndex(c), ui = m_skeleton->coordinateUIndex(c);
+    if (qi >= 0) m_muscles_of_q[qi] = crossing;
+    if (ui >= 0 && qi >= 0) m_muscles_of_u[ui] = crossing;
+  }
+  m_out_base = m_muscles->makeOutputs();
 }
 
 void MusculoskeletalPlant::setHeldExcitations(const VectorX& excitation) {
@@ -164,8 +176,49 @@ void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
 }
 
 void MusculoskeletalPlant::computeDerivative(double t, const ConstVectorRef& y, VectorRef ydot) {
-  const PlantLayout& L = m_layout;
   evaluate(t, y);
+  finishDerivative(y, ydot);
+}
+
+void MusculoskeletalPlant::computeColumnDerivative(double t, const ConstVectorRef& y, bool speeds_only,
+                                                   const std::vector<int>& muscles, VectorRef ydot) {
+  const PlantLayout& L = m_layout;
+  m_u = y.segment(L.u_begin(), L.nu);
+  if (speeds_only) {
+    m_skeleton->setSpeeds(m_u);
+    m_paths->updateSpeeds();
+  } else {
+    m_q = y.segment(L.q_begin(), L.nq);
+    m_skeleton->setTime(t);
+    m_skeleton->setState(m_q, m_u);
+    m_paths->update();
+  }
+  // only the muscles whose path moved; the others keep their base state
+  m_out = m_out_base;
+  const VectorX& lengths = m_paths->getLengths();
+  const VectorX& speeds = m_paths->getLengtheningSpeeds();
+  for (int i : muscles) {
+    const Musculotendon& muscle = m_muscles->getMuscle(i);
+    const double a = y[L.a_begin() + i];
+    m_out.store(i, muscle.getTendonModel() == TendonModel::Elastic
+                       ? calcElasticTendonContraction(muscle, a, lengths[i], speeds[i], m_fiber_length[i])
+                       : calcStiffTendonContraction(muscle, a, lengths[i], speeds[i]));
+  }
+  if (m_muscle_forces)
+    calcMuscleTorques(m_paths->getMuscleJacobian(), m_out.tendon_force, m_tau);
+  else
+    m_tau.setZero();
+  m_tau += m_applied_torque;
+  if (m_torque_function) {
+    m_torque_function(t, *m_skeleton, m_extra_torque);
+    m_tau += m_extra_torque;
+  }
+  finishDerivative(y, ydot);
+}
+
+void MusculoskeletalPlant::finishDerivative(const ConstVectorRef& y, VectorRef ydot) {
+  (void)y;
+  const PlantLayout& L = m_layout;
   // skeletal dynamics (Eq 1/18) with constraint forces
   m_skeleton->calcAccelerations(m_tau, m_point_forces, m_udot);
   m_skeleton->calcQDot(m_qdot);
@@ -239,13 +292,25 @@ JacobianPattern MusculoskeletalPlant::getJacobianPattern() const {
 OdeStatus MusculoskeletalPlant::calcJacobian(double t, const ConstVectorRef& y, const ConstVectorRef& fy,
                                              MatrixRef jacobian) {
   const PlantLayout& L = m_layout;
-  const int nqu = L.nq + L.nu;
-  // skeleton columns: forward differences of the whole right-hand side
+  // skeleton columns: forward differences of the right-hand side; a column re-evaluates
+  // only the muscles crossing its coordinate, and u columns only the speeds
+  computeDerivative(t, y, m_f_perturbed);  // the base state
+  m_out_base = m_out;
   m_y_perturbed = y;
-  for (int j = 0; j < nqu; ++j) {
+  for (int k = 0; k < L.nu; ++k) {  // u columns first: positions stay at the base
+    const int j = L.u_begin() + k;
     const double h = increment(y[j], m_atol_scale[j]);
     m_y_perturbed[j] = y[j] + h;
-    computeDerivative(t, m_y_perturbed, m_f_perturbed);
+    computeColumnDerivative(t, m_y_perturbed, true, m_muscles_of_u[k], m_f_perturbed);
+    ++m_jacobian_rhs_evaluations;
+    jacobian.col(j) = (m_f_perturbed - fy) / h;
+    m_y_perturbed[j] = y[j];
+  }
+  for (int k = 0; k < L.nq; ++k) {
+    const int j = L.q_begin() + k;
+    const double h = increment(y[j], m_atol_scale[j]);
+    m_y_perturbed[j] = y[j] + h;
+    computeColumnDerivative(t, m_y_perturbed, false, m_muscles_of_q[k], m_f_perturbed);
     ++m_jacobian_rhs_evaluations;
     jacobian.col(j) = (m_f_perturbed - fy) / h;
     m_y_perturbed[j] = y[j];

@@ -124,6 +124,11 @@ class MusculoskeletalPlant : public OdeSystem {
  private:
   void computeExcitations(double t);
   void computeDerivative(double t, const ConstVectorRef& y, VectorRef ydot);
+  // ydot at a state that differs from the last computeDerivative() only in q_j (full
+  // kinematics) or u_j (speeds only): re-evaluates just the muscles crossing coordinate j
+  void computeColumnDerivative(double t, const ConstVectorRef& y, bool speeds_only,
+                               const std::vector<int>& muscles, VectorRef ydot);
+  void finishDerivative(const ConstVectorRef& y, VectorRef ydot);
 
   Model m_model;
   std::unique_ptr<Skeleton> m_skeleton;
@@ -154,6 +159,9 @@ class MusculoskeletalPlant : public OdeSystem {
   VectorX m_y_perturbed, m_f_perturbed, m_unit_torque, m_udot0, m_column;
   MatrixX m_accel_gain;  // G = d u' / d Gamma
   long m_jacobian_rhs_evaluations = 0;
+  // per q and per u index: the muscles whose path depends on it (all, for quaternions)
+  std::vector<std::vector<int>> m_muscles_of_q, m_muscles_of_u;
+  MuscleSetOutputs m_out_base;
   bool m_muscle_forces = true;
 };
 

@@ -70,6 +70,7 @@ struct IntegratorSettings {
   double absolute_tolerance = 1e-6;  ///< scaled per state by its typical size
   double max_step = 0.01;            ///< s (0 = unlimited)
   std::string jacobian = "grouped";  ///< "grouped" (structured FD) or "dense" (CVODE DQ)
+  long max_steps = 100000;           ///< most internal steps between two outputs or boundaries
 };
 
 /// Output selection. Empty lists mean "all".

@@ -205,7 +205,7 @@ struct Simulation::Impl {
     c.absolute_tolerance = s.absolute_tolerance;
     c.absolute_tolerances = s.absolute_tolerance * plant.toleranceScale();
     c.max_step = s.max_step;
-    c.max_steps = 100000;
+    c.max_steps = s.max_steps;
     // "grouped": the plant's structured Jacobian with KLU on its sparsity pattern (the
     // dense LU dominates the cost beyond ~100 states); "dense": CVODE's own difference
     // quotient and dense LU, the baseline.

@@ -94,6 +94,21 @@ scenario unknown_coordinate "  <model file=\"$model\"/>
   <initial_state><coordinate name=\"knee\" value=\"0.1\"/></initial_state>"
 expect_error unknown_coordinate 2 "unknown_coordinate.xml:4:" "knee"
 
+# a numerical failure: the rows up to it are written and marked incomplete, exit 3 (60
+# steps per 10 ms output interval at max_step 1 ms pass until the restart of the step
+# at 0.2 s, whose start-up needs more)
+scenario too_much_work "  <model file=\"$model\"/>
+  <time end=\"0.5\"/>
+  <integrator max_steps=\"60\" max_step=\"0.001\"/>
+  <output rate=\"100\"/>
+  <excitations default=\"0.3\"><step muscle=\"m1_shoulder_flexor\" time=\"0.2\" before=\"0.3\" after=\"1\"/></excitations>"
+"$bin" run "$work/too_much_work.xml" -o "$work/too_much_work.csv" > /dev/null 2> "$work/too_much_work.stderr"
+rc=$?
+if [ "$rc" -eq 3 ] && grep -q "CV_TOO_MUCH_WORK" "$work/too_much_work.stderr" && \
+   tail -1 "$work/too_much_work.csv" | grep -q "^# incomplete: .*CV_TOO_MUCH_WORK" && \
+   [ "$(grep -vc '^#' "$work/too_much_work.csv")" -gt 2 ]; then ok; else
+  bad "too_much_work: exit $rc: $(cat "$work/too_much_work.stderr")"; fi
+
 "$bin" inspect "$work/nothing_here.xml" > /dev/null 2> "$work/inspect_missing.stderr"
 [ $? -eq 2 ] && grep -q "nothing_here.xml" "$work/inspect_missing.stderr" && ok || bad "inspect missing file"
 

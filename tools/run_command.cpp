@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "common/error.h"
+#include "io/opensim_names.h"
 #include "io/scenario_xml.h"
 #include "io/trajectory.h"
 #include "sim/simulation.h"
@@ -56,7 +57,11 @@ int runScenario(const RunOptions& options) {
     };
   const Trajectory trajectory = simulation.run(progress);
   if (terminal) std::fprintf(stderr, "\n");
-  writeTrajectory(trajectory, scenario.output.file, scenario.output.format, scenario.name);
+  // .sto is for OpenSim: its names for states and outputs (docs/cli.md); CSV keeps ours
+  if (scenario.output.format == "sto")
+    writeTrajectorySto(trajectory, scenario.output.file, scenario.name, openSimColumnNames(model, trajectory.columns));
+  else
+    writeTrajectory(trajectory, scenario.output.file, scenario.output.format, scenario.name);
   if (!trajectory.complete) {
     std::fprintf(stderr, "myospace: simulation failed: %s\nmyospace: the rows up to the failure are in %s (marked incomplete)\n",
                  trajectory.failure.c_str(), scenario.output.file.c_str());

@@ -33,6 +33,13 @@ void writeRows(const Trajectory& t, AtomicOutputFile& file, char separator) {
   }
 }
 
+// `text` with line breaks and tabs as spaces, for a header line
+std::string oneLine(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  return text;
+}
+
 }  // namespace
 
 void writeTrajectoryCsv(const Trajectory& t, const std::string& path) {
@@ -45,14 +52,16 @@ void writeTrajectoryCsv(const Trajectory& t, const std::string& path) {
   file.commit();
 }
 
-void writeTrajectorySto(const Trajectory& t, const std::string& path, const std::string& name) {
+void writeTrajectorySto(const Trajectory& t, const std::string& path, const std::string& name,
+                        const std::vector<std::string>& labels) {
+  MYO_DEMAND(labels.empty() || labels.size() == t.columns.size(), "one label per trajectory column");
   AtomicOutputFile file(path);
   std::string header = (name.empty() ? "myospace" : name) + "\nversion=1\nnRows=" +
                        std::to_string(t.numRows()) + "\nnColumns=" + std::to_string(t.columns.size() + 1) +
                        "\ninDegrees=no\n";
-  if (!t.complete) header += "incomplete=" + t.failure + "\n";
+  if (!t.complete) header += "incomplete=" + oneLine(t.failure) + "\n";
   header += "endheader\ntime";
-  for (const std::string& c : t.columns) header += "\t" + c;
+  for (const std::string& c : labels.empty() ? t.columns : labels) header += "\t" + c;
   file.write(header + "\n");
   writeRows(t, file, '\t');
   file.commit();

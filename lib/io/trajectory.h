@@ -29,8 +29,13 @@ struct Trajectory {
 /// CSV: header "time,<columns>", one row per output time, numbers with 10 significant
 /// digits. An incomplete trajectory ends with a line "# incomplete: <failure>".
 void writeTrajectoryCsv(const Trajectory& trajectory, const std::string& path);
-/// OpenSim storage (.sto) version 1 with inDegrees=no.
-void writeTrajectorySto(const Trajectory& trajectory, const std::string& path, const std::string& name);
+/// OpenSim storage (.sto) version 1, as OpenSim's Storage and STOFileAdapter read it: the
+/// header lines `name`, `version=1`, `nRows=`, `nColumns=` (counting time), `inDegrees=no`
+/// (an incomplete trajectory adds `incomplete=<failure>` on one line), `endheader`, then
+/// tab-separated labels and rows. `labels` (one per column, e.g. openSimColumnNames() of
+/// io/opensim_names.h) replace the column names in the file; empty keeps them.
+void writeTrajectorySto(const Trajectory& trajectory, const std::string& path, const std::string& name,
+                        const std::vector<std::string>& labels = {});
 /// By format word: "csv" or "sto".
 void writeTrajectory(const Trajectory& trajectory, const std::string& path, const std::string& format,
                      const std::string& name);

@@ -7,11 +7,14 @@ default values, assembled; muscles at their default_activation; fibre lengths fr
 Model.equilibrateMuscles) and runs 1 s with the Manager's default integrator
 (Runge-Kutta-Merson) at accuracy 1e-8. Written at 100 Hz: time, every coordinate's value
 (rad or m), and each muscle's activation and fibre length (m), 10 significant digits.
+Gait10dof18musc (ten coordinates, eighteen muscles) keeps only the coordinate values, so
+its file stays a few tens of KB.
 
 Usage (from the repository root, with ../shared/ present):
     pip install opensim==4.6
-    python3 validation/reference/generate_osim_forward.py
-writes validation/reference/opensim46_forward_<model>.csv.
+    python3 validation/reference/generate_osim_forward.py [MODEL ...]
+writes validation/reference/opensim46_forward_<model>.csv for every model (or the named
+ones: tug_of_war, leg6dof9musc, gait10dof18musc).
 """
 import os
 import sys
@@ -20,9 +23,11 @@ import opensim as osim
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SHARED = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "models", "opensim"))
+# name: (model file under ../shared/models/opensim, whether muscle states are written)
 MODELS = {
-    "tug_of_war": "Tug_of_War/Tug_of_War.osim",
-    "leg6dof9musc": "Leg6Dof9Musc/leg6dof9musc.osim",
+    "tug_of_war": ("Tug_of_War/Tug_of_War.osim", True),
+    "leg6dof9musc": ("Leg6Dof9Musc/leg6dof9musc.osim", True),
+    "gait10dof18musc": ("Gait10dof18musc/gait10dof18musc.osim", False),
 }
 EXCITATION = 0.5
 END_TIME = 1.0
@@ -30,7 +35,7 @@ RATE = 100  # Hz
 ACCURACY = 1e-8
 
 
-def run(name, relative):
+def run(name, relative, with_muscles):
     model = osim.Model(os.path.join(SHARED, relative))
     controller = osim.PrescribedController()
     controller.setName("constant_excitation")
@@ -44,7 +49,7 @@ def run(name, relative):
     model.equilibrateMuscles(state)
 
     coordinates = [model.getCoordinateSet().get(i) for i in range(model.getCoordinateSet().getSize())]
-    muscle_list = [muscles.get(i) for i in range(muscles.getSize())]
+    muscle_list = [muscles.get(i) for i in range(muscles.getSize())] if with_muscles else []
     header = ["time"] + [c.getName() + ".q" for c in coordinates]
     header += [m.getName() + ".activation" for m in muscle_list]
     header += [m.getName() + ".fiber_length" for m in muscle_list]
@@ -76,8 +81,12 @@ def run(name, relative):
 def main():
     if not os.path.isdir(SHARED):
         sys.exit("shared models not found: " + SHARED)
-    for name, relative in MODELS.items():
-        run(name, relative)
+    names = sys.argv[1:] or list(MODELS)
+    for name in names:
+        if name not in MODELS:
+            sys.exit("unknown model %s; known: %s" % (name, ", ".join(MODELS)))
+        relative, with_muscles = MODELS[name]
+        run(name, relative, with_muscles)
 
 
 if __name__ == "__main__":

@@ -177,7 +177,7 @@ void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
 
 void MusculoskeletalPlant::computeDerivative(double t, const ConstVectorRef& y, VectorRef ydot) {
   evaluate(t, y);
-  finishDerivative(y, ydot);
+  finishDerivative(ydot);
 }
 
 void MusculoskeletalPlant::computeColumnDerivative(double t, const ConstVectorRef& y, bool speeds_only,
@@ -213,11 +213,10 @@ void MusculoskeletalPlant::computeColumnDerivative(double t, const ConstVectorRe
     m_torque_function(t, *m_skeleton, m_extra_torque);
     m_tau += m_extra_torque;
   }
-  finishDerivative(y, ydot);
+  finishDerivative(ydot);
 }
 
-void MusculoskeletalPlant::finishDerivative(const ConstVectorRef& y, VectorRef ydot) {
-  (void)y;
+void MusculoskeletalPlant::finishDerivative(VectorRef ydot) {
   const PlantLayout& L = m_layout;
   // skeletal dynamics (Eq 1/18) with constraint forces
   m_skeleton->calcAccelerations(m_tau, m_point_forces, m_udot);

@@ -128,7 +128,7 @@ class MusculoskeletalPlant : public OdeSystem {
   // kinematics) or u_j (speeds only): re-evaluates just the muscles crossing coordinate j
   void computeColumnDerivative(double t, const ConstVectorRef& y, bool speeds_only,
                                const std::vector<int>& muscles, VectorRef ydot);
-  void finishDerivative(const ConstVectorRef& y, VectorRef ydot);
+  void finishDerivative(VectorRef ydot);
 
   Model m_model;
   std::unique_ptr<Skeleton> m_skeleton;

@@ -11,6 +11,8 @@ myospace_module(validate
     skeleton_computations.cpp
     simulation_computations.cpp
     control_computations.cpp
+    posture_computations.cpp
+    self_motion.cpp
     arm26_model.cpp
     svg_plot.cpp
     html_report.cpp

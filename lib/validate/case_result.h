@@ -22,6 +22,10 @@ struct ColumnInfo {
   std::string name;   ///< e.g. "tendon_force_N"
   std::string label;  ///< axis label, e.g. "tendon force"
   std::string unit;   ///< e.g. "N", "m", "1" (dimensionless: normalised by what `label` says)
+  /// Drawn in the report (values only: the series' curve and markers at x, computed) but
+  /// never compared: a metric cannot select it and "every column" leaves it out (e.g. the
+  /// effort curve along which a compared posture is the minimum).
+  bool illustration = false;
 };
 
 /// One compared curve. x ascending is not required (plots sort by x).

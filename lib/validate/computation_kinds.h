@@ -20,6 +20,7 @@ ComputationResult computeMomentArms(const ValidationCase& c, const std::string& 
 ComputationResult computeForwardSimulation(const ValidationCase& c, const std::string& root);
 ComputationResult computeConvergence(const ValidationCase& c, const std::string& root);
 ComputationResult computeOpspaceIdentities(const ValidationCase& c, const std::string& root);
+ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::string& root);
 
 /// The case's <muscle> element as parameters of `family` with `tendon` (OpenSim defaults
 /// for everything it does not give). Attributes: max_isometric_force (N),

@@ -22,6 +22,7 @@ std::vector<ComputationKindInfo> listComputationKinds() {
       {"forward_simulation", "a scenario run against a reference trajectory"},
       {"convergence", "global error of a scenario run against integrator tolerance"},
       {"opspace_identities", "operational-space identities (Eq 20-27) against Simbody's forward dynamics"},
+      {"reach_effort_minimum", "settled reaching postures against the effort minimum of the self-motion manifold (Fig 5, 7)"},
   };
 }
 
@@ -38,6 +39,7 @@ ComputationResult runComputation(const ValidationCase& c, const std::string& roo
   if (kind == "forward_simulation") return computeForwardSimulation(c, root);
   if (kind == "convergence") return computeConvergence(c, root);
   if (kind == "opspace_identities") return computeOpspaceIdentities(c, root);
+  if (kind == "reach_effort_minimum") return computeReachEffortMinimum(c, root);
   std::string kinds;
   for (const ComputationKindInfo& k : listComputationKinds()) kinds += (kinds.empty() ? "" : ", ") + std::string(k.name);
   c.computation.fail("kind = \"" + kind + "\" is not a computation kind; kinds: " + kinds);

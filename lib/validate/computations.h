@@ -8,6 +8,7 @@
 /// Skeleton (skeleton_computations.cpp): moment_arms.
 /// Simulation (simulation_computations.cpp): forward_simulation, convergence.
 /// Control (control_computations.cpp): opspace_identities.
+/// Posture (posture_computations.cpp): reach_effort_minimum.
 
 #include <string>
 #include <vector>

@@ -176,6 +176,37 @@ void renderGroupPlots(std::ostringstream& html, const CaseOutcome& o, const std:
   html << renderSvgPlot(values) << renderSvgPlot(errors);
 }
 
+// the values plot of a column that is drawn but not compared (ColumnInfo::illustration):
+// per series its curve as a line and its points (x, computed) as markers
+void renderIllustrationPlot(std::ostringstream& html, const CaseOutcome& o, const std::string& group,
+                            const ColumnInfo& column, int& plot_counter) {
+  PlotSpec plot;
+  plot.id = o.spec.name + "-" + std::to_string(plot_counter++);
+  plot.title = (group.empty() ? "" : group + ": ") + column.label + " (drawn, not compared)";
+  plot.y_label = axisLabel(column.label, column.unit);
+  plot.log_x = o.result.log_x;
+  plot.log_y = o.result.log_y;
+  int color = 0;
+  for (const Series& s : o.result.series) {
+    if (s.group != group || s.column != column.name) continue;
+    plot.x_label = s.x_label.empty() ? axisLabel(o.result.x_label, o.result.x_unit) : axisLabel(s.x_label, s.x_unit);
+    const std::string c = kPalette[color++ % kPaletteSize];
+    PlotLine curve;
+    curve.color = c;
+    curve.label = s.name;
+    curve.x = s.curve_x;
+    curve.y = s.curve_y;
+    plot.lines.push_back(curve);
+    PlotLine points;
+    points.color = c;
+    points.markers = true;
+    points.x = s.x;
+    points.y = s.computed;
+    plot.lines.push_back(points);
+  }
+  html << renderSvgPlot(plot);
+}
+
 void renderCase(std::ostringstream& html, const CaseOutcome& o) {
   const ValidationCase& c = o.spec;
   html << "<section id=\"" << escapeXml(c.name) << "\">\n<h2>" << escapeXml(c.name) << ": " << escapeXml(c.title)
@@ -223,12 +254,15 @@ void renderCase(std::ostringstream& html, const CaseOutcome& o) {
   int counter = 0;
   for (const std::string& group : groups)
     for (const ColumnInfo& column : o.result.columns) {
-      if (!columnSelected(c.metric, column.name)) continue;
+      if (!column.illustration && !columnSelected(c.metric, column.name)) continue;
       bool present = false;
       for (const Series& s : o.result.series) present = present || (s.group == group && s.column == column.name);
       if (!present) continue;
       html << "<div class=\"plots\">\n";
-      renderGroupPlots(html, o, group, column, counter);
+      if (column.illustration)
+        renderIllustrationPlot(html, o, group, column, counter);
+      else
+        renderGroupPlots(html, o, group, column, counter);
       html << "</div>\n";
     }
   html << "</section>\n";

@@ -11,7 +11,9 @@
 namespace myospace::validate {
 namespace {
 
-bool selected(const MetricSpec& metric, const std::string& column) {
+bool selected(const MetricSpec& metric, const ComputationResult& result, const std::string& column) {
+  const ColumnInfo* info = result.findColumn(column);
+  if (info != nullptr && info->illustration) return false;
   if (metric.columns.empty()) return true;
   for (const std::string& c : metric.columns)
     if (c == column) return true;
@@ -20,7 +22,8 @@ bool selected(const MetricSpec& metric, const std::string& column) {
 
 std::string columnList(const ComputationResult& result) {
   std::string out;
-  for (const ColumnInfo& c : result.columns) out += (out.empty() ? "" : ", ") + c.name;
+  for (const ColumnInfo& c : result.columns)
+    if (!c.illustration) out += (out.empty() ? "" : ", ") + c.name;
   return out;
 }
 
@@ -61,7 +64,7 @@ double calcPointError(const MetricSpec& metric, double reference, double compute
 std::string metricUnit(const MetricSpec& metric, const ComputationResult& result) {
   if (metric.kind == MetricKind::Relative || metric.kind == MetricKind::MaxRatio) return "1";
   for (const ColumnInfo& c : result.columns)
-    if (selected(metric, c.name)) return c.unit;
+    if (selected(metric, result, c.name)) return c.unit;
   return "";
 }
 
@@ -69,15 +72,17 @@ void evaluateMetric(CaseOutcome& outcome) {
   const MetricSpec& metric = outcome.spec.metric;
   const ComputationResult& result = outcome.result;
   // the selected columns exist and, for absolute metrics, share one unit
-  for (const std::string& c : metric.columns)
-    if (result.findColumn(c) == nullptr)
+  for (const std::string& c : metric.columns) {
+    const ColumnInfo* info = result.findColumn(c);
+    if (info == nullptr || info->illustration)
       throw InputError(metric.where, "<metric>",
                        "columns: \"" + c + "\" is not compared by kind \"" + outcome.spec.kind +
-                           "\"; columns: " + columnList(result));
+                           "\"" + (info ? " (it is drawn only)" : "") + "; columns: " + columnList(result));
+  }
   const std::string unit = metricUnit(metric, result);
   if (metric.kind == MetricKind::MaxAbs || metric.kind == MetricKind::Rms)
     for (const ColumnInfo& c : result.columns)
-      if (selected(metric, c.name) && c.unit != unit)
+      if (selected(metric, result, c.name) && c.unit != unit)
         throw InputError(metric.where, "<metric>",
                          std::string("kind = \"") + metricKindName(metric.kind) + "\" over columns of different units (" +
                              unit + ", " + c.unit + "); select columns of one unit or use kind=\"relative\"");
@@ -88,7 +93,7 @@ void evaluateMetric(CaseOutcome& outcome) {
   outcome.worst_series.clear();
   bool any = false;
   for (const Series& s : result.series) {
-    if (!selected(metric, s.column)) continue;
+    if (!selected(metric, result, s.column)) continue;
     SeriesMetric m{s.group, s.name, s.column, 0.0, 0, 0.0};
     double sum_squares = 0, worst_point = -1;
     for (size_t i = 0; i < s.x.size(); ++i) {

@@ -1,0 +1,9 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<validation_case version="1" title="Paper Fig 5: the reaching arm settles at the effort minimum of its self-motion manifold"
+    description="The muscle-driven planar arm (data/models/planar_arm.xml, nine Millard muscles) reaches the target (0.172, 0.5399) m of data/scenarios/reach.xml for 5 s while the posture descends U_p of Eq 33 in the task's null space (K_p = 30, K_d = 3). With the hand held at the target the arm keeps one degree of freedom, its self-motion manifold; U_p along it is traced independently of the controller (shoulder swept in 0.05 deg steps, elbow and wrist by Newton, minimum refined by golden section). The controller's settled posture is compared with that minimum, joint by joint.">
+  <computation kind="reach_effort_minimum" scenario="data/scenarios/reach.xml" models="data/models/planar_arm.xml"
+      names="nominal" posture_kp="30" posture_kd="3" end_time="5" sweep_coordinate="shoulder" step="0.05" effort_x="deviation"/>
+  <reference source="De Sapio et al. (2005) Fig 5 and Eq 33-35: the null-space posture control converges to the minimum of U_p on the self-motion manifold; the minimum here is a brute-force trace of the same U_p (stiff-tendon K_Gamma) along the manifold, independent of the controller's gradient"/>
+  <metric kind="max_abs" columns="posture_deg" tolerance="1"
+      reason="deg, max over shoulder, elbow and wrist: after 5 s the posture has settled to within ~0.02 deg of the minimum (the residual null-space motion of K_p = 30 against U_p's small curvature, plus the elastic tendons the stiff-tendon U_p ignores); 1 deg is small against the manifold's span (~100 deg) and against the 1.5 to 3 deg by which the strength variants of Fig 7 shift the minimum, so a controller that stopped short or descended another potential fails"/>
+</validation_case>

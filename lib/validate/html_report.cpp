@@ -182,7 +182,7 @@ void renderIllustrationPlot(std::ostringstream& html, const CaseOutcome& o, cons
                             const ColumnInfo& column, int& plot_counter) {
   PlotSpec plot;
   plot.id = o.spec.name + "-" + std::to_string(plot_counter++);
-  plot.title = (group.empty() ? "" : group + ": ") + column.label + " (drawn, not compared)";
+  plot.title = (group.empty() ? "" : group + ": ") + column.label + " (drawn only)";
   plot.y_label = axisLabel(column.label, column.unit);
   plot.log_x = o.result.log_x;
   plot.log_y = o.result.log_y;

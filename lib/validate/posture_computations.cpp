@@ -121,12 +121,12 @@ ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::
   r.x_label = "joint (1 " + first_model.coordinateNames()[0] + ", 2 " + first_model.coordinateNames()[1] + ", 3 " +
               first_model.coordinateNames()[2] + ")";
   r.x_unit = "";
-  r.reference_label = "manifold minimum of U_p";
+  r.reference_label = "U_p minimum";
   r.computed_label = "settled";
-  r.columns.push_back({"posture_deg", "settled joint angle", "deg"});
+  r.columns.push_back({"posture_deg", "joint angle", "deg"});
   for (const VariantRun& run : runs) {
     Series s;
-    s.group = "settled posture against the minimum";
+    s.group = "settled vs minimum";
     s.name = run.name;
     s.column = "posture_deg";
     for (int k = 0; k < 3; ++k) {
@@ -148,10 +148,10 @@ ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::
     };
     const VariantRun& nominal = find("relative_to");
     const double margin = a.requireNumber("side_margin");
-    r.columns.push_back({"side_shortfall_deg", "max(0, side_margin - shift toward the expected side)", "deg"});
+    r.columns.push_back({"side_shortfall_deg", "side shortfall", "deg"});
     Series s;
-    s.group = "side of the nominal " + sweep_name + " angle";
-    s.name = "shortfall (0: on its side by side_margin or more)";
+    s.group = sweep_name + " side of nominal";
+    s.name = "max(0, margin - shift)";
     s.column = "side_shortfall_deg";
     s.x_label = "variant (1 raised: " + a.string("raised", "-") + ", 2 lowered: " + a.string("lowered", "-") + ")";
     std::string shifts;
@@ -171,20 +171,20 @@ ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::
   }
 
   // illustrations: U_p along each manifold, joint angles over time
-  ColumnInfo effort_column{"effort", "U_p (Eq 33) along the self-motion manifold", "1"};
+  ColumnInfo effort_column{"effort", "U_p (Eq 33)", "1"};
   effort_column.illustration = true;
-  if (runs.size() > 1) effort_column.label = "U_p / its manifold minimum";
+  if (runs.size() > 1) effort_column.label = "U_p / its minimum";
   r.columns.push_back(effort_column);
   for (const VariantRun& run : runs) {
     const double minimum_angle = run.manifold.minimum_q[sweep_q] / kDegree;
     const double offset = effort_x == "deviation" ? minimum_angle : 0.0;
     const double scale = runs.size() > 1 ? run.manifold.minimum_potential : 1.0;
     Series s;
-    s.group = "effort along the manifold at the target";
+    s.group = "manifold (markers: minimum, settled)";
     s.column = "effort";
-    s.x_label = effort_x == "deviation" ? sweep_name + " angle - its value at the minimum" : sweep_name + " angle";
+    s.x_label = effort_x == "deviation" ? sweep_name + " angle - minimum's" : sweep_name + " angle";
     s.x_unit = "deg";
-    s.name = run.name + ": U_p; markers: minimum, settled";
+    s.name = run.name;
     for (size_t i = 0; i < run.manifold.postures.size(); ++i) {
       s.curve_x.push_back(run.manifold.postures[i][sweep_q] / kDegree - offset);
       s.curve_y.push_back(run.manifold.potentials[i] / scale);
@@ -195,14 +195,14 @@ ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::
     r.series.push_back(std::move(s));
   }
   if (runs.size() > 1) {
-    ColumnInfo angle_column{"angle_time_deg", "joint angle", "deg"};
+    ColumnInfo angle_column{"angle_time_deg", "angle", "deg"};
     angle_column.illustration = true;
     r.columns.push_back(angle_column);
     for (int k = 0; k < 3; ++k) {
       const int qi = first_skeleton.coordinateQIndex(k);
       for (const VariantRun& run : runs) {
         Series s;
-        s.group = first_model.coordinateNames()[k] + " over time (marker: manifold minimum)";
+        s.group = first_model.coordinateNames()[k] + " (marker: minimum)";
         s.column = "angle_time_deg";
         s.name = run.name;
         s.x_label = "time";

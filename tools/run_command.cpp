@@ -83,7 +83,8 @@ void registerRunCommand(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("scenario", options->scenario_path, "Scenario file (.xml)")->required();
   cmd->add_option("-o,--output", options->output,
                   "Output file (default: the scenario's <output file>, else <scenario>.csv)");
-  cmd->add_option("--format", options->format, "Output format: csv (default) or sto (OpenSim storage)")
+  cmd->add_option("--format", options->format,
+                  "Output format: csv (default) or sto (OpenSim storage with OpenSim 4 column names)")
       ->check(CLI::IsMember({"csv", "sto"}));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary line");
   cmd->add_flag("--ignore-wrapping", options->ignore_wrapping,

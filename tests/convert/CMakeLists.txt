@@ -5,3 +5,4 @@ myospace_test(test_convert_simm
   SOURCES simm_preprocessor_test.cpp simm_convert_test.cpp simm_bothlegs_test.cpp simm_models_test.cpp
   DEPS myospace_sim myospace_convert)
 
+myospace_test(test_convert_roundtrip SOURCES roundtrip_test.cpp DEPS myospace_sim myospace_convert)

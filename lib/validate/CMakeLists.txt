@@ -12,6 +12,7 @@ myospace_module(validate
     simulation_computations.cpp
     control_computations.cpp
     posture_computations.cpp
+    task_response_computations.cpp
     self_motion.cpp
     arm26_model.cpp
     svg_plot.cpp

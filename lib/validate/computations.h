@@ -9,6 +9,7 @@
 /// Simulation (simulation_computations.cpp): forward_simulation, convergence.
 /// Control (control_computations.cpp): opspace_identities.
 /// Posture (posture_computations.cpp): reach_effort_minimum.
+/// Task response (task_response_computations.cpp): task_error_response.
 
 #include <string>
 #include <vector>

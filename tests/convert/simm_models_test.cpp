@@ -151,10 +151,10 @@ TEST_CASE("mocap converts with mocap.msl, leg_r.msl and leg_l.msl and builds a S
   }
 }
 
-// Hidden from the default run (tag [.slow]): mocap's 71 coordinate couplers (fingers) make
-// every right-hand side a constrained Simbody solve, about 1.5 min CPU for 0.2 s. Run with
-// test_convert_simm "[slow]".
-TEST_CASE("mocap with leg_r.msl falls freely for 0.2 s with zero excitation", "[.slow]") {
+// The suite's slowest test (tag [slow]): mocap's 71 coordinate couplers (fingers) make
+// every right-hand side a constrained Simbody solve, about 1.5 min CPU for 0.2 s; ctest
+// runs it beside the others.
+TEST_CASE("mocap with leg_r.msl falls freely for 0.2 s with zero excitation", "[slow]") {
   MYO_REQUIRE_SHARED("models/simm/mocap/mocap.jnt");
   ConversionReport report;
   const Model model(convertShared("models/simm/mocap/mocap.jnt", "models/simm/mocap/leg_r.msl", report, true));

@@ -159,7 +159,15 @@ void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
   for (int k = 0; k < L.num_elastic; ++k) m_fiber_length[elasticMuscles()[k]] = y[L.lm_begin() + k];
   m_muscles->calcDynamics(y.segment(L.a_begin(), L.num_muscles), m_excitation, m_paths->getLengths(),
                           m_paths->getLengtheningSpeeds(), m_fiber_length, m_out);
-  // joint torques Gamma = -L^T f_T (Eq 3) plus applied torques
+  computeTorques(t);
+  // external forces active in [start, end)
+  m_point_forces.clear();
+  for (const ActiveForce& f : m_external)
+    if (t >= f.start && t < f.end) m_point_forces.push_back({f.body, f.point, f.force});
+}
+
+void MusculoskeletalPlant::computeTorques(double t) {
+  // joint torques Gamma = -L^T f_T (Eq 3) plus applied and controller torques
   if (m_muscle_forces)
     calcMuscleTorques(m_paths->getMuscleJacobian(), m_out.tendon_force, m_tau);
   else
@@ -169,10 +177,6 @@ void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
     m_torque_function(t, *m_skeleton, m_extra_torque);
     m_tau += m_extra_torque;
   }
-  // external forces active in [start, end)
-  m_point_forces.clear();
-  for (const ActiveForce& f : m_external)
-    if (t >= f.start && t < f.end) m_point_forces.push_back({f.body, f.point, f.force});
 }
 
 void MusculoskeletalPlant::computeDerivative(double t, const ConstVectorRef& y, VectorRef ydot) {
@@ -204,15 +208,7 @@ void MusculoskeletalPlant::computeColumnDerivative(double t, const ConstVectorRe
                        ? calcElasticTendonContraction(muscle, a, lengths[i], speeds[i], m_fiber_length[i])
                        : calcStiffTendonContraction(muscle, a, lengths[i], speeds[i]));
   }
-  if (m_muscle_forces)
-    calcMuscleTorques(m_paths->getMuscleJacobian(), m_out.tendon_force, m_tau);
-  else
-    m_tau.setZero();
-  m_tau += m_applied_torque;
-  if (m_torque_function) {
-    m_torque_function(t, *m_skeleton, m_extra_torque);
-    m_tau += m_extra_torque;
-  }
+  computeTorques(t);
   finishDerivative(ydot);
 }
 

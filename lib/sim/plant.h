@@ -129,6 +129,7 @@ class MusculoskeletalPlant : public OdeSystem {
   void computeColumnDerivative(double t, const ConstVectorRef& y, bool speeds_only,
                                const std::vector<int>& muscles, VectorRef ydot);
   void finishDerivative(VectorRef ydot);
+  void computeTorques(double t);  // m_tau from the muscle outputs, applied and controller torques
 
   Model m_model;
   std::unique_ptr<Skeleton> m_skeleton;

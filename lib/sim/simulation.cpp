@@ -42,15 +42,12 @@ void checkScenarioAgainstModel(const Model& model, const Scenario& s) {
     return it == s.initial_sources.end() ? s.source : it->second;
   };
   for (const auto* values : {&s.initial_values, &s.initial_speeds})
-    for (const auto& [name, value] : *values) {
-      const int c = model.findCoordinateIndex(name);
-      if (c < 0)
-        throw InputError(sourceOf(name), element("coordinate", "name", name),
-                         "name = \"" + name + "\" is not a coordinate of the model" + model_name);
-      (void)value;
-    }
-  for (const auto& [name, value] : s.initial_activations) {
-    (void)value;
+    for (const auto& entry : *values)
+      if (model.findCoordinateIndex(entry.first) < 0)
+        throw InputError(sourceOf(entry.first), element("coordinate", "name", entry.first),
+                         "name = \"" + entry.first + "\" is not a coordinate of the model" + model_name);
+  for (const auto& entry : s.initial_activations) {
+    const std::string& name = entry.first;
     if (model.findMuscleIndex(name) < 0)
       throw InputError(sourceOf(name), element("activation", "muscle", name),
                        "muscle = \"" + name + "\" is not a muscle of the model" + model_name);

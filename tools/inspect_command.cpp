@@ -24,6 +24,7 @@ struct InspectOptions {
   bool lenient = false;
   bool ignore_wrapping = false;
   std::string moment_arm_coordinate;
+  std::string path_muscle;
   std::vector<std::string> at;
   std::string output;
   int points = 0;
@@ -45,6 +46,23 @@ const char* motionName(MotionType motion) {
     case MotionType::Coupled: return "coupled";
   }
   return "?";
+}
+
+// "TRI (cylinder on r_humerus)", with the method for ellipsoids and a range when set
+std::string describeWrap(const ModelData& d, const PathWrap& w) {
+  std::string s = w.wrap_object;
+  for (const WrapObject& o : d.wrap_objects) {
+    if (o.name != w.wrap_object) continue;
+    const char* kinds[] = {"cylinder", "sphere", "ellipsoid", "torus"};
+    s += std::string(" (") + kinds[static_cast<int>(o.kind)] + " on " + o.body;
+    if (o.kind == WrapKind::Ellipsoid) s += ", " + w.method;
+    if (o.quadrant != "all") s += ", quadrant " + o.quadrant;
+    if (!o.active) s += ", inactive";
+    s += ")";
+  }
+  if (w.range_begin != -1 || w.range_end != -1)
+    s += " over points " + std::to_string(w.range_begin) + "-" + std::to_string(w.range_end);
+  return s;
 }
 
 const char* familyName(MuscleFamily family) {
@@ -112,9 +130,10 @@ void printSummary(const Model& model, std::ostream& out) {
         << num(p.tendon_slack_length) << " m  alpha_o "
         << num(p.pennation_angle_at_optimal) << " rad  path "
         << m.path.points.size() << " points"
-        << (m.path.wraps.empty() ? "" : ", " + std::to_string(m.path.wraps.size()) + " wraps") << " ("
-        << (m.path.interpolation == PathInterpolation::Straight ? "straight" : "catmull_rom")
-        << ")\n";
+        << " (" << (m.path.interpolation == PathInterpolation::Straight ? "straight" : "catmull_rom") << ")";
+    for (size_t w = 0; w < m.path.wraps.size(); ++w)
+      out << (w == 0 ? ", wraps " : ", ") << describeWrap(d, m.path.wraps[w]);
+    out << "\n";
   }
   out << "\nstations: " << d.stations.size() << "\n";
   for (const Station& s : d.stations)
@@ -126,11 +145,11 @@ int runInspect(const InspectOptions& options) {
   convert.lenient = options.lenient;
   convert.ignore_wrapping = options.ignore_wrapping;
   const Model model = loadModel(options.model_files, convert);
+  if (!options.path_muscle.empty()) return writePathReport(model, options.path_muscle, options.at, std::cout);
   if (options.moment_arm_coordinate.empty()) {
     printSummary(model, std::cout);
     return 0;
   }
-  requireNoWrapping(model);  // paths do not wrap yet: moment arms would be wrong
   return writeMomentArmTable(model, options.moment_arm_coordinate, options.at, options.points,
                              options.output);
 }
@@ -149,10 +168,13 @@ void registerInspectCommand(CLI::App& app, std::function<int()>& action) {
   cmd->add_flag("--lenient", options->lenient,
                 "Convert what can be converted; list what was left out as warnings");
   cmd->add_flag("--ignore-wrapping", options->ignore_wrapping,
-                "Drop wrap objects from muscle paths (warned), for --moment-arms");
+                "Drop wrap objects from muscle paths (warned): straight paths through their points");
   cmd->add_option("--moment-arms", options->moment_arm_coordinate,
                   "Sweep this coordinate over its range and write, for every muscle crossing "
                   "it, M.length (m) and M.moment_arm (m or N per N), as CSV");
+  cmd->add_option("--path", options->path_muscle,
+                  "Print this muscle's current path (points and wrap tangent points in ground), "
+                  "its length and the state of each wrap, at the default pose and --at settings");
   cmd->add_option("--at", options->at,
                   "coord=value: hold another coordinate at value (rad or m) during the sweep "
                   "(repeatable; others stay at their defaults)")

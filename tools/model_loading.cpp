@@ -36,18 +36,13 @@ Model loadScenarioModel(const Scenario& scenario, bool ignore_wrapping) {
   ConvertOptions options;
   options.lenient = scenario.model_lenient;
   options.ignore_wrapping = ignore_wrapping || scenario.model_ignore_wrapping;
-  Model model = loadModel(files, options, scenario.model_source);
-  requireNoWrapping(model);
-  return model;
+  return loadModel(files, options, scenario.model_source);
 }
 
-int writeMomentArmTable(const Model& model, const std::string& coordinate_name,
-                        const std::vector<std::string>& at, int points, const std::string& output) {
-  const int coordinate = model.findCoordinateIndex(coordinate_name);
-  if (coordinate < 0)
-    throw InputError("--moment-arms " + coordinate_name + ": the model has no coordinate of that name");
-  Skeleton skeleton(model);
-  MusclePaths paths(skeleton);
+namespace {
+
+// The default pose with --at coord=value settings applied.
+VectorX poseWithSettings(const Model& model, const Skeleton& skeleton, const std::vector<std::string>& at) {
   VectorX q = skeleton.defaultQ();
   // --at coord=value pins other coordinates
   for (const std::string& setting : at) {
@@ -65,6 +60,69 @@ int writeMomentArmTable(const Model& model, const std::string& coordinate_name,
     if (qi < 0) throw InputError("--at " + setting + ": \"" + name + "\" is not a scalar coordinate");
     q[qi] = value;
   }
+  return q;
+}
+
+const char* wrapStatusWord(WrapStatus status) {
+  switch (status) {
+    case WrapStatus::NoWrap: return "no contact";
+    case WrapStatus::InsideRadius: return "an end point inside: no wrap";
+    case WrapStatus::Wrapped: return "wraps";
+    case WrapStatus::MandatoryWrap: return "wraps (the straight line cuts the surface)";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int writePathReport(const Model& model, const std::string& muscle_name, const std::vector<std::string>& at,
+                    std::ostream& out) {
+  const int muscle = model.findMuscleIndex(muscle_name);
+  if (muscle < 0) throw InputError("--path " + muscle_name + ": the model has no muscle of that name");
+  Skeleton skeleton(model);
+  MusclePaths paths(skeleton);
+  skeleton.setState(poseWithSettings(model, skeleton, at), VectorX::Zero(skeleton.nu()));
+  paths.updatePositions();
+  const Muscle& m = model.muscles()[muscle];
+  char line[256];
+  out << "path of " << m.name << " (ground frame, m):\n";
+  int active = 0;
+  for (int k = 0; k < paths.getNumPathNodes(muscle); ++k) {
+    const Vec3& p = paths.getPathNode(muscle, k);
+    const int w = paths.getPathNodeWrap(muscle, k);
+    std::string what;
+    if (w >= 0) {
+      const bool first = k + 1 < paths.getNumPathNodes(muscle) && paths.getPathNodeWrap(muscle, k + 1) == w;
+      what = std::string(first ? "tangent point 1" : "tangent point 2") + " on " + m.path.wraps[w].wrap_object;
+    } else {
+      const PathPoint& point = m.path.points[paths.getActivePointIndex(muscle, active++)];
+      what = (point.name.empty() ? std::string("point") : point.name) + " on " + point.body;
+    }
+    std::snprintf(line, sizeof line, "  %2d  %-44s % .6f % .6f % .6f\n", k, what.c_str(), p.x(), p.y(), p.z());
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "length %.9f m\n", paths.getLengths()[muscle]);
+  out << line;
+  for (size_t w = 0; w < m.path.wraps.size(); ++w) {
+    const WrapGeometry& g = paths.getWrapGeometry(muscle, static_cast<int>(w));
+    out << "  wrap " << m.path.wraps[w].wrap_object << ": " << wrapStatusWord(g.status);
+    if (g.wraps()) {
+      std::snprintf(line, sizeof line, ", arc %.6f m", g.arc_length);
+      out << line;
+    }
+    out << "\n";
+  }
+  return 0;
+}
+
+int writeMomentArmTable(const Model& model, const std::string& coordinate_name,
+                        const std::vector<std::string>& at, int points, const std::string& output) {
+  const int coordinate = model.findCoordinateIndex(coordinate_name);
+  if (coordinate < 0)
+    throw InputError("--moment-arms " + coordinate_name + ": the model has no coordinate of that name");
+  Skeleton skeleton(model);
+  MusclePaths paths(skeleton);
+  const VectorX q = poseWithSettings(model, skeleton, at);
   const Coordinate& c = model.coordinate(coordinate);
   const double step = c.motion == MotionType::Translational ? 1e-3 : kPi / 180;
   int n = points > 0 ? points

@@ -2,6 +2,7 @@
 // Loading a model for the command line by file type (native .xml, OpenSim .osim, SIMM
 // .jnt with an optional .msl), and the moment-arm table of `inspect --moment-arms`.
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,15 @@ namespace myospace::tools {
 Model loadModel(const std::vector<std::string>& files, const ConvertOptions& options,
                 const SourceLocation& named_at = {});
 
-/// The model a scenario names, converted in memory when it is not native; a model with
-/// wrapping is refused (naming the wrap) unless the scenario or `ignore_wrapping` says
-/// to drop it.
+/// The model a scenario names, converted in memory when it is not native; its wrapping
+/// is dropped (warned) when the scenario or `ignore_wrapping` says so.
 Model loadScenarioModel(const Scenario& scenario, bool ignore_wrapping);
+
+/// Writes the current path of one muscle (`inspect --path`) at the default pose with
+/// `at` (coord=value) settings: every node (active points and wrap tangent points) in
+/// ground, the length, and each wrap's state. @throws InputError for an unknown muscle.
+int writePathReport(const Model& model, const std::string& muscle, const std::vector<std::string>& at,
+                    std::ostream& out);
 
 /// Writes the CSV of `inspect --moment-arms`: column `COORD`, then `M.length` and
 /// `M.moment_arm` for every muscle M crossing it. `at` holds "coord=value" settings for

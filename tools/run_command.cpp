@@ -88,8 +88,8 @@ void registerRunCommand(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::IsMember({"csv", "sto"}));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary line");
   cmd->add_flag("--ignore-wrapping", options->ignore_wrapping,
-                "Run a model with wrap objects by dropping its wrapping (warned); without it such "
-                "a model is refused, since simulation does not wrap yet");
+                "Drop the model's wrap objects (warned): muscle paths are the straight lines "
+                "through their points (any model file type)");
   cmd->callback([&action, options] { action = [options] { return runScenario(*options); }; });
 }
 

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "io/model_xml.h"
+#include "io/xml_reader.h"
 
 namespace myospace {
 namespace {
@@ -18,7 +19,12 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 Model loadModelFiles(const std::vector<std::string>& files, const ConvertOptions& options,
                      ConversionReport* report) {
-  if (files.size() == 1 && endsWith(files[0], ".xml")) return readModelXml(files[0]);
+  if (files.size() == 1 && endsWith(files[0], ".xml")) {
+    if (!options.ignore_wrapping) return readModelXml(files[0]);
+    ModelData data = parseModelDataXml(xml::readTextFile(files[0], "model file"), files[0]);
+    stripWrapping(data, report);
+    return Model(std::move(data));
+  }
   if (files.size() == 1 && endsWith(files[0], ".osim")) return Model(convertOsim(files[0], options, report));
   std::string jnt, msl;
   bool recognised = !files.empty() && files.size() <= 2;

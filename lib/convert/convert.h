@@ -19,7 +19,7 @@ struct ConvertOptions {
   /// Unrepresentable elements become warnings instead of errors.
   bool lenient = false;
   /// Drop every muscle path's wraps (PathWrap) and the model's wrap objects, with a
-  /// warning (`--ignore-wrapping`): simulation does not wrap yet.
+  /// warning (`--ignore-wrapping`): paths become the straight lines through their points.
   bool ignore_wrapping = false;
 };
 
@@ -46,12 +46,8 @@ Model loadModelFiles(const std::vector<std::string>& files, const ConvertOptions
                      ConversionReport* report = nullptr);
 
 /// Removes every muscle path's wraps and all wrap objects, with one warning per wrapped
-/// muscle in `report` (when given) naming its wraps. Used for ConvertOptions::ignore_wrapping.
+/// muscle in `report` (when given) naming its wraps. Used for ConvertOptions::ignore_wrapping
+/// (every model file type: .osim, SIMM and native .xml).
 void stripWrapping(ModelData& data, ConversionReport* report);
-
-/// @throws InputError naming the first muscle with a wrap, its wrap object and the file:line
-///   of the wrap, since simulation does not wrap yet (convert with ignore_wrapping to run
-///   such a model without its wrapping).
-void requireNoWrapping(const Model& model);
 
 }  // namespace myospace

@@ -1,6 +1,6 @@
 /// @file osim_wrapping.cpp
-/// Wrapping until simulation supports it: stripWrapping() (--ignore-wrapping) and
-/// requireNoWrapping() (the run command's check). For models from any reader.
+/// stripWrapping() (--ignore-wrapping): the straight paths through the points, for models
+/// from any reader.
 
 #include "convert/convert.h"
 
@@ -20,17 +20,6 @@ void stripWrapping(ModelData& data, ConversionReport* report) {
   if (!data.wrap_objects.empty() && report)
     report->notes.push_back(std::to_string(data.wrap_objects.size()) + " wrap object(s) removed (--ignore-wrapping)");
   data.wrap_objects.clear();
-}
-
-void requireNoWrapping(const Model& model) {
-  for (const Muscle& m : model.muscles())
-    if (!m.path.wraps.empty()) {
-      const PathWrap& w = m.path.wraps.front();
-      throw InputError(w.source.file.empty() ? m.source : w.source, "<muscle name=\"" + m.name + "\">",
-                       "wraps over \"" + w.wrap_object +
-                           "\"; simulation does not wrap muscle paths yet (convert or run with "
-                           "--ignore-wrapping to use the straight path through its points)");
-    }
 }
 
 }  // namespace myospace

@@ -854,7 +854,7 @@ class Builder {
     }
     if (!m_data.wrap_objects.empty())
       note(m_jnt.path + ": " + std::to_string(m_data.wrap_objects.size()) +
-           " wrap objects kept in the model; simulation does not wrap yet (running needs --ignore-wrapping)");
+           " wrap objects kept in the model");
     for (const auto& [name, where] : m_jnt.constraint_objects)
       note(where.prefix() + simmElement("constraintobject", name) +
            ": SIMM constraint objects are IK-solver surfaces; not converted (OpenSim's import drops them too)");

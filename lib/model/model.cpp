@@ -591,6 +591,9 @@ class Validator {
     for (const PathWrap& wrap : m.path.wraps) {
       const SourceLocation& w = wrap.source.line > 0 || !wrap.source.file.empty() ? wrap.source : m.source;
       const std::string we = "<wrap object=" + quote(wrap.wrap_object) + ">";
+      if (m.path.interpolation != PathInterpolation::Straight)
+        fail(w, we, "wraps the catmull_rom path of muscle " + quote(m.name) +
+                        "; wrapping is defined for straight paths (OpenSim's), use interpolation=\"straight\"");
       if (!m_wrap_objects.count(wrap.wrap_object))
         fail(w, we, "object = " + quote(wrap.wrap_object) + " is not a wrap object (in muscle " + quote(m.name) + ")");
       const bool whole = wrap.range_begin == -1 && wrap.range_end == -1;

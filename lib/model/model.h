@@ -149,8 +149,7 @@ enum class PathInterpolation {
 
 /// A muscle path's use of a wrap object (OpenSim PathWrap): the path wraps over
 /// `wrap_object` between path points range_begin..range_end (1-based, inclusive, OpenSim's
-/// `range`; -1 -1 = the whole path). Kept in the model; simulation does not wrap yet
-/// (requireNoWrapping() in convert/convert.h).
+/// `range`; -1 -1 = the whole path). Evaluated by skeleton/muscle_path.h.
 struct PathWrap {
   std::string wrap_object;
   std::string method = "hybrid";  ///< OpenSim wrapping method: hybrid, midpoint, axial.

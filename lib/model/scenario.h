@@ -146,7 +146,7 @@ struct Scenario {
   std::string model_file;     ///< resolved path to the model (.xml, .osim or SIMM .jnt)
   std::string model_muscle_file;  ///< SIMM .msl next to a .jnt model (resolved), optional
   bool model_lenient = false;           ///< convert with unrepresentable parts left out (warned)
-  bool model_ignore_wrapping = false;   ///< drop wrapping (warned); simulation does not wrap yet
+  bool model_ignore_wrapping = false;   ///< drop wrapping (warned): straight paths
   SourceLocation model_source;  ///< where the scenario names the model
   double start_time = 0, end_time = 1;
   IntegratorSettings integrator;

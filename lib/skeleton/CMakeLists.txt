@@ -3,6 +3,11 @@ myospace_module(skeleton
   SOURCES
     skeleton.cpp
     muscle_path.cpp
+    wrap_geometry.cpp
+    wrap_cylinder.cpp
+    wrap_sphere.cpp
+    wrap_ellipsoid.cpp
+    wrap_torus.cpp
     muscle_torques.cpp
     skeleton_build.cpp
     simbody_function.cpp

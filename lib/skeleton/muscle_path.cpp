@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -193,14 +194,49 @@ MusclePaths::MusclePaths(const Skeleton& skeleton) : m_skeleton(&skeleton), m_nu
   buildTree();
   std::vector<char> body_used(num_bodies, 0), column_needed(m_nu, 0);
   m_muscles.resize(skeleton.model().muscles().size());
-  int offset = 0;
+  int offset = 0, node_offset = 0, wrap_offset = 0;
   for (int i = 0; i < numMuscles(); ++i) {
+    const MusclePath& path = skeleton.model().muscles()[i].path;
     m_muscles[i].offset = offset;
-    offset += static_cast<int>(skeleton.model().muscles()[i].path.points.size());
+    offset += static_cast<int>(path.points.size());
     buildMuscle(i, body_used, column_needed);
+    if (path.wraps.empty()) continue;
+    m_muscles[i].node_offset = node_offset;
+    m_muscles[i].wrap_offset = wrap_offset;
+    node_offset += static_cast<int>(path.points.size() + 2 * path.wraps.size());
+    wrap_offset += static_cast<int>(path.wraps.size());
   }
   buildProbes(body_used, column_needed);
   allocateWorkspace(offset);
+  m_nodes.assign(node_offset, Vec3::Zero());
+  m_node_gradients.assign(node_offset, Vec3::Zero());
+  m_node_refs.assign(node_offset, 0);
+  m_num_nodes.assign(m_muscles.size(), 0);
+  m_wrap_geometry.assign(wrap_offset, WrapGeometry{});
+  m_tangent_points.assign(2 * static_cast<size_t>(wrap_offset), Vec3::Zero());
+  m_wrap_order.assign(wrap_offset, 0);
+  m_wrap_results.assign(wrap_offset, WrapStatus::NoWrap);
+}
+
+WrapSurface makeWrapSurface(const WrapObject& object, const PathWrap& wrap) {
+  WrapSurface surface;
+  switch (object.kind) {
+    case WrapKind::Cylinder: surface.kind = WrapSurface::Kind::Cylinder; break;
+    case WrapKind::Sphere: surface.kind = WrapSurface::Kind::Sphere; break;
+    case WrapKind::Ellipsoid: surface.kind = WrapSurface::Kind::Ellipsoid; break;
+    case WrapKind::Torus: surface.kind = WrapSurface::Kind::Torus; break;
+  }
+  surface.dimensions = object.dimensions;
+  // quadrant words of the native format: all, +x, -x, +y, -y, +z, -z
+  const std::string& q = object.quadrant;
+  if (q.size() == 2 && (q[0] == '+' || q[0] == '-') && q[1] >= 'x' && q[1] <= 'z') {
+    surface.quadrant_axis = q[1] - 'x';
+    surface.quadrant_sign = q[0] == '+' ? 1 : -1;
+  }
+  surface.method = wrap.method == "midpoint" ? WrapMethod::Midpoint
+                   : wrap.method == "axial"  ? WrapMethod::Axial
+                                             : WrapMethod::Hybrid;
+  return surface;
 }
 
 bool MusclePaths::isOnChain(int ancestor, int body) const {
@@ -270,6 +306,35 @@ void MusclePaths::buildMuscle(int i, std::vector<char>& body_used, std::vector<c
     if (it == def.bodies.end()) def.bodies.push_back(pd.body);
     body_used[pd.body] = 1;
     def.points.push_back(std::move(pd));
+  }
+
+  // wraps: each surface's body joins the path's bodies (its tangent points lie on it)
+  const int num_points = static_cast<int>(muscle.path.points.size());
+  for (const PathWrap& w : muscle.path.wraps) {
+    const auto& objects = model.data().wrap_objects;
+    const auto object = std::find_if(objects.begin(), objects.end(),
+                                     [&](const WrapObject& o) { return o.name == w.wrap_object; });
+    MYO_DEMAND(object != objects.end(), "a validated model resolves wrap objects");
+    WrapDef wd;
+    wd.object = static_cast<int>(object - objects.begin());
+    wd.surface = makeWrapSurface(*object, w);
+    wd.surface.refine_tangents = muscle.path.wraps.size() > 1;  // OpenSim's !singleWrap
+    wd.active = object->active;
+    wd.body = model.findBodyIndex(object->body);
+    MYO_DEMAND(wd.body >= 0, "a validated model resolves wrap object bodies");
+    const Vec3& o = object->frame.orientation;  // body-fixed X-Y-Z
+    wd.R_BS = (Eigen::AngleAxisd(o[0], Vec3::UnitX()) * Eigen::AngleAxisd(o[1], Vec3::UnitY()) *
+               Eigen::AngleAxisd(o[2], Vec3::UnitZ()))
+                  .toRotationMatrix();
+    wd.p_BS = object->frame.position;
+    // OpenSim's range: 1-based, inclusive; below 1 means the path's first or last point
+    wd.range_begin = w.range_begin < 1 ? 0 : w.range_begin - 1;
+    wd.range_end = w.range_end < 1 ? num_points - 1 : w.range_end - 1;
+    auto it = std::find(def.bodies.begin(), def.bodies.end(), wd.body);
+    wd.body_slot = static_cast<int>(it - def.bodies.begin());
+    if (it == def.bodies.end()) def.bodies.push_back(wd.body);
+    body_used[wd.body] = 1;
+    def.wraps.push_back(wd);
   }
 
   // crossed joints: on the chain of some, but not all, of the path's bodies; each body
@@ -375,10 +440,17 @@ void MusclePaths::updatePositions() {
 }
 
 void MusclePaths::updateMuscle(int i) {
+  const int n = collectActivePoints(i);
+  if (m_muscles[i].wraps.empty())
+    updateStraightMuscle(i, n);
+  else
+    updateWrappedMuscle(i, n);
+}
+
+// Step (1): the active points in ground; moving points also give R_GB e_axis f'(q_c).
+int MusclePaths::collectActivePoints(int i) {
   const MuscleDef& def = m_muscles[i];
   const int base = def.offset;
-
-  // active points in ground; moving points also give R_GB e_axis f'(q_c)
   int n = 0;
   for (size_t k = 0; k < def.points.size(); ++k) {
     const PointDef& pd = def.points[k];
@@ -403,31 +475,212 @@ void MusclePaths::updateMuscle(int i) {
   }
   m_num_active[i] = n;
   MYO_DEMAND(n >= 2, "a validated path has two always-active ends");
+  return n;
+}
 
-  // length and its gradient with respect to the active points
-  const Vec3* points = &m_points[base];
-  Vec3* gradient = &m_gradients[base];
+void MusclePaths::updateStraightMuscle(int i, int n) {
+  const MuscleDef& def = m_muscles[i];
+  const Vec3* points = &m_points[def.offset];
+  Vec3* gradient = &m_gradients[def.offset];
   m_lengths[i] = def.interpolation == PathInterpolation::CatmullRom
                      ? calcCatmullRomLength(points, n, gradient)
                      : calcPolylineLength(points, n, gradient);
+  // active point k is node k
+  accumulateJacobianRow(i, points, gradient, nullptr, n);
+}
 
-  // L row: per body the wrench of the gradient "forces" about the ground origin
-  // (sum P x g, sum g), then L_ic = w_c . M + v_c . F over the crossed columns (Eq 2)
+void MusclePaths::updateWrappedMuscle(int i, int n) {
+  const int count = applyWraps(i, n);
+  m_num_nodes[i] = count;
+  m_lengths[i] = nodeLengthAndGradients(i, count);
+  const MuscleDef& def = m_muscles[i];
+  accumulateJacobianRow(i, &m_nodes[def.node_offset], &m_node_gradients[def.node_offset],
+                        &m_node_refs[def.node_offset], count);
+}
+
+Vec3 MusclePaths::surfacePoint(const WrapDef& wrap, const Vec3& p_G) const {
+  // p_S = R_BS^T (R_GB^T (p_G - p_GB) - p_BS)
+  const BodyPose& pose = m_poses[wrap.body];
+  return wrap.R_BS.transpose() * (pose.R_GB.transpose() * (p_G - pose.p_GB) - wrap.p_BS);
+}
+
+Vec3 MusclePaths::groundPoint(const WrapDef& wrap, const Vec3& p_S) const {
+  const BodyPose& pose = m_poses[wrap.body];
+  return pose.R_GB * (wrap.R_BS * p_S + wrap.p_BS) + pose.p_GB;
+}
+
+void MusclePaths::removeWrapNodes(int i, int w, int& count) {
+  int* refs = &m_node_refs[m_muscles[i].node_offset];
+  Vec3* nodes = &m_nodes[m_muscles[i].node_offset];
+  const int first = -1 - 2 * w;
+  for (int j = 0; j < count; ++j) {
+    if (refs[j] != first) continue;
+    for (int k = j; k + 2 < count; ++k) {
+      refs[k] = refs[k + 2];
+      nodes[k] = nodes[k + 2];
+    }
+    count -= 2;
+    return;
+  }
+}
+
+// Step (2): OpenSim 4.6's wrap loop (GeometryPath::applyWrapObjects semantics, see the
+// header): returns the node count of the wrapped path.
+int MusclePaths::applyWraps(int i, int n) {
+  const MuscleDef& def = m_muscles[i];
+  const int num_wraps = static_cast<int>(def.wraps.size());
+  int* refs = &m_node_refs[def.node_offset];
+  Vec3* nodes = &m_nodes[def.node_offset];
+  int* order = &m_wrap_order[def.wrap_offset];
+  WrapStatus* result = &m_wrap_results[def.wrap_offset];
+  WrapGeometry* geometry = &m_wrap_geometry[def.wrap_offset];
+  Vec3* tangents = &m_tangent_points[2 * static_cast<size_t>(def.wrap_offset)];
+  const int* active_defs = &m_active_defs[def.offset];
+  for (int k = 0; k < n; ++k) {
+    refs[k] = k;
+    nodes[k] = m_points[def.offset + k];
+  }
+  int count = n;
+  for (int w = 0; w < num_wraps; ++w) {
+    order[w] = w;
+    geometry[w] = WrapGeometry{};
+  }
+  auto isTangent = [](int ref) { return ref < 0; };
+  auto wrapOf = [](int ref) { return (-1 - ref) / 2; };
+
+  const int iterations = num_wraps < 2 ? 1 : kWrapLoopMaxIterations;
+  double last_length = std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < iterations; ++pass) {
+    for (int slot = 0; slot < num_wraps; ++slot) {
+      const int w = order[slot];
+      const WrapDef& wrap = def.wraps[w];
+      result[slot] = WrapStatus::NoWrap;
+      removeWrapNodes(i, w, count);
+      geometry[w] = WrapGeometry{};
+      if (!wrap.active) continue;
+      // the first and last active points within the wrap's range, as nodes
+      int start = -1, end = -1;
+      for (int j = 0; j < count; ++j) {
+        if (isTangent(refs[j])) continue;
+        const int model_index = def.points[active_defs[refs[j]]].model_index;
+        if (model_index < wrap.range_begin || model_index > wrap.range_end) continue;
+        if (start < 0) start = j;
+        end = j;
+      }
+      if (start < 0) return count;  // OpenSim stops wrapping the path here
+      // the segment to wrap: the first one the surface cuts, else the least lengthening
+      int best = -1;
+      WrapGeometry best_geometry;
+      double min_change = std::numeric_limits<double>::infinity();
+      for (int j = start; j < end; ++j) {
+        const int a = refs[j], b = refs[j + 1];
+        if (isTangent(a) && isTangent(b) && def.wraps[wrapOf(a)].object == def.wraps[wrapOf(b)].object) continue;
+        const Vec3 p1 = surfacePoint(wrap, nodes[j]);
+        const Vec3 p2 = surfacePoint(wrap, nodes[j + 1]);
+        const WrapGeometry g = calcWrap(p1, p2, wrap.surface);
+        result[slot] = g.status;
+        if (g.status == WrapStatus::MandatoryWrap) {
+          best = j;
+          best_geometry = g;
+          break;
+        }
+        if (g.status == WrapStatus::Wrapped) {
+          const double change = (g.t1 - p1).norm() + g.arc_length + (p2 - g.t2).norm() - (p2 - p1).norm();
+          if (change < min_change) {
+            min_change = change;
+            best = j;
+            best_geometry = g;
+          }
+        }
+      }
+      if (best < 0) continue;
+      geometry[w] = best_geometry;
+      // insert t1, t2 after node `best`
+      for (int k = count - 1; k > best; --k) {
+        refs[k + 2] = refs[k];
+        nodes[k + 2] = nodes[k];
+      }
+      count += 2;
+      tangents[2 * w] = groundPoint(wrap, best_geometry.t1);
+      tangents[2 * w + 1] = groundPoint(wrap, best_geometry.t2);
+      refs[best + 1] = -1 - 2 * w;
+      refs[best + 2] = -2 - 2 * w;
+      nodes[best + 1] = tangents[2 * w];
+      nodes[best + 2] = tangents[2 * w + 1];
+    }
+    if (iterations == 1) break;
+    const double length = nodeLengthAndGradients(i, count);
+    if (std::abs(length - last_length) < kWrapLoopLengthTolerance) break;
+    last_length = length;
+    if (pass == 0 && result[0] == WrapStatus::NoWrap && result[1] == WrapStatus::InsideRadius) {
+      // the first wrap missed and the second found a point inside: swap them and retry
+      // (the first wrap of the path, not of the order, loses its tangent points)
+      order[0] = 1;
+      order[1] = 0;
+      removeWrapNodes(i, 0, count);
+    }
+  }
+  return count;
+}
+
+// Length of the node path (straight segments plus each wrap's arc between its own two
+// tangent points) and dl/dnode for the straight segments: the arc is internal to the
+// surface's body (virtual power, see the header).
+double MusclePaths::nodeLengthAndGradients(int i, int count) {
+  const MuscleDef& def = m_muscles[i];
+  const int* refs = &m_node_refs[def.node_offset];
+  const Vec3* nodes = &m_nodes[def.node_offset];
+  Vec3* gradient = &m_node_gradients[def.node_offset];
+  const WrapGeometry* geometry = &m_wrap_geometry[def.wrap_offset];
+  for (int j = 0; j < count; ++j) gradient[j].setZero();
+  double length = 0;
+  for (int j = 0; j + 1 < count; ++j) {
+    const int a = refs[j], b = refs[j + 1];
+    if (a < 0 && b == a - 1 && (-1 - a) % 2 == 0) {  // t1 then t2 of one wrap
+      length += geometry[(-1 - a) / 2].arc_length;
+      continue;
+    }
+    const Vec3 d = nodes[j + 1] - nodes[j];
+    const double segment = d.norm();
+    length += segment;
+    if (segment < kCoincidentPointDistance) continue;
+    const Vec3 e = d / segment;
+    gradient[j] -= e;
+    gradient[j + 1] += e;
+  }
+  return length;
+}
+
+// Step (3): L row i from the gradients at the nodes: per body the wrench of the gradient
+// "forces" about the ground origin (sum P x g, sum g), then L_ic = w_c . M + v_c . F over
+// the crossed columns (Eq 2). `refs` null: node k is active point k.
+void MusclePaths::accumulateJacobianRow(int i, const Vec3* nodes, const Vec3* gradients, const int* refs,
+                                        int count) {
+  const MuscleDef& def = m_muscles[i];
+  const int base = def.offset;
   for (int c : def.columns) m_jacobian(i, c) = 0;
   const size_t num_slots = def.bodies.size();
   for (size_t s = 0; s < num_slots; ++s) {
     m_body_moments[s].setZero();
     m_body_forces[s].setZero();
   }
-  for (int k = 0; k < n; ++k) {
-    const PointDef& pd = def.points[m_active_defs[base + k]];
-    m_body_moments[pd.body_slot] += points[k].cross(gradient[k]);
-    m_body_forces[pd.body_slot] += gradient[k];
+  for (int j = 0; j < count; ++j) {
+    const int ref = refs ? refs[j] : j;
+    if (ref < 0) {  // a tangent point, fixed on its surface's body
+      const int slot = def.wraps[(-1 - ref) / 2].body_slot;
+      m_body_moments[slot] += nodes[j].cross(gradients[j]);
+      m_body_forces[slot] += gradients[j];
+      continue;
+    }
+    const PointDef& pd = def.points[m_active_defs[base + ref]];
+    m_body_moments[pd.body_slot] += nodes[j].cross(gradients[j]);
+    m_body_forces[pd.body_slot] += gradients[j];
     if (pd.kind != PathPointKind::Moving) continue;
     // a moving point also moves in its body: g . R_GB f'(q_c) on u_c
     for (int a = 0; a < 3; ++a)
       if (pd.moving_u[a] >= 0)
-        m_jacobian(i, pd.moving_u[a]) += gradient[k].dot(m_moving_terms[3 * static_cast<size_t>(base + k) + a]);
+        m_jacobian(i, pd.moving_u[a]) +=
+            gradients[j].dot(m_moving_terms[3 * static_cast<size_t>(base + ref) + a]);
   }
   for (size_t s = 0; s < num_slots; ++s) {
     const Vec3& moment = m_body_moments[s];
@@ -467,6 +720,33 @@ const Vec3& MusclePaths::getActivePoint(int muscle, int k) const {
 int MusclePaths::getActivePointIndex(int muscle, int k) const {
   MYO_DEMAND(k >= 0 && k < getNumActivePoints(muscle), "active point index out of range");
   return m_muscles[muscle].points[m_active_defs[m_muscles[muscle].offset + k]].model_index;
+}
+
+bool MusclePaths::hasWraps(int muscle) const {
+  MYO_DEMAND(muscle >= 0 && muscle < numMuscles(), "muscle index out of range");
+  return !m_muscles[muscle].wraps.empty();
+}
+
+int MusclePaths::getNumPathNodes(int muscle) const {
+  return hasWraps(muscle) ? m_num_nodes[muscle] : m_num_active[muscle];
+}
+
+const Vec3& MusclePaths::getPathNode(int muscle, int k) const {
+  MYO_DEMAND(k >= 0 && k < getNumPathNodes(muscle), "path node index out of range");
+  return hasWraps(muscle) ? m_nodes[m_muscles[muscle].node_offset + k] : m_points[m_muscles[muscle].offset + k];
+}
+
+int MusclePaths::getPathNodeWrap(int muscle, int k) const {
+  MYO_DEMAND(k >= 0 && k < getNumPathNodes(muscle), "path node index out of range");
+  if (!hasWraps(muscle)) return -1;
+  const int ref = m_node_refs[m_muscles[muscle].node_offset + k];
+  return ref < 0 ? (-1 - ref) / 2 : -1;
+}
+
+const WrapGeometry& MusclePaths::getWrapGeometry(int muscle, int w) const {
+  MYO_DEMAND(muscle >= 0 && muscle < numMuscles(), "muscle index out of range");
+  MYO_DEMAND(w >= 0 && w < static_cast<int>(m_muscles[muscle].wraps.size()), "wrap index out of range");
+  return m_wrap_geometry[m_muscles[muscle].wrap_offset + w];
 }
 
 bool MusclePaths::crosses(int muscle, int coordinate) const {

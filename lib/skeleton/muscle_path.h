@@ -37,6 +37,26 @@
 /// that move every body of a path alike are exactly zero (a muscle is internal: its
 /// forces have no net wrench) and are not computed.
 ///
+/// Wrapping (wrap_geometry.h). A path with wraps is evaluated in three steps: (1) its
+/// active points as above; (2) OpenSim 4.6's wrap loop over them: for each wrap of the
+/// path, in order, every straight segment between the active points of its `range` (and
+/// the tangent points of the path's other wraps) is wrapped over the surface by the pure
+/// function of its kind; a segment that crosses the surface (MandatoryWrap) is taken at
+/// once, otherwise the wrapped segment that lengthens the path least; the surface's two
+/// tangent points are inserted into the path. With two or more wraps the loop repeats (at
+/// most 8 times) until the length changes by less than kWrapLoopLengthTolerance, and if on
+/// the first pass the first wrap did not wrap while the second found a point inside its
+/// surface, the first two are swapped, as OpenSim does. The length is the sum of the
+/// straight segments plus each wrap's arc on its surface. (3) The muscle Jacobian by the
+/// same virtual-power argument as straight paths: the tangent points are taken as points
+/// fixed on the surface's body, so a wrap adds one more body to the wrench step, and the
+/// arc (internal to that body) adds nothing. For surfaces on which the wrapped path is a
+/// geodesic (cylinder, sphere) this is exactly dl/dq: by the envelope theorem moving the
+/// tangent points along the surface does not change l to first order. For the
+/// ellipsoid's and torus's approximate paths it is OpenSim's moment arm (its
+/// MomentArmSolver applies the same point forces), which may differ from d l/dq by the
+/// approximation's error. l_dot = L u by the same argument.
+///
 /// Signs: l in m, l_dot in m/s (> 0 lengthening), L in m/rad (rotational u) or m/m
 /// (translational u); the moment arm about coordinate c is -L_ic (OpenSim's
 /// computeMomentArm convention): positive when tension accelerates the coordinate
@@ -60,6 +80,7 @@
 #include "model/function.h"
 #include "model/model.h"
 #include "skeleton/skeleton.h"
+#include "skeleton/wrap_geometry.h"
 
 namespace myospace {
 
@@ -68,6 +89,15 @@ constexpr int kCatmullRomPanels = 2;
 constexpr int kCatmullRomNodesPerPanel = 16;
 /// m: straight segments shorter than this have no direction (e = 0).
 constexpr double kCoincidentPointDistance = 1e-12;
+
+/// m: OpenSim's convergence test of its loop over two or more wraps of one path.
+constexpr double kWrapLoopLengthTolerance = 0.0005;
+/// OpenSim's iteration limit of that loop.
+constexpr int kWrapLoopMaxIterations = 8;
+
+/// The wrap surface of a model wrap object, for wrap_geometry.h (method from the
+/// path's PathWrap).
+WrapSurface makeWrapSurface(const WrapObject& object, const PathWrap& wrap);
 
 /// Length of the uniform Catmull-Rom spline through `points` (m, any common frame), as
 /// defined in the file comment, and its gradient: `gradient[j]` = dl/dP_j (unitless).
@@ -121,6 +151,20 @@ class MusclePaths {
   /// Model path-point index (into Muscle::path.points) of active point k.
   int getActivePointIndex(int muscle, int k) const;
 
+  /// The whole current path of muscle i (m, in ground): its active points with the
+  /// tangent points of its wraps inserted, origin first (equals the active points for a
+  /// path that does not wrap at this q). Node k is a tangent point of the path's wrap w
+  /// (index into Muscle::path.wraps) when getPathNodeWrap(i, k) == w, else -1.
+  int getNumPathNodes(int muscle) const;
+  const Vec3& getPathNode(int muscle, int k) const;
+  int getPathNodeWrap(int muscle, int k) const;
+  /// The result of muscle i's wrap w at the last updatePositions(): status (of the
+  /// segment it wrapped, or of the last segment it tried) and, when it wraps, tangent
+  /// points in the surface frame and the arc length.
+  const WrapGeometry& getWrapGeometry(int muscle, int w) const;
+  /// Whether muscle i's path has wraps.
+  bool hasWraps(int muscle) const;
+
   /// The bodies whose angular and origin Jacobians updatePositions() asks the Skeleton
   /// for (two queries each per state): the deepest path-carrying bodies whose joint
   /// chains hold every crossed coordinate. Its cost per state is these queries, one
@@ -149,14 +193,27 @@ class MusclePaths {
     int moving_u[3] = {-1, -1, -1};           // its u index
     Function moving_function[3];
   };
+  struct WrapDef {
+    WrapSurface surface;
+    int body = 0;       // model body index carrying the surface
+    int body_slot = 0;  // index into the muscle's body list
+    Eigen::Matrix3d R_BS = Eigen::Matrix3d::Identity();  // surface frame in the body
+    Vec3 p_BS = Vec3::Zero();
+    int object = -1;                     // index into ModelData::wrap_objects
+    int range_begin = 0, range_end = 0;  // model path-point indices, 0-based, inclusive
+    bool active = true;
+  };
   struct MuscleDef {
     PathInterpolation interpolation = PathInterpolation::Straight;
     std::vector<PointDef> points;
+    std::vector<WrapDef> wraps;
     std::vector<int> bodies;                    // distinct bodies carrying points
     std::vector<std::vector<int>> body_columns; // per body: crossed u columns it moves with
     std::vector<int> columns;                   // all u columns L may be non-zero in
     std::vector<int> crossed_coordinates;       // model coordinates, ascending
     int offset = 0;                             // into the flat per-point workspace
+    int node_offset = 0;                        // into the flat per-node workspace
+    int wrap_offset = 0;                        // into the flat per-wrap workspace
   };
 
   void buildTree();
@@ -166,6 +223,15 @@ class MusclePaths {
   bool isOnChain(int ancestor, int body) const;
   void updateSpatialColumns();
   void updateMuscle(int i);
+  int collectActivePoints(int i);
+  void updateStraightMuscle(int i, int n);
+  void updateWrappedMuscle(int i, int n);
+  int applyWraps(int i, int n);
+  void removeWrapNodes(int i, int w, int& count);
+  Vec3 surfacePoint(const WrapDef& wrap, const Vec3& p_G) const;
+  Vec3 groundPoint(const WrapDef& wrap, const Vec3& p_S) const;
+  double nodeLengthAndGradients(int i, int count);
+  void accumulateJacobianRow(int i, const Vec3* nodes, const Vec3* gradients, const int* refs, int count);
 
   const Skeleton* m_skeleton;
   int m_nu = 0;
@@ -190,6 +256,16 @@ class MusclePaths {
   std::vector<Vec3> m_moving_terms;    // per active point and axis: R_GB e_axis f'(q)
   std::vector<int> m_num_active;       // per muscle
   std::vector<Vec3> m_body_moments, m_body_forces;  // per muscle body slot (max size)
+  // wrapped paths: nodes (ground), their gradients dl/dnode and references (k >= 0:
+  // active point k; -1 - (2 w + side): tangent point side 0/1 of wrap w), per muscle at
+  // node_offset; per wrap of a muscle at wrap_offset: geometry and wrap loop scratch
+  std::vector<Vec3> m_nodes, m_node_gradients;
+  std::vector<int> m_node_refs;
+  std::vector<int> m_num_nodes;
+  std::vector<WrapGeometry> m_wrap_geometry;
+  std::vector<Vec3> m_tangent_points;  // per wrap: t1, t2 in ground
+  std::vector<int> m_wrap_order;
+  std::vector<WrapStatus> m_wrap_results;
   VectorX m_lengths, m_speeds;
   MatrixX m_jacobian;
 };

@@ -17,6 +17,7 @@ ComputationResult computeDigitizedCurve(const ValidationCase& c);
 ComputationResult computeStaticEquilibrium(const ValidationCase& c);
 ComputationResult computeSinusoidalStretch(const ValidationCase& c);
 ComputationResult computeMomentArms(const ValidationCase& c, const std::string& root);
+ComputationResult computeMomentArmSweep(const ValidationCase& c, const std::string& root);
 ComputationResult computeForwardSimulation(const ValidationCase& c, const std::string& root);
 ComputationResult computeConvergence(const ValidationCase& c, const std::string& root);
 ComputationResult computeOpspaceIdentities(const ValidationCase& c, const std::string& root);

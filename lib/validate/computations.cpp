@@ -19,6 +19,7 @@ std::vector<ComputationKindInfo> listComputationKinds() {
       {"static_equilibrium", "single-muscle static fibre-tendon equilibria"},
       {"sinusoidal_stretch", "single muscle under a sinusoidal path length, CVODE"},
       {"moment_arms", "arm26 lengths and moment arms over elbow and shoulder angles"},
+      {"moment_arm_sweep", "a model's lengths and moment arms over one-coordinate sweeps (muscle, coordinate, value rows)"},
       {"forward_simulation", "a scenario run against a reference trajectory"},
       {"convergence", "global error of a scenario run against integrator tolerance"},
       {"opspace_identities", "operational-space identities (Eq 20-27) against Simbody's forward dynamics"},
@@ -37,6 +38,7 @@ ComputationResult runComputation(const ValidationCase& c, const std::string& roo
   if (kind == "static_equilibrium") return computeStaticEquilibrium(c);
   if (kind == "sinusoidal_stretch") return computeSinusoidalStretch(c);
   if (kind == "moment_arms") return computeMomentArms(c, root);
+  if (kind == "moment_arm_sweep") return computeMomentArmSweep(c, root);
   if (kind == "forward_simulation") return computeForwardSimulation(c, root);
   if (kind == "convergence") return computeConvergence(c, root);
   if (kind == "opspace_identities") return computeOpspaceIdentities(c, root);

@@ -74,7 +74,6 @@ LoadedScenario loadScenario(const Attributes& a, const std::string& root) {
   for (const auto& [muscle, activation] : initial.activations)
     if (scenario.initial_activations.emplace(muscle, activation).second) ++taken;
   Model model(std::move(data));
-  requireNoWrapping(model);
   return {std::move(scenario), std::move(model), taken};
 }
 

@@ -181,7 +181,6 @@ TEST_CASE("the shared models without wrapping simulate 1 s at constant excitatio
     INFO(file);
     OsimInitialState initial;
     const Model model(convertOsim(opensimModel(file), lenient(), nullptr, &initial));
-    requireNoWrapping(model);
     Scenario scenario;
     scenario.end_time = 1.0;
     scenario.default_excitation = Signal::constant(0.5);
@@ -327,18 +326,17 @@ TEST_CASE("arm26's wrap objects and path wraps are kept and survive the native f
   }
 }
 
-TEST_CASE("running a model with wrapping is an error naming the wrap, unless wrapping is ignored") {
+TEST_CASE("ignoring wrapping strips every wrap, one warning per wrapped muscle") {
   MYO_REQUIRE_SHARED("models/opensim/Arm26/arm26.osim");
   const Model wrapped(convertOsim(opensimModel("Arm26/arm26.osim")));
-  REQUIRE_THROWS_AS(requireNoWrapping(wrapped), InputError);
-  REQUIRE_THROWS_WITH(requireNoWrapping(wrapped), Contains("<muscle name=\"TRIlong\">") && Contains("\"TRI\"") &&
-                                                      Contains("arm26.osim:"));
   ModelData data = wrapped.data();
   ConversionReport report;
   stripWrapping(data, &report);
-  CHECK(report.warnings.size() == 5);  // one per wrapped muscle
+  // arm26: TRIlong, TRIlat, TRImed, BIClong, BICshort wrap (BRA does not)
+  CHECK(report.warnings.size() == 5);
+  CHECK(report.warnings.front().find("wrapping over TRI") != std::string::npos);
   CHECK(data.wrap_objects.empty());
-  CHECK_NOTHROW(requireNoWrapping(Model(data)));
+  for (const Muscle& m : Model(data).muscles()) CHECK(m.path.wraps.empty());
 }
 
 // ---------------------------------------------------------------------------------------

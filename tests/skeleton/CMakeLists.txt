@@ -15,3 +15,12 @@ myospace_test(test_muscle_path SOURCES muscle_path_test.cpp path_test_models.cpp
               ../support/allocation_counter.cpp DEPS myospace_validate myospace_skeleton)
 myospace_test(test_muscle_torques SOURCES muscle_torques_test.cpp path_test_models.cpp
               ../support/allocation_counter.cpp DEPS myospace_validate myospace_skeleton)
+
+# Wrap surface geometry: closed forms per kind and OpenSim 4.6 single-segment references
+# (validation/reference/opensim46_wrap_*.csv). One source file per surface kind.
+myospace_test(test_wrap_geometry SOURCES wrap_cylinder_test.cpp wrap_sphere_test.cpp
+              wrap_ellipsoid_test.cpp wrap_torus_test.cpp DEPS myospace_skeleton)
+
+# Wrapped muscle paths: the wrap loop, closed forms, the Jacobian against differences.
+myospace_test(test_muscle_wrap SOURCES muscle_wrap_test.cpp ../support/allocation_counter.cpp
+              DEPS myospace_validate myospace_skeleton)

@@ -10,14 +10,31 @@ Model.equilibrateMuscles) and runs 1 s with the Manager's default integrator
 Gait10dof18musc (ten coordinates, eighteen muscles) keeps only the coordinate values, so
 its file stays a few tens of KB.
 
+Further runs, same settings unless said:
+    arm26              Arm26 (two coordinates, six muscles, wrapping), every muscle 0.5 for 1 s.
+    arm26_flex_extend  Arm26 for 1 s with piecewise-linear excitations (10 ms ramps): the
+                       elbow flexors BIClong, BICshort, BRA at 0.2 and the triceps TRIlong,
+                       TRIlat, TRImed at 0.05 for 0-0.5 s, then the reverse for 0.5-1 s
+                       (each ramp spans [0.5, 0.51] s; from t = 0 every muscle is at its
+                       first-phase level, held from 0 to 0.5 s). The elbow goes from 0 to
+                       about 1.9 rad near 0.55 s and back to about -0.3 rad at 1 s (its
+                       range is 0-2.27 rad). Stronger flexion (0.3 or more) drives the
+                       elbow past pi, where Arm26, which has no joint limit forces, keeps
+                       rotating (the triceps path then flexes it too).
+    rajagopal2016      Rajagopal2016 (39 coordinates, 80 muscles, free pelvis, no ground
+                       contact) for 0.5 s, every muscle 0.5; its CoordinateActuators get no
+                       controller, so their control is 0.
+The wall time of each run's integration (manager.integrate calls only) is printed.
+
 Usage (from the repository root, with ../shared/ present):
     pip install opensim==4.6
     python3 validation/reference/generate_osim_forward.py [MODEL ...]
 writes validation/reference/opensim46_forward_<model>.csv for every model (or the named
-ones: tug_of_war, leg6dof9musc, gait10dof18musc).
+ones: tug_of_war, leg6dof9musc, gait10dof18musc, arm26, arm26_flex_extend, rajagopal2016).
 """
 import os
 import sys
+import time
 
 import opensim as osim
 
@@ -28,22 +45,47 @@ MODELS = {
     "tug_of_war": ("Tug_of_War/Tug_of_War.osim", True),
     "leg6dof9musc": ("Leg6Dof9Musc/leg6dof9musc.osim", True),
     "gait10dof18musc": ("Gait10dof18musc/gait10dof18musc.osim", False),
+    "arm26": ("Arm26/arm26.osim", True),
+    "arm26_flex_extend": ("Arm26/arm26.osim", True),
+    "rajagopal2016": ("Rajagopal2016/Rajagopal2016.osim", True),
 }
 EXCITATION = 0.5
 END_TIME = 1.0
+# name: end time (s), where it is not END_TIME
+END_TIMES = {"rajagopal2016": 0.5}
+# arm26_flex_extend: (first-phase level, second-phase level) per muscle; switch and ramp (s)
+FLEX_EXTEND = {
+    "BIClong": (0.2, 0.05), "BICshort": (0.2, 0.05), "BRA": (0.2, 0.05),
+    "TRIlong": (0.05, 0.2), "TRIlat": (0.05, 0.2), "TRImed": (0.05, 0.2),
+}
+SWITCH_TIME = 0.5
+RAMP = 0.01
 RATE = 100  # Hz
 ACCURACY = 1e-8
+
+
+def excitation(name, muscle_name):
+    """The excitation function of one muscle in run `name`."""
+    if name != "arm26_flex_extend":
+        return osim.Constant(EXCITATION)
+    first, second = FLEX_EXTEND[muscle_name]
+    f = osim.PiecewiseLinearFunction()
+    f.addPoint(0.0, first)
+    f.addPoint(SWITCH_TIME, first)
+    f.addPoint(SWITCH_TIME + RAMP, second)
+    f.addPoint(END_TIME, second)
+    return f
 
 
 def run(name, relative, with_muscles):
     model = osim.Model(os.path.join(SHARED, relative))
     controller = osim.PrescribedController()
-    controller.setName("constant_excitation")
+    controller.setName("constant_excitation" if name != "arm26_flex_extend" else "flex_extend")
     muscles = model.getMuscles()
     for i in range(muscles.getSize()):
         muscle = muscles.get(i)
         controller.addActuator(muscle)
-        controller.prescribeControlForActuator(muscle.getName(), osim.Constant(EXCITATION))
+        controller.prescribeControlForActuator(muscle.getName(), excitation(name, muscle.getName()))
     model.addController(controller)
     state = model.initSystem()
     model.equilibrateMuscles(state)
@@ -66,8 +108,12 @@ def run(name, relative, with_muscles):
     state.setTime(0.0)
     manager.initialize(state)
     rows = [row(state)]
-    for k in range(1, int(round(END_TIME * RATE)) + 1):
+    end_time = END_TIMES.get(name, END_TIME)
+    wall = 0.0
+    for k in range(1, int(round(end_time * RATE)) + 1):
+        start = time.perf_counter()
         state = manager.integrate(k / RATE)
+        wall += time.perf_counter() - start
         rows.append(row(state))
 
     out = os.path.join(HERE, "opensim46_forward_%s.csv" % name)
@@ -75,7 +121,7 @@ def run(name, relative, with_muscles):
         f.write(",".join(header) + "\n")
         for r in rows:
             f.write(",".join("%.10g" % v for v in r) + "\n")
-    print("wrote", out, len(rows), "rows;", osim.GetVersionAndDate())
+    print("wrote", out, len(rows), "rows; integration %.2f s wall;" % wall, osim.GetVersionAndDate())
 
 
 def main():

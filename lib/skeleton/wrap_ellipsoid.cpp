@@ -75,9 +75,11 @@ constexpr int kMaxSegments = 499;                 ///< at most 499 chords (500 p
 /// OpenSim's DSIGN: +1 for x >= 0, else -1.
 int signOf(double x) { return x >= 0.0 ? 1 : -1; }
 
+/// v / |v|, or 0 when |v| < machine epsilon (as OpenSim's WrapMath::NormalizeOrZero,
+/// which also multiplies by the reciprocal).
 Vec3 normalizedOrZero(const Vec3& v) {
   const double n = v.norm();
-  return n >= kEpsilon ? Vec3(v / n) : Vec3::Zero();
+  return n >= kEpsilon ? Vec3(v * (1.0 / n)) : Vec3::Zero();
 }
 
 /// Closest point on the ellipse (x/a)^2 + (y/b)^2 = 1 to (u, v) (Eberly).  Points on or

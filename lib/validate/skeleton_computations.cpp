@@ -22,6 +22,7 @@ namespace {
 Model loadCaseModelFile(const Attributes& a, const std::string& root) {
   ConvertOptions options;
   options.ignore_wrapping = a.string("ignore_wrapping", "false") == "true";
+  options.lenient = a.string("lenient", "false") == "true";  // e.g. actuators a moment-arm case does not use
   return loadModelFiles({resolveCasePath(a.requireString("model_file"), root)}, options);
 }
 
@@ -62,7 +63,7 @@ struct WrapCountFilter {
 
 ComputationResult computeMomentArms(const ValidationCase& c, const std::string& root) {
   const Attributes& a = c.computation;
-  a.allow({"kind", "model", "model_file", "ignore_wrapping", "bodies_joints", "muscles", "joint_style", "shoulder",
+  a.allow({"kind", "model", "model_file", "ignore_wrapping", "lenient", "bodies_joints", "muscles", "joint_style", "shoulder",
            "elbow", "names", "min_wrapping_surfaces", "max_wrapping_surfaces"});
   const WrapCountFilter wrap_filter(a);
   // optional subset of the reference's muscles (e.g. the paths over one surface kind)
@@ -164,7 +165,7 @@ SweepStates readSweepStates(const std::string& path, const Model& model, const S
 
 ComputationResult computeMomentArmSweep(const ValidationCase& c, const std::string& root) {
   const Attributes& a = c.computation;
-  a.allow({"kind", "model_file", "ignore_wrapping", "states", "names", "min_wrapping_surfaces",
+  a.allow({"kind", "model_file", "ignore_wrapping", "lenient", "states", "names", "min_wrapping_surfaces",
            "max_wrapping_surfaces"});
   const WrapCountFilter wrap_filter(a);
   const Model model = loadCaseModelFile(a, root);

@@ -12,15 +12,16 @@ its file stays a few tens of KB.
 
 Further runs, same settings unless said:
     arm26              Arm26 (two coordinates, six muscles, wrapping), every muscle 0.5 for 1 s.
-    arm26_flex_extend  Arm26 for 1 s with piecewise-linear excitations (10 ms ramps): the
-                       elbow flexors BIClong, BICshort, BRA at 0.2 and the triceps TRIlong,
-                       TRIlat, TRImed at 0.05 for 0-0.5 s, then the reverse for 0.5-1 s
-                       (each ramp spans [0.5, 0.51] s; from t = 0 every muscle is at its
-                       first-phase level, held from 0 to 0.5 s). The elbow goes from 0 to
-                       about 1.9 rad near 0.55 s and back to about -0.3 rad at 1 s (its
-                       range is 0-2.27 rad). Stronger flexion (0.3 or more) drives the
-                       elbow past pi, where Arm26, which has no joint limit forces, keeps
-                       rotating (the triceps path then flexes it too).
+    arm26_flex_extend  Arm26 with the shoulder locked at 0, for 1 s with piecewise-linear
+                       excitations: the elbow flexors BIClong, BICshort, BRA at 0.3 and the
+                       triceps TRIlong, TRIlat, TRImed at 0.05 for 0-0.5 s, then flexors
+                       0.05 and triceps 0.15 (each switch a linear ramp over [0.5, 0.51] s).
+                       The elbow flexes from 0 to about 2.25 rad (its range is 0-2.27 rad)
+                       and extends back to about 0.27 rad at 1 s. The shoulder is locked
+                       because, free, the flexors swing it to -0.3 rad, where OpenSim's
+                       TRIlongglen cylinder (quadrant +x) wraps TRIlong's humeral segment
+                       for a fraction of a millisecond with an 8.6 mm jump in length
+                       (t = 0.2725 s), which two integrators step across differently.
     rajagopal2016      Rajagopal2016 (39 coordinates, 80 muscles, free pelvis, no ground
                        contact) for 0.5 s, every muscle 0.5; its CoordinateActuators get no
                        controller, so their control is 0.
@@ -55,8 +56,8 @@ END_TIME = 1.0
 END_TIMES = {"rajagopal2016": 0.5}
 # arm26_flex_extend: (first-phase level, second-phase level) per muscle; switch and ramp (s)
 FLEX_EXTEND = {
-    "BIClong": (0.2, 0.05), "BICshort": (0.2, 0.05), "BRA": (0.2, 0.05),
-    "TRIlong": (0.05, 0.2), "TRIlat": (0.05, 0.2), "TRImed": (0.05, 0.2),
+    "BIClong": (0.3, 0.05), "BICshort": (0.3, 0.05), "BRA": (0.3, 0.05),
+    "TRIlong": (0.05, 0.15), "TRIlat": (0.05, 0.15), "TRImed": (0.05, 0.15),
 }
 SWITCH_TIME = 0.5
 RAMP = 0.01
@@ -87,6 +88,12 @@ def run(name, relative, with_muscles):
         controller.addActuator(muscle)
         controller.prescribeControlForActuator(muscle.getName(), excitation(name, muscle.getName()))
     model.addController(controller)
+    if name == "arm26_flex_extend":
+        # the shoulder held at its default 0 (a locked coordinate): with it free, the flexors
+        # swing it to -0.3 rad, where OpenSim's TRIlongglen cylinder (quadrant +x) wraps
+        # TRIlong's humeral segment in a sub-millisecond window with an 8.6 mm length jump
+        # (t = 0.2725 s), which the two integrators step across differently
+        model.updCoordinateSet().get("r_shoulder_elev").setDefaultLocked(True)
     state = model.initSystem()
     model.equilibrateMuscles(state)
 

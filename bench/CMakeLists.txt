@@ -9,3 +9,7 @@ target_link_libraries(cvode_bench PRIVATE myospace_sim myospace_warnings)
 # The plant and its integration on scalable synthetic chains (issue "Step 3" table)
 add_executable(plant_bench plant_bench.cpp)
 target_link_libraries(plant_bench PRIVATE myospace_sim myospace_warnings)
+
+# Wrap surfaces per kind and a wrapped real model with and without its wrapping (issue "Step 7")
+add_executable(wrap_bench wrap_bench.cpp)
+target_link_libraries(wrap_bench PRIVATE myospace_sim myospace_convert myospace_warnings)

@@ -22,7 +22,8 @@ using xml::Element;
 const std::vector<std::pair<const char*, JointKind>> kJointKinds = {
     {"weld", JointKind::Weld},   {"pin", JointKind::Pin},       {"slider", JointKind::Slider},
     {"universal", JointKind::Universal}, {"ball", JointKind::Ball}, {"planar", JointKind::Planar},
-    {"free", JointKind::Free},   {"custom", JointKind::Custom}};
+    {"free", JointKind::Free},   {"custom", JointKind::Custom},
+    {"scapulothoracic", JointKind::Scapulothoracic}};
 const std::vector<std::pair<const char*, MotionType>> kMotions = {
     {"rotational", MotionType::Rotational}, {"translational", MotionType::Translational},
     {"coupled", MotionType::Coupled}};
@@ -232,6 +233,23 @@ SpatialAxis readSpatialAxis(const Element& e, const Joint& joint) {
   return axis;
 }
 
+// <scapulothoracic>: the thoracic ellipsoid and the winging axis (values checked by Model)
+ScapulothoracicParameters readScapulothoracic(const Element& e) {
+  e.allowAttributes({"ellipsoid_radii", "winging_axis_origin", "winging_axis_direction"});
+  e.children({});
+  ScapulothoracicParameters p;
+  p.source = e.where();
+  p.ellipsoid_radii = e.requireVec3("ellipsoid_radii");
+  if (!(p.ellipsoid_radii.minCoeff() > 0))
+    e.fail("ellipsoid_radii = \"" + e.requireString("ellipsoid_radii") + "\" m; each must be > 0");
+  if (e.has("winging_axis_origin")) {
+    const std::vector<double> origin = e.requireNumbers("winging_axis_origin", 2);
+    p.winging_axis_origin = {origin[0], origin[1]};
+  }
+  p.winging_axis_direction = e.number("winging_axis_direction", 0.0);
+  return p;
+}
+
 Joint readJoint(const Element& e) {
   e.allowAttributes({"name", "kind", "parent", "child"});
   Joint j;
@@ -241,10 +259,12 @@ Joint readJoint(const Element& e) {
   j.parent_body = e.requireString("parent");
   j.child_body = e.requireString("child");
   const bool custom = j.kind == JointKind::Custom;
+  const bool scapulothoracic = j.kind == JointKind::Scapulothoracic;
   std::vector<Element> children =
       custom ? e.children({"frame_in_parent", "frame_in_child", "coordinate", "rotation1", "rotation2",
                            "rotation3", "translation1", "translation2", "translation3"})
-             : e.children({"frame_in_parent", "frame_in_child", "coordinate"});
+      : scapulothoracic ? e.children({"frame_in_parent", "frame_in_child", "coordinate", "scapulothoracic"})
+                        : e.children({"frame_in_parent", "frame_in_child", "coordinate"});
   j.frame_in_parent = readOptionalFrame(e, "frame_in_parent");
   j.frame_in_child = readOptionalFrame(e, "frame_in_child");
   std::vector<std::optional<MotionType>> motions;
@@ -262,6 +282,12 @@ Joint readJoint(const Element& e) {
       if (const std::optional<Element> axis = e.optionalChild(kAxisTags[a]))
         j.spatial[a] = readSpatialAxis(*axis, j);
     }
+  }
+  if (scapulothoracic) {
+    const std::optional<Element> geometry = e.optionalChild("scapulothoracic");
+    if (!geometry)
+      e.fail("a scapulothoracic joint needs a <scapulothoracic ellipsoid_radii=\"rx ry rz\"/> child");
+    j.scapulothoracic = readScapulothoracic(*geometry);
   }
   // motion: given, or fixed by the kind, or (custom) what the axes that use it do
   for (size_t i = 0; i < j.coordinates.size(); ++i) {
@@ -545,6 +571,14 @@ class Writer {
         function(axis.function);
         close();
       }
+    if (j.kind == JointKind::Scapulothoracic) {
+      const ScapulothoracicParameters& p = j.scapulothoracic;
+      open("scapulothoracic");
+      attribute("ellipsoid_radii", p.ellipsoid_radii);
+      attribute("winging_axis_origin", num(p.winging_axis_origin[0]) + " " + num(p.winging_axis_origin[1]));
+      attribute("winging_axis_direction", p.winging_axis_direction);
+      close();
+    }
     close();
   }
 

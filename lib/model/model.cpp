@@ -92,12 +92,18 @@ void checkFrame(const SourceLocation& w, const std::string& e, const std::string
 
 void checkBody(const Body& b) {
   const std::string e = element("body", b.name);
-  requirePositive(b.source, e, "mass", b.mass, " kg");
+  // mass 0 is a massless body (a frame with no inertia, as OpenSim allows); whether the
+  // assembled mass matrix stays positive definite is checked by the Skeleton
+  requireNonNegative(b.source, e, "mass", b.mass, " kg");
   requireFinite(b.source, e, "mass_center", b.mass_center);
   requireFinite(b.source, e, "inertia moments", b.inertia_moments);
   requireFinite(b.source, e, "inertia products", b.inertia_products);
   const Vec3& m = b.inertia_moments;
   const Vec3& p = b.inertia_products;
+  if (b.mass == 0 && (!m.isZero(0) || !p.isZero(0)))
+    fail(b.source, e,
+         "mass = 0 kg with inertia moments = " + quote(vec(m)) + ", products = " + quote(vec(p)) +
+             " kg m^2: a massless body has no inertia (give it mass > 0 or inertia 0 0 0)");
   for (int i = 0; i < 3; ++i)
     if (m[i] < 0)
       fail(b.source, e, "inertia moments = " + quote(vec(m)) + " kg m^2: moments must be >= 0");
@@ -138,6 +144,8 @@ std::vector<MotionType> expectedMotions(JointKind kind) {
       return {M::Rotational, M::Rotational, M::Rotational, M::Translational, M::Translational,
               M::Translational};
     case JointKind::Custom: return {};
+    case JointKind::Scapulothoracic:
+      return {M::Rotational, M::Rotational, M::Rotational, M::Rotational};
   }
   return {};
 }
@@ -227,6 +235,17 @@ void checkCustomAxes(const Joint& joint, const std::string& e) {
   }
 }
 
+// the thoracic ellipsoid and the winging axis of a scapulothoracic joint
+void checkScapulothoracic(const Joint& joint, const std::string& e) {
+  const ScapulothoracicParameters& p = joint.scapulothoracic;
+  const SourceLocation& w = p.source.file.empty() && p.source.line == 0 ? joint.source : p.source;
+  requireFinite(w, e, "ellipsoid_radii", p.ellipsoid_radii);
+  if (!(p.ellipsoid_radii.minCoeff() > 0))
+    fail(w, e, "ellipsoid_radii = " + quote(vec(p.ellipsoid_radii)) + " m; each must be > 0");
+  requireFinite(w, e, "winging_axis_origin x", p.winging_axis_origin[0], " m");
+  requireFinite(w, e, "winging_axis_origin y", p.winging_axis_origin[1], " m");
+  requireFinite(w, e, "winging_axis_direction", p.winging_axis_direction, " rad");
+}
 
 const char* familyName(MuscleFamily f) {
   switch (f) {
@@ -432,6 +451,7 @@ class Validator {
                      " joint's rotation is locked as a whole");
       }
       if (j.kind == JointKind::Custom) checkCustomAxes(j, e);
+      if (j.kind == JointKind::Scapulothoracic) checkScapulothoracic(j, e);
     }
 
   }
@@ -679,6 +699,7 @@ const char* jointKindName(JointKind kind) {
     case JointKind::Planar: return "planar";
     case JointKind::Free: return "free";
     case JointKind::Custom: return "custom";
+    case JointKind::Scapulothoracic: return "scapulothoracic";
   }
   return "unknown";
 }
@@ -693,6 +714,7 @@ int jointKindCoordinateCount(JointKind kind) {
     case JointKind::Planar: return 3;
     case JointKind::Free: return 6;
     case JointKind::Custom: return -1;
+    case JointKind::Scapulothoracic: return 4;
   }
   return -1;
 }

@@ -13,7 +13,9 @@
 ///     weld 0 coordinates; pin 1 (rotation about F's z); slider 1 (translation along F's x);
 ///     universal 2 (rotation about x, then the new y); ball 3 (quaternion q, angular
 ///     velocity u; see docs); planar 3 (rotation about z, translation along x, y);
-///     free 6 (ball + translation x, y, z); custom 1-6 (six spatial axes).
+///     free 6 (ball + translation x, y, z); custom 1-6 (six spatial axes);
+///     scapulothoracic 4 (OpenSim ScapulothoracicJoint: M slides on an ellipsoid fixed in
+///     F and wings about an axis in its tangent plane; see ScapulothoracicParameters).
 
 #include <array>
 #include <map>
@@ -38,7 +40,9 @@ struct FrameOffset {
 /// A rigid body. Inertia is about the centre of mass, in the body frame.
 struct Body {
   std::string name;
-  double mass = 0;                 ///< kg, > 0.
+  /// kg, >= 0. 0: a massless body (inertia 0), allowed where the assembled mass matrix
+  /// stays positive definite (the Skeleton checks; docs/model-format.md).
+  double mass = 0;
   Vec3 mass_center = Vec3::Zero(); ///< m, in the body frame.
   /// kg m^2 about the COM: (Ixx, Iyy, Izz) and products (Ixy, Ixz, Iyz).
   Vec3 inertia_moments = Vec3::Zero();
@@ -61,7 +65,7 @@ struct Coordinate {
   SourceLocation source;
 };
 
-enum class JointKind { Weld, Pin, Slider, Universal, Ball, Planar, Free, Custom };
+enum class JointKind { Weld, Pin, Slider, Universal, Ball, Planar, Free, Custom, Scapulothoracic };
 const char* jointKindName(JointKind kind);
 /// Number of coordinates a joint kind has (custom: -1, depends on its axes).
 int jointKindCoordinateCount(JointKind kind);
@@ -76,6 +80,21 @@ struct SpatialAxis {
   Function function = Function::linear(1.0, 0.0);
 };
 
+/// A scapulothoracic joint's geometry (OpenSim ScapulothoracicJoint). Its four rotational
+/// coordinates, in order: abduction a, elevation e, upward rotation r, winging w.
+/// With D = diag(ellipsoid_radii) and R_S = Ry(a) Rx(-e) Rz(r) (body-fixed; S is the
+/// frame that slides on the ellipsoid): S's origin is at D (R_S z) in F (on the ellipsoid
+/// centred at F's origin, semi-axes along F's x, y, z), and M is S turned by w about the
+/// winging axis: the unit axis (-sin d, cos d, 0) in S through the point (o_x, o_y, 0) of S
+/// (d = winging_axis_direction, o = winging_axis_origin). So at zero coordinates M is F
+/// shifted by (0, 0, r_z). Each coordinate's speed is its value's time derivative.
+struct ScapulothoracicParameters {
+  Vec3 ellipsoid_radii = Vec3::Ones();            ///< m, semi-axes along F's x, y, z, > 0.
+  std::array<double, 2> winging_axis_origin{0, 0}; ///< m, (x, y) in S's tangent plane.
+  double winging_axis_direction = 0;              ///< rad, about S's z, from S's y axis.
+  SourceLocation source;  ///< where these were given (the joint's when not separate)
+};
+
 struct Joint {
   std::string name;
   JointKind kind = JointKind::Pin;
@@ -86,6 +105,8 @@ struct Joint {
   std::vector<Coordinate> coordinates;
   /// Custom joints only: rotation1..3 then translation1..3.
   std::array<SpatialAxis, 6> spatial;
+  /// Scapulothoracic joints only.
+  ScapulothoracicParameters scapulothoracic;
   SourceLocation source;
 };
 

@@ -176,6 +176,14 @@ bool sameModel(const ModelData& a, const ModelData& b, std::string* first_differ
         c.field(v + ".coordinate", x.spatial[k].coordinate, y.spatial[k].coordinate);
         c.function(v + ".function", x.spatial[k].function, y.spatial[k].function);
       }
+    if (x.kind == JointKind::Scapulothoracic && y.kind == JointKind::Scapulothoracic && !c.different()) {
+      const ScapulothoracicParameters &p = x.scapulothoracic, &q = y.scapulothoracic;
+      const std::string v = w + ".scapulothoracic";
+      c.field(v + ".ellipsoid_radii", p.ellipsoid_radii, q.ellipsoid_radii);
+      c.field(v + ".winging_axis_origin[0]", p.winging_axis_origin[0], q.winging_axis_origin[0]);
+      c.field(v + ".winging_axis_origin[1]", p.winging_axis_origin[1], q.winging_axis_origin[1]);
+      c.field(v + ".winging_axis_direction", p.winging_axis_direction, q.winging_axis_direction);
+    }
   }
 
   c.count("couplers", a.couplers.size(), b.couplers.size());

@@ -51,6 +51,28 @@ scenario good "  <model file=\"$model\"/>
 [ $? -eq 0 ] && head -1 "$work/good_out.csv" | grep -q "^time,shoulder.q,shoulder.u" && [ "$(wc -l < "$work/good_out.csv")" -eq 7 ] && ok || bad "run good scenario: $(cat "$work/good.stderr")"
 "$bin" run "$work/good.xml" -o "$work/good_out.sto" --format sto -q 2> /dev/null && grep -q "^endheader" "$work/good_out.sto" && ok || bad "run --format sto"
 
+# --- wrapping (data/models/elbow_wrap.xml: the triceps wraps a cylinder of radius 0.02 m
+# about the elbow axis, so its moment arm is exactly -0.02 m while it wraps) ---
+wrapped="$root/data/models/elbow_wrap.xml"
+"$bin" inspect "$wrapped" > "$work/inspect_wrap.txt" 2>&1 && \
+  grep -q "triceps .*wraps olecranon (cylinder on humerus, quadrant -x)" "$work/inspect_wrap.txt" && \
+  grep -q "brachialis .*wraps distal_humerus (ellipsoid on humerus, hybrid, quadrant +x)" "$work/inspect_wrap.txt" && ok || \
+  bad "inspect lists wraps: $(cat "$work/inspect_wrap.txt")"
+"$bin" inspect "$wrapped" --moment-arms elbow_flexion --points 5 -o "$work/ma_wrap.csv" 2> /dev/null && \
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "triceps.moment_arm") c = i }
+           NR > 2 { d = $c + 0.02; if (d < -1e-12 || d > 1e-12) bad = 1 } END { exit !(c > 0 && !bad) }' "$work/ma_wrap.csv" && \
+  ok || bad "inspect --moment-arms on a wrapped path: $(cat "$work/ma_wrap.csv")"
+"$bin" inspect "$wrapped" --path triceps --at elbow_flexion=1 > "$work/path.txt" 2>&1 && \
+  grep -q "tangent point 1 on olecranon" "$work/path.txt" && grep -q "wrap olecranon: wraps" "$work/path.txt" && ok || \
+  bad "inspect --path: $(cat "$work/path.txt")"
+"$bin" inspect "$wrapped" --ignore-wrapping > "$work/inspect_nowrap.txt" 2> "$work/inspect_nowrap.stderr" && \
+  ! grep -q "wraps" "$work/inspect_nowrap.txt" && grep -q "wrapping over olecranon ignored" "$work/inspect_nowrap.stderr" && ok || \
+  bad "inspect --ignore-wrapping on a native model: $(cat "$work/inspect_nowrap.stderr")"
+"$bin" run "$root/data/scenarios/elbow_wrap.xml" -o "$work/elbow_wrap.csv" -q 2> "$work/elbow_wrap.stderr" && \
+  [ "$(grep -vc '^#' "$work/elbow_wrap.csv")" -eq 302 ] && ok || bad "run elbow_wrap: $(cat "$work/elbow_wrap.stderr")"
+"$bin" inspect "$wrapped" --path nobody > /dev/null 2> "$work/path_bad.stderr"
+[ $? -eq 2 ] && grep -q "nobody" "$work/path_bad.stderr" && ok || bad "inspect --path unknown muscle"
+
 # --- bad inputs ---
 scenario unknown_muscle "  <model file=\"$model\"/>
   <time end=\"0.1\"/>

@@ -202,7 +202,7 @@ const JointKindInfo kJointKinds[] = {
     {"SliderJoint", JointKind::Slider, 1},   {"UniversalJoint", JointKind::Universal, 2},
     {"BallJoint", JointKind::Ball, 3},       {"PlanarJoint", JointKind::Planar, 3},
     {"FreeJoint", JointKind::Free, 6},       {"CustomJoint", JointKind::Custom, -1},
-    {"GimbalJoint", JointKind::Custom, 3}};
+    {"GimbalJoint", JointKind::Custom, 3},   {"ScapulothoracicJoint", JointKind::Scapulothoracic, 4}};
 
 const char* const kAxisNames[6] = {"rotation1", "rotation2", "rotation3",
                                    "translation1", "translation2", "translation3"};
@@ -522,7 +522,7 @@ void OsimReader::readJoint(const OsimNode& node, const std::string& nested_child
   if (info == nullptr)
     node.fail(std::string("unsupported joint type ") + node.tag() +
               "; supported: WeldJoint, PinJoint, SliderJoint, UniversalJoint, BallJoint, PlanarJoint, "
-              "FreeJoint, CustomJoint, GimbalJoint");
+              "FreeJoint, CustomJoint, GimbalJoint, ScapulothoracicJoint");
   Joint j;
   j.name = node.name();
   j.kind = info->kind;
@@ -531,7 +531,8 @@ void OsimReader::readJoint(const OsimNode& node, const std::string& nested_child
   std::vector<OsimNode> coordinates;
   if (nested_child_body.empty()) {
     m_diag.checkChildren(node, {"socket_parent_frame", "socket_child_frame", "coordinates", "frames",
-                                "SpatialTransform", "components"});
+                                "SpatialTransform", "components", "thoracic_ellipsoid_radii_x_y_z",
+                                "scapula_winging_axis_origin", "scapula_winging_axis_direction"});
     const std::optional<OsimNode> parent = node.child("socket_parent_frame");
     const std::optional<OsimNode> child = node.child("socket_child_frame");
     if (!parent) node.fail("missing property <socket_parent_frame>");
@@ -545,7 +546,9 @@ void OsimReader::readJoint(const OsimNode& node, const std::string& nested_child
     if (const std::optional<OsimNode> c = node.child("coordinates")) coordinates = c->children();
   } else {
     m_diag.checkChildren(node, {"parent_body", "location_in_parent", "orientation_in_parent", "location",
-                                "orientation", "CoordinateSet", "reverse", "SpatialTransform"});
+                                "orientation", "CoordinateSet", "reverse", "SpatialTransform",
+                                "thoracic_ellipsoid_radii_x_y_z", "scapula_winging_axis_origin",
+                                "scapula_winging_axis_direction"});
     const std::optional<OsimNode> parent = node.child("parent_body");
     if (!parent) node.fail("missing property <parent_body>");
     j.parent_body = resolveFrame(parent->text(), "/", *parent).body;
@@ -574,6 +577,8 @@ void OsimReader::readJoint(const OsimNode& node, const std::string& nested_child
     const std::optional<OsimNode> transform = node.child("SpatialTransform");
     if (!transform) node.fail("a CustomJoint needs a <SpatialTransform>");
     readSpatialTransform(node, *transform, j);
+  } else if (j.kind == JointKind::Scapulothoracic) {
+    readScapulothoracic(node, coordinates, j);
   }
   // motion types: fixed by the kind, or (custom) from the axes that use the coordinate
   for (size_t i = 0; i < j.coordinates.size(); ++i) {
@@ -628,6 +633,41 @@ void OsimReader::readCoordinates(const OsimNode& joint, Joint& j, const std::vec
     if (c.flag("restraint_active", false))
       m_diag.unrepresentable(c, "restraint functions (restraint_active = true) are not represented");
     j.coordinates.push_back(std::move(coordinate));
+  }
+}
+
+// ScapulothoracicJoint: its properties (OpenSim's defaults: radii NaN, so required;
+// winging origin 0 0 and direction 0), and the first three coordinates' speeds turned into
+// angle rates (OpenSim's speeds there are the angular velocity of its Ellipsoid mobilizer)
+void OsimReader::readScapulothoracic(const OsimNode& node, const std::vector<OsimNode>& coordinates, Joint& j) {
+  ScapulothoracicParameters& p = j.scapulothoracic;
+  const std::optional<OsimNode> radii = node.child("thoracic_ellipsoid_radii_x_y_z");
+  if (!radii) node.fail("missing property <thoracic_ellipsoid_radii_x_y_z> (OpenSim's default is NaN)");
+  p.ellipsoid_radii = node.vec3("thoracic_ellipsoid_radii_x_y_z", Vec3::Zero());
+  p.source = radii->where();
+  if (!(p.ellipsoid_radii.minCoeff() > 0))
+    radii->fail("thoracic_ellipsoid_radii_x_y_z = " + vecText(p.ellipsoid_radii) + "; each radius must be > 0");
+  if (node.has("scapula_winging_axis_origin")) {
+    const std::vector<double> origin = node.numbers("scapula_winging_axis_origin", 2);
+    p.winging_axis_origin = {origin[0], origin[1]};
+  }
+  p.winging_axis_direction = node.number("scapula_winging_axis_direction", 0.0);
+  // OpenSim: w (in its ellipsoid frame) = [x, Rx(a) y, Rx(a) Ry(e) z] (da, de, dr)
+  const Vec3 w(j.coordinates[0].default_speed, j.coordinates[1].default_speed, j.coordinates[2].default_speed);
+  if (!w.isZero(0)) {
+    const double a = j.coordinates[0].default_value, e = j.coordinates[1].default_value;
+    Eigen::Matrix3d axes;
+    axes.col(0) = Vec3::UnitX();
+    axes.col(1) = Vec3(0, std::cos(a), std::sin(a));
+    axes.col(2) = Vec3(std::sin(e), -std::sin(a) * std::cos(e), std::cos(a) * std::cos(e));
+    if (std::abs(std::cos(e)) < 1e-9)
+      OsimNode(coordinates[1]).fail("default_speed_value of a ScapulothoracicJoint at elevation +-pi/2: the "
+                                    "angular velocity has no unique angle rates");
+    const Vec3 rates = axes.colPivHouseholderQr().solve(w);
+    for (int k = 0; k < 3; ++k) j.coordinates[k].default_speed = rates[k];
+    m_diag.note(node, "default_speed_value of the first three coordinates (OpenSim: angular velocity " +
+                          vecText(w) + " rad/s of the ellipsoid mobilizer) converted to angle rates " +
+                          vecText(rates) + " rad/s");
   }
 }
 

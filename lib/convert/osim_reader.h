@@ -59,6 +59,7 @@ class OsimReader {
   void readJoint(const OsimNode& joint, const std::string& nested_child_body);
   void readCoordinates(const OsimNode& joint, Joint& j, const std::vector<OsimNode>& coordinates);
   void readSpatialTransform(const OsimNode& joint, const OsimNode& transform, Joint& j);
+  void readScapulothoracic(const OsimNode& joint, const std::vector<OsimNode>& coordinates, Joint& j);
   void readConstraint(const OsimNode& constraint);
   void readMarker(const OsimNode& marker);
   void readForces(const OsimNode& model);  // osim_muscle.cpp

@@ -10,6 +10,8 @@ myospace_module(skeleton
     wrap_torus.cpp
     muscle_torques.cpp
     skeleton_build.cpp
+    mass_matrix_check.cpp
     simbody_function.cpp
     spatial_transform_mobilizer.cpp
+    scapulothoracic_mobilizer.cpp
   DEPS myospace_model SimTKsimbody SimTKmath SimTKcommon)

@@ -32,7 +32,12 @@ SimTK::Vec3 toSimTK(const Vec3& v) { return SimTK::Vec3(v[0], v[1], v[2]); }
 // ---- construction and state ----
 
 Skeleton::Skeleton(const Model& model, const std::vector<CoordinatePrescription>& prescriptions)
-    : m_impl(std::make_unique<Impl>(model, prescriptions)) {}
+    : m_impl(std::make_unique<Impl>(model, prescriptions)) {
+  // massless bodies are allowed where A stays positive definite; refuse the model before
+  // any integration when it is not (Simbody would return non-finite accelerations)
+  if (const std::optional<MassMatrixSingularity> singular = findMassMatrixSingularity())
+    throw massMatrixInputError(m_impl->model, *singular);
+}
 Skeleton::~Skeleton() = default;
 
 const Model& Skeleton::model() const { return m_impl->model; }

@@ -42,6 +42,8 @@
 /// thread-safe; two Skeletons never affect each other.
 
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "common/math.h"
@@ -73,6 +75,27 @@ struct CoordinatePrescription {
   SourceLocation source;  ///< where it was asked for (messages)
 };
 
+/// Why the mass matrix A(q) is singular (Skeleton::findMassMatrixSingularity()).
+struct MassMatrixSingularity {
+  /// Bodies (model body indices, parent before child) that a motion of no kinetic energy
+  /// moves: massless bodies with no body of mass further out, or whose joint has freedom
+  /// that no body of mass further out takes up; bodies of mass but no inertia that spin
+  /// about their centre of mass. Empty when the singular motion moves no body at all (a
+  /// custom joint whose spatial functions have zero slope at this pose).
+  std::vector<int> bodies;
+  /// Model coordinate indices that such motions move.
+  std::vector<int> coordinates;
+  /// Smallest eigenvalue of the Jacobi-scaled A (unit diagonal; 0 for a zero diagonal).
+  double smallest_scaled_eigenvalue = 0;
+  /// The explanation naming the bodies, their joints and the coordinates, for messages.
+  std::string description;
+};
+
+/// A is taken as singular when the smallest eigenvalue of D^-1/2 A D^-1/2 (D = diag A)
+/// is at most this (or a diagonal entry is 0): the coordinates are dependent to
+/// round-off, whatever their units.
+constexpr double kMassMatrixSingularityTolerance = 1e-10;
+
 class Skeleton {
  public:
   /// Builds the Simbody system: bodies, mobilizers (custom joints as function-based
@@ -81,6 +104,10 @@ class Skeleton {
   /// `prescriptions` drive coordinates as functions of time (see CoordinatePrescription).
   /// @throws InputError also for a prescription on a locked, coupled-dependent or
   ///   non-scalar coordinate.
+  /// @throws InputError also when the mass matrix at the default pose is not positive
+  ///   definite (massless bodies at the end of a chain, or whose joint's freedom no body
+  ///   of mass further out takes up): the message names the bodies (at the file:line of
+  ///   the first) and coordinates; see findMassMatrixSingularity().
   explicit Skeleton(const Model& model, const std::vector<CoordinatePrescription>& prescriptions = {});
   ~Skeleton();
   Skeleton(const Skeleton&) = delete;
@@ -123,6 +150,12 @@ class Skeleton {
   // ---- dynamics at the working state (all in u space) ----
   /// A(q), nu x nu, symmetric positive definite.
   void calcMassMatrix(MatrixX& A) const;
+  /// Checks that A(q) at the working state is positive definite (see
+  /// kMassMatrixSingularityTolerance); if not, returns the bodies and coordinates of
+  /// the motions with no kinetic energy. Simbody's forward dynamics inverts A's
+  /// per-joint blocks and returns non-finite (or meaningless) accelerations when A is
+  /// singular. Allocates: for checks and failure messages, not per step.
+  std::optional<MassMatrixSingularity> findMassMatrixSingularity() const;
   /// b(q, u): Coriolis and centrifugal generalized forces.
   void calcCoriolis(VectorX& b) const;
   /// g(q): generalized gravity load.

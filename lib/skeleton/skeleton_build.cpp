@@ -7,7 +7,9 @@
 /// planar -> Planar, free -> Free, custom -> SpatialTransformMobilizer, a
 /// MobilizedBody::Custom (OpenSim CustomJoint: the six spatial axes rotation1..3,
 /// translation1..3; the joint's coordinates are its mobilities in Joint::coordinates
-/// order; see spatial_transform_mobilizer.h for why not Simbody's FunctionBased).
+/// order; see spatial_transform_mobilizer.h for why not Simbody's FunctionBased),
+/// scapulothoracic -> ScapulothoracicMobilizer, a MobilizedBody::Custom with the four
+/// coordinates as its q = u (OpenSim's Ellipsoid + Pin + Weld chain in one mobilizer).
 /// Couplers are Constraint::CoordinateCoupler with
 /// c = q_dependent - f(q_independent) (OpenSim CoordinateCouplerConstraint), welds
 /// Constraint::Weld, points Constraint::Ball. A locked coordinate is held at its default
@@ -25,6 +27,7 @@
 
 #include "common/error.h"
 #include "skeleton/simbody_function.h"
+#include "skeleton/scapulothoracic_mobilizer.h"
 #include "skeleton/spatial_transform_mobilizer.h"
 #include "skeleton/skeleton_impl.h"
 
@@ -123,6 +126,24 @@ SimTK::MobilizedBodyIndex addCustomMobilizer(SimTK::SimbodyMatterSubsystem& matt
   return index;
 }
 
+/// A scapulothoracic joint's mobilizer (its coordinates in order are the mobilities).
+SimTK::MobilizedBodyIndex addScapulothoracicMobilizer(SimTK::SimbodyMatterSubsystem& matter,
+                                                      const Joint& joint,
+                                                      SimTK::MobilizedBody& parent_mobod,
+                                                      const SimTK::Transform& X_PF,
+                                                      const SimTK::Body::Rigid& body_info,
+                                                      const SimTK::Transform& X_BM) {
+  const ScapulothoracicParameters& p = joint.scapulothoracic;
+  auto* mobilizer = new ScapulothoracicMobilizer(  // owned by Simbody
+      matter, toSimTK(p.ellipsoid_radii),
+      SimTK::Vec2(p.winging_axis_origin[0], p.winging_axis_origin[1]), p.winging_axis_direction);
+  const SimTK::MobilizedBodyIndex index =
+      SimTK::MobilizedBody::Custom(parent_mobod, mobilizer, X_PF, body_info, X_BM)
+          .getMobilizedBodyIndex();
+  mobilizer->setMobilizedBodyIndex(index);
+  return index;
+}
+
 }  // namespace
 
 Skeleton::Impl::Impl(const Model& model_in, const std::vector<CoordinatePrescription>& prescriptions)
@@ -178,6 +199,9 @@ SimTK::MobilizedBodyIndex Skeleton::Impl::addMobilizer(const Joint& joint,
       break;
     case JointKind::Custom:
       index = addCustomMobilizer(matter, joint, parent_mobod, X_PF, body_info, X_BM);
+      break;
+    case JointKind::Scapulothoracic:
+      index = addScapulothoracicMobilizer(matter, joint, parent_mobod, X_PF, body_info, X_BM);
       break;
   }
   return index;

@@ -108,4 +108,9 @@ struct Skeleton::Impl {
   }
 };
 
+/// The InputError of a mass matrix that is singular at the default pose: at the first
+/// body responsible (else the first coordinate), with the singularity's description
+/// (mass_matrix_check.cpp).
+InputError massMatrixInputError(const Model& model, const MassMatrixSingularity& singularity);
+
 }  // namespace myospace

@@ -1,5 +1,7 @@
 # Skeleton tests. One myospace_test() per test program; keep this a simple list.
 myospace_test(skeleton_test SOURCES skeleton_test.cpp DEPS myospace_skeleton)
+# The scapulothoracic mobilizer: differences, energy, OpenSim's Ellipsoid-Pin-Weld chain.
+myospace_test(test_scapulothoracic SOURCES scapulothoracic_test.cpp DEPS myospace_skeleton)
 
 # CVODE and Simbody in one binary. The link rule of DESIGN.md: Simbody's libSimTKmath
 # exports an old copy of SUNDIALS' C API under the same names, so the static CVODE comes

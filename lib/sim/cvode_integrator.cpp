@@ -319,6 +319,13 @@ int CvodeIntegrator::Impl::rhs(realtype t, N_Vector y, N_Vector ydot, void* data
   }
   if (status == OdeStatus::Unrecoverable && std::isnan(self->unrecoverable_rhs_time))
     self->unrecoverable_rhs_time = t;
+  if (status == OdeStatus::Recoverable && self->nonfinite_component < 0)
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(ydot_map[i])) {  // the system's own finiteness check: keep the cause
+        self->nonfinite_component = i;
+        self->nonfinite_time = t;
+        break;
+      }
   if (status != OdeStatus::Ok) return toCvodeStatus(status);
   // a non-finite derivative is a recoverable failure: CVODE retries with a smaller step
   for (int i = 0; i < n; ++i)
@@ -468,6 +475,13 @@ void CvodeIntegrator::Impl::fail(int flag, double t_fail) {
   if (nonfinite_component >= 0)
     message += "; f(t, y) was not finite in " + system.getComponentName(nonfinite_component) +
                " at t = " + detail::formatNumber(nonfinite_time) + " s";
+  // the system's own explanation (e.g. a singular mass matrix), at the last good state
+  try {
+    const std::string diagnosis = system.diagnoseFailure(t_fail, state);
+    if (!diagnosis.empty()) message += "; " + diagnosis;
+  } catch (const std::exception& error) {
+    message += "; diagnosing the failure failed: " + std::string(error.what());
+  }
 
   // the components with the largest weighted local error: the ones failing the step
   if (CVodeGetEstLocalErrors(cvode, errors_vector) >= 0 &&

@@ -99,6 +99,10 @@ class OdeSystem {
   /// Human-readable name of state component i for error messages and outputs, e.g.
   /// "r_elbow_flex.q" or "BIClong.fiber_length". Default "y[i]".
   virtual std::string getComponentName(int i) const;
+  /// What the system finds wrong at (t, y) or at the evaluations that failed (e.g. a
+  /// singular mass matrix, naming the bodies), for the integrator's failure message;
+  /// empty (default) when it knows nothing. Called once, when the integration fails.
+  virtual std::string diagnoseFailure(double /*t*/, const ConstVectorRef& /*y*/) { return std::string(); }
 
   /// Per-component absolute tolerances the system prefers (size n, units of each
   /// component), or an empty vector (default) to use the integrator's scalar one. The

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "muscle/contraction_dynamics.h"
 #include "muscle/stiff_tendon.h"
@@ -26,6 +28,12 @@ std::vector<std::string> muscleNames(const Model& model) {
 double increment(double value, double scale) {
   static const double kSqrtEps = std::sqrt(std::numeric_limits<double>::epsilon());
   return kSqrtEps * std::max(std::abs(value), scale);
+}
+
+std::string singularMassMatrixMessage(double t, const MassMatrixSingularity& s) {
+  return "at t = " + detail::formatNumber(t) + " s the mass matrix is not positive definite " +
+         "(smallest unit-diagonal-scaled eigenvalue " + detail::formatNumber(s.smallest_scaled_eigenvalue) +
+         "): " + s.description;
 }
 
 }  // namespace
@@ -227,8 +235,28 @@ void MusculoskeletalPlant::finishDerivative(VectorRef ydot) {
 OdeStatus MusculoskeletalPlant::calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) {
   computeDerivative(t, y, ydot);
   for (int i = 0; i < ydot.size(); ++i)
-    if (!std::isfinite(ydot[i])) return OdeStatus::Recoverable;
+    if (!std::isfinite(ydot[i])) {
+      // a singular mass matrix (massless bodies) gives non-finite accelerations: keep why,
+      // once, for the failure message (CVODE may still recover with a smaller step)
+      if (m_singular_mass_matrix.empty())
+        if (const std::optional<MassMatrixSingularity> s = m_skeleton->findMassMatrixSingularity())
+          m_singular_mass_matrix = singularMassMatrixMessage(t, *s);
+      return OdeStatus::Recoverable;
+    }
   return OdeStatus::Ok;
+}
+
+std::string MusculoskeletalPlant::diagnoseFailure(double t, const ConstVectorRef& y) {
+  if (!m_singular_mass_matrix.empty()) return m_singular_mass_matrix;
+  const PlantLayout& L = m_layout;
+  m_q = y.segment(L.q_begin(), L.nq);
+  m_u = y.segment(L.u_begin(), L.nu);
+  if (!m_q.allFinite() || !m_u.allFinite()) return std::string();
+  m_skeleton->setTime(t);
+  m_skeleton->setState(m_q, m_u);
+  if (const std::optional<MassMatrixSingularity> s = m_skeleton->findMassMatrixSingularity())
+    return singularMassMatrixMessage(t, *s);
+  return std::string();
 }
 
 std::string MusculoskeletalPlant::getComponentName(int i) const {

@@ -104,6 +104,9 @@ class MusculoskeletalPlant : public OdeSystem {
   int size() const override { return m_layout.size(); }
   OdeStatus calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) override;
   std::string getComponentName(int i) const override;
+  /// A singular mass matrix met at a non-finite evaluation, else checked at (t, y): the
+  /// time, the bodies and the coordinates (Skeleton::findMassMatrixSingularity()).
+  std::string diagnoseFailure(double t, const ConstVectorRef& y) override;
   VectorX getAbsoluteTolerances() const override { return m_atol_scale; }
   bool hasProjection() const override { return m_needs_projection; }
   OdeStatus project(double t, const ConstVectorRef& y, VectorRef correction, double tolerance,
@@ -160,6 +163,8 @@ class MusculoskeletalPlant : public OdeSystem {
   VectorX m_y_perturbed, m_f_perturbed, m_unit_torque, m_udot0, m_column;
   MatrixX m_accel_gain;  // G = d u' / d Gamma
   long m_jacobian_rhs_evaluations = 0;
+  // a singular mass matrix met at a non-finite derivative (first one): for diagnoseFailure()
+  std::string m_singular_mass_matrix;
   // per q and per u index: the muscles whose path depends on it (all, for quaternions)
   std::vector<std::vector<int>> m_muscles_of_q, m_muscles_of_u;
   MuscleSetOutputs m_out_base;

@@ -136,8 +136,8 @@ std::optional<MassMatrixSingularity> Skeleton::findMassMatrixSingularity() const
   if (all_massless) text = "every body is massless (the model has no inertia at all); ";
   if (result.bodies.empty()) {
     text += "coordinates " + coordinates +
-            " can change without moving any body (a custom joint whose spatial functions all have zero "
-            "slope here)";
+            " can change without moving any body (at this pose a joint's coordinates are dependent: e.g. "
+            "custom-joint functions of zero slope, or Euler angles at gimbal lock)";
     return result;
   }
   text += "coordinates " + coordinates + " can move ";

@@ -58,18 +58,43 @@ struct LoadedScenario {
 // the scenario and its model; an OpenSim model's default activations become the initial
 // activations of the muscles the scenario leaves unset, so the run starts from OpenSim's
 // default state (a scenario otherwise starts each muscle at its excitation)
+// Removes the named wrap objects and the path wraps that use them (attribute
+// drop_wrap_objects: a reference made on a model modified the same way).
+void dropWrapObjects(const Attributes& a, ModelData& data) {
+  for (const std::string& name : a.words("drop_wrap_objects", {})) {
+    auto& objects = data.wrap_objects;
+    const auto it = std::find_if(objects.begin(), objects.end(), [&](const WrapObject& o) { return o.name == name; });
+    if (it == objects.end()) a.fail("drop_wrap_objects: \"" + name + "\" is not a wrap object of the model");
+    objects.erase(it);
+    for (Muscle& m : data.muscles) {
+      auto& wraps = m.path.wraps;
+      wraps.erase(std::remove_if(wraps.begin(), wraps.end(), [&](const PathWrap& w) { return w.wrap_object == name; }),
+                  wraps.end());
+    }
+  }
+}
+
 LoadedScenario loadScenario(const Attributes& a, const std::string& root) {
   const std::string path = resolveCasePath(a.requireString("scenario"), root);
   Scenario scenario = readScenarioXml(path);
   ConvertOptions options;
-  options.ignore_wrapping = a.has("ignore_wrapping") && a.requireWord("ignore_wrapping", {"true", "false"}) == "true";
+  options.ignore_wrapping = scenario.model_ignore_wrapping ||
+                            (a.has("ignore_wrapping") && a.requireWord("ignore_wrapping", {"true", "false"}) == "true");
+  options.lenient = scenario.model_lenient;
   if (!endsWith(scenario.model_file, ".osim")) {
-    Model model = loadModelFiles({scenario.model_file}, options);
+    if (!a.has("drop_wrap_objects")) {
+      Model model = loadModelFiles({scenario.model_file}, options);
+      return {std::move(scenario), std::move(model), 0};
+    }
+    ModelData data = loadModelFiles({scenario.model_file}, options).data();
+    dropWrapObjects(a, data);
+    Model model(std::move(data));
     return {std::move(scenario), std::move(model), 0};
   }
   ConversionReport report;
   OsimInitialState initial;
   ModelData data = convertOsim(scenario.model_file, options, &report, &initial);
+  dropWrapObjects(a, data);
   int taken = 0;
   for (const auto& [muscle, activation] : initial.activations)
     if (scenario.initial_activations.emplace(muscle, activation).second) ++taken;
@@ -93,7 +118,7 @@ Trajectory runToCompletion(const Model& model, const Scenario& scenario, RunStat
 
 ComputationResult computeForwardSimulation(const ValidationCase& c, const std::string& root) {
   const Attributes& a = c.computation;
-  a.allow({"kind", "scenario", "ignore_wrapping", "columns", "reference_columns", "output_rate"});
+  a.allow({"kind", "scenario", "ignore_wrapping", "drop_wrap_objects", "columns", "reference_columns", "output_rate"});
   LoadedScenario loaded = loadScenario(a, root);
   const Table reference = readTable(requireReferenceFile(c));
   const int time_col = reference.findColumn("time");

@@ -26,3 +26,7 @@ myospace_test(test_wrap_geometry SOURCES wrap_cylinder_test.cpp wrap_sphere_test
 # Wrapped muscle paths: the wrap loop, closed forms, the Jacobian against differences.
 myospace_test(test_muscle_wrap SOURCES muscle_wrap_test.cpp ../support/allocation_counter.cpp
               DEPS myospace_validate myospace_skeleton)
+
+# Massless bodies: dynamics against lumped chains and closed forms, singular mass matrices
+# refused at construction and diagnosed in simulation (myospace_sim first: link order).
+myospace_test(test_massless_bodies SOURCES massless_body_test.cpp DEPS myospace_sim myospace_io)

@@ -54,6 +54,12 @@ const char* kPulleyModel = R"(<?xml version="1.0"?>
       <frame position="0.025 -0.04 -0.01"/>
     </wrap_object>
     <wrap_object name="off" body="ground" kind="cylinder" dimensions="0.02 0.1 0" active="false"/>
+    <wrap_object name="left" body="ground" kind="cylinder" dimensions="0.01 0.1 0" quadrant="-y">
+      <frame position="-0.05 -0.5 0"/>
+    </wrap_object>
+    <wrap_object name="right" body="ground" kind="cylinder" dimensions="0.01 0.1 0" quadrant="-y">
+      <frame position="0.05 -0.5 0"/>
+    </wrap_object>
   </wrap_objects>
   <muscles>
     <muscle name="over" family="millard2012" max_isometric_force="100" optimal_fiber_length="0.1"
@@ -79,6 +85,15 @@ const char* kPulleyModel = R"(<?xml version="1.0"?>
         <fixed_point body="ground" location="0 0.25 0"/>
         <fixed_point body="arm" location="0 -0.2 0"/>
         <wrap object="off"/>
+      </path>
+    </muscle>
+    <muscle name="belt" family="millard2012" max_isometric_force="100" optimal_fiber_length="0.1"
+            tendon_slack_length="0.2">
+      <path>
+        <fixed_point body="ground" location="-0.1 -0.45 0"/>
+        <fixed_point body="arm" location="0.1 -0.45 0"/>
+        <wrap object="left"/>
+        <wrap object="right"/>
       </path>
     </muscle>
     <muscle name="sphere3d" family="millard2012" max_isometric_force="100" optimal_fiber_length="0.1"
@@ -173,6 +188,32 @@ TEST_CASE("a wrap's range limits the segments it may wrap; an inactive surface n
   CHECK(std::abs(rig.paths.getLengths()[ranged] - straight) < 1e-12);
   CHECK(rig.paths.getNumPathNodes(inactive) == 2);
   CHECK(std::abs(rig.paths.getLengths()[inactive] - 0.45) < 1e-12);
+}
+
+TEST_CASE("a belt under two cylinders: the wrap loop converges to the common tangent", "[wrap][path]") {
+  // ends 5 cm above two cylinders (r = 1 cm, centres 10 cm apart) that may be wrapped only
+  // on their lower side (-y): the shortest path goes down to the left cylinder, along the
+  // common tangent under both, and up. Closed form per side: tangent sqrt(d^2 - r^2) and
+  // arc r (pi/2 + beta - acos(r/d)), d the end's distance to its centre, beta the angle of
+  // the end above the horizontal through the centre; plus the 10 cm bottom segment.
+  Rig rig;
+  const int belt = rig.model.findMuscleIndex("belt");
+  rig.set(rig.at("theta", 0.0));
+  const double r = 0.01, dx = 0.05, dy = 0.05;
+  const double d = std::hypot(dx, dy), beta = std::atan2(dy, dx);
+  const double side = std::sqrt(d * d - r * r) + r * (kPi / 2 + beta - std::acos(r / d));
+  const double exact = 2 * side + 0.1;
+  REQUIRE(rig.paths.getNumPathNodes(belt) == 6);
+  CHECK(rig.paths.getWrapGeometry(belt, 0).wraps());
+  CHECK(rig.paths.getWrapGeometry(belt, 1).wraps());
+  // OpenSim's loop stops once a pass changes the length by less than 0.5 mm; here it
+  // converges geometrically, so the remaining error is well below that
+  const double error = std::abs(rig.paths.getLengths()[belt] - exact);
+  INFO("length " << rig.paths.getLengths()[belt] << " closed form " << exact);
+  CHECK(error < kWrapLoopLengthTolerance);
+  // the middle segment runs along the bottoms of the cylinders (y = -0.51)
+  CHECK(std::abs(rig.paths.getPathNode(belt, 2).y() + 0.51) < 1e-3);
+  CHECK(std::abs(rig.paths.getPathNode(belt, 3).y() + 0.51) < 1e-3);
 }
 
 TEST_CASE("the wrapped muscle Jacobian is dl/dq for geodesic surfaces, and l_dot = L u", "[wrap][path]") {

@@ -22,6 +22,16 @@ Further runs, same settings unless said:
                        TRIlongglen cylinder (quadrant +x) wraps TRIlong's humeral segment
                        for a fraction of a millisecond with an 8.6 mm jump in length
                        (t = 0.2725 s), which two integrators step across differently.
+    rajagopal2016_exact  the same with both knees locked at 0 and the gastrocnemii wrapping
+                       only their shank cylinders (Gastroc_at_condyles_r/l removed), where
+                       OpenSim 4.6 is exact: with two wraps in contact at once it measures
+                       the gastrocnemii with stale tangent points (docs/model-format.md),
+                       and its walker_knee (one coordinate driving three rotations and
+                       translations, Simbody's FunctionBased mobilizer) has wrong
+                       velocity-dependent accelerations (measured: knee acceleration
+                       -0.512 rad/s^2 in OpenSim against +0.515 in ours at -6 rad/s with the
+                       muscles made negligible; OpenSim's energy drifts by 5e-3 J in 0.05 s,
+                       ours by 8e-7 J).
     rajagopal2016      Rajagopal2016 (39 coordinates, 80 muscles, free pelvis, no ground
                        contact) for 0.5 s, every muscle 0.5; its CoordinateActuators get no
                        controller, so their control is 0.
@@ -49,11 +59,16 @@ MODELS = {
     "arm26": ("Arm26/arm26.osim", True),
     "arm26_flex_extend": ("Arm26/arm26.osim", True),
     "rajagopal2016": ("Rajagopal2016/Rajagopal2016.osim", True),
+    "rajagopal2016_exact": ("Rajagopal2016/Rajagopal2016.osim", True),
 }
+# rajagopal2016_exact: the wrap objects removed (with the PathWraps that use them) and the
+# coordinates locked, so that OpenSim 4.6's run is exact (see the docstring)
+DROPPED_WRAP_OBJECTS = {"rajagopal2016_exact": ("Gastroc_at_condyles_r", "Gastroc_at_condyles_l")}
+LOCKED = {"rajagopal2016_exact": ("knee_angle_r", "knee_angle_l")}
 EXCITATION = 0.5
 END_TIME = 1.0
 # name: end time (s), where it is not END_TIME
-END_TIMES = {"rajagopal2016": 0.5}
+END_TIMES = {"rajagopal2016": 0.5, "rajagopal2016_exact": 0.5}
 # arm26_flex_extend: (first-phase level, second-phase level) per muscle; switch and ramp (s)
 FLEX_EXTEND = {
     "BIClong": (0.3, 0.05), "BICshort": (0.3, 0.05), "BRA": (0.3, 0.05),
@@ -88,6 +103,14 @@ def run(name, relative, with_muscles):
         controller.addActuator(muscle)
         controller.prescribeControlForActuator(muscle.getName(), excitation(name, muscle.getName()))
     model.addController(controller)
+    for wrap_object in DROPPED_WRAP_OBJECTS.get(name, ()):
+        for i in range(muscles.getSize()):
+            wraps = muscles.get(i).updGeometryPath().updWrapSet()
+            for k in reversed(range(wraps.getSize())):
+                if wraps.get(k).get_wrap_object() == wrap_object:
+                    wraps.remove(k)
+    for coordinate in LOCKED.get(name, ()):
+        model.updCoordinateSet().get(coordinate).setDefaultLocked(True)
     if name == "arm26_flex_extend":
         # the shoulder held at its default 0 (a locked coordinate): with it free, the flexors
         # swing it to -0.3 rad, where OpenSim's TRIlongglen cylinder (quadrant +x) wraps

@@ -1,0 +1,11 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<validation_case version="1" title="Rajagopal2016 unmodified (knees free, two-wrap gastrocnemii) against OpenSim 4.6 (report)"
+    description="OpenSim's Rajagopal2016 as shipped, every muscle at 0.5 for 0.5 s from OpenSim's default state, falling freely. Reported, not judged: here OpenSim 4.6 is not exact. Its gastrocnemii wrap two cylinders at once and it measures them with stale tangent points (gasmed_r at t = 0: 0.456713 m in OpenSim, shorter than its own single-wrap path, 0.461554 m; ours 0.462939 m; tendon force 93 N against 201 N), and its walker_knee (one coordinate driving three rotations and two translations through Simbody's FunctionBased mobilizer) has wrong velocity-dependent accelerations (at -6 rad/s with the muscles made negligible: knee acceleration -0.512 rad/s^2 in OpenSim, +0.515 in ours; OpenSim's energy drifts by 5e-3 J in 0.05 s, ours by 8e-7 J). Case forward_rajagopal2016_rotations removes both causes and agrees within 1e-5 rad.">
+  <computation kind="forward_simulation" scenario="validation/scenarios/rajagopal2016_constant_excitation.xml"
+      columns="pelvis_tilt.q pelvis_list.q pelvis_rotation.q hip_flexion_r.q hip_adduction_r.q hip_rotation_r.q knee_angle_r.q knee_angle_r_beta.q ankle_angle_r.q subtalar_angle_r.q mtp_angle_r.q hip_flexion_l.q hip_adduction_l.q hip_rotation_l.q knee_angle_l.q knee_angle_l_beta.q ankle_angle_l.q subtalar_angle_l.q mtp_angle_l.q lumbar_extension.q lumbar_bending.q lumbar_rotation.q arm_flex_r.q arm_add_r.q arm_rot_r.q elbow_flex_r.q pro_sup_r.q wrist_flex_r.q wrist_dev_r.q arm_flex_l.q arm_add_l.q arm_rot_l.q elbow_flex_l.q pro_sup_l.q wrist_flex_l.q wrist_dev_l.q"/>
+  <reference label="OpenSim 4.6" file="validation/reference/opensim46_forward_rajagopal2016.csv"
+      source="OpenSim 4.6 (PyPI opensim==4.6): validation/reference/generate_osim_forward.py rajagopal2016, PrescribedController with constant excitation 0.5, Manager with Runge-Kutta-Merson at accuracy 1e-8, 100 Hz output"
+      details="10 significant digits"/>
+  <metric kind="max_abs" mode="report_only"
+      reason="report only: OpenSim 4.6 is not exact for this model (see the description)"/>
+</validation_case>

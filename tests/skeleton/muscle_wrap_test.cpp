@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "convert/convert.h"
 #include "io/model_xml.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/skeleton.h"
@@ -271,4 +272,69 @@ TEST_CASE("wrapped path updates allocate nothing beyond the Skeleton queries the
   const std::size_t update_start = test::allocationCount();
   rig.paths.update();
   CHECK(test::allocationCount() - update_start == skeleton_allocations);
+}
+
+// the body a wrap object is fixed on
+std::string wrapObjectBody(const Model& model, const std::string& name) {
+  for (const WrapObject& o : model.data().wrap_objects)
+    if (o.name == name) return o.body;
+  FAIL("no wrap object " << name);
+  return {};
+}
+
+TEST_CASE("wrapped muscle torques equal the generalized forces of the tension along the wrapped path (arm26)",
+          "[wrap][path]") {
+  // An independent computation of -L^T f: the tension applied as point forces at the path's
+  // nodes (tangent points fixed on their surface's body, as OpenSim's force directions),
+  // through Simbody's own J^T. Every wrapping muscle of arm26 (cylinders, ellipsoids, and
+  // TRIlong over three surfaces), at poses where each kind is in contact.
+  MYO_REQUIRE_SHARED("models/opensim/Arm26/arm26.osim");
+  const Model model = loadModelFiles({test::sharedPath("models/opensim/Arm26/arm26.osim")});
+  Skeleton skeleton(model);
+  MusclePaths paths(skeleton);
+  const int shoulder = skeleton.coordinateQIndex(model.findCoordinateIndex("r_shoulder_elev"));
+  const int elbow = skeleton.coordinateQIndex(model.findCoordinateIndex("r_elbow_flex"));
+  int wrapped_poses = 0;
+  for (double shoulder_value : {-0.3, 0.0, 0.8, 1.5708}) {
+    for (double elbow_value : {0.1, 1.2, 2.2}) {
+      VectorX q = skeleton.defaultQ();
+      q[shoulder] = shoulder_value;
+      q[elbow] = elbow_value;
+      skeleton.setState(q, VectorX::Zero(skeleton.nu()));
+      paths.updatePositions();
+      for (int m = 0; m < paths.numMuscles(); ++m) {
+        if (!paths.hasWraps(m)) continue;
+        const int n = paths.getNumPathNodes(m);
+        std::vector<int> bodies(n);
+        for (int k = 0, active = 0; k < n; ++k) {
+          const int w = paths.getPathNodeWrap(m, k);
+          const Muscle& muscle = model.muscles()[m];
+          bodies[k] = model.findBodyIndex(w >= 0 ? wrapObjectBody(model, muscle.path.wraps[w].wrap_object)
+                                                 : muscle.path.points[paths.getActivePointIndex(m, active++)].body);
+        }
+        std::vector<PointForce> forces;
+        for (int k = 0; k + 1 < n; ++k) {
+          if (bodies[k] == bodies[k + 1]) continue;  // internal to one body (e.g. a wrap's arc)
+          const Vec3 e = (paths.getPathNode(m, k + 1) - paths.getPathNode(m, k)).normalized();
+          for (int end = 0; end < 2; ++end) {
+            const int j = k + end;
+            const BodyPose pose = skeleton.bodyPose(bodies[j]);
+            const Vec3 local = pose.R_GB.transpose() * (paths.getPathNode(m, j) - pose.p_GB);
+            forces.push_back({bodies[j], local, end == 0 ? Vec3(e) : Vec3(-e)});
+          }
+        }
+        VectorX virtual_work;
+        skeleton.calcGeneralizedForces(forces, virtual_work);
+        const VectorX torques = -paths.getMuscleJacobian().row(m).transpose();  // unit tension
+        INFO(model.muscles()[m].name << " at shoulder " << shoulder_value << ", elbow " << elbow_value);
+        // sums of a few unit forces times 0.3 m lever arms: rounding ~1e-16
+        CHECK((torques - virtual_work).norm() < 1e-12);
+        bool wraps = false;
+        for (int w = 0; w < static_cast<int>(model.muscles()[m].path.wraps.size()); ++w)
+          wraps |= paths.getWrapGeometry(m, w).wraps();
+        wrapped_poses += wraps ? 1 : 0;
+      }
+    }
+  }
+  CHECK(wrapped_poses > 20);  // the check really covers wrapped paths
 }

@@ -58,6 +58,13 @@ VectorX poseWithSettings(const Model& model, const Skeleton& skeleton, const std
       throw InputError("--at " + setting + ": \"" + text + "\" is not a finite number");
     const int qi = skeleton.coordinateQIndex(index);
     if (qi < 0) throw InputError("--at " + setting + ": \"" + name + "\" is not a scalar coordinate");
+    const Coordinate& c = model.coordinate(index);
+    if (value < c.range_min || value > c.range_max) {
+      std::ostringstream range;
+      range << "[" << c.range_min << ", " << c.range_max << "]";
+      throw InputError("--at " + setting + ": " + text + " is outside the range " + range.str() + " of \"" + name +
+                       "\" (" + c.source.prefix() + "<coordinate name=\"" + name + "\">)");
+    }
     q[qi] = value;
   }
   return q;

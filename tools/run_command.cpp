@@ -1,6 +1,6 @@
 // myospace run SCENARIO [-o OUT] [--format csv|sto] [--quiet]: simulate a scenario and
-// write its trajectory. A progress bar on stderr when stderr is a terminal, one summary
-// line otherwise; --quiet silences both.
+// write its trajectory. A progress bar on stderr when stderr is a terminal, otherwise a
+// progress line every 5 s of wall time; then a summary line; --quiet silences all.
 
 #include <CLI/CLI.hpp>
 
@@ -25,6 +25,7 @@ struct RunOptions {
   std::string format;
   bool quiet = false;
   bool ignore_wrapping = false;
+  double progress_interval = 5.0;  ///< s of wall time between progress lines in a log
 };
 
 // one progress line, redrawn in place
@@ -39,22 +40,52 @@ void drawProgress(double t, double t0, double t_end, double wall) {
   std::fflush(stderr);
 }
 
+bool endsWith(const std::string& s, const char* suffix) {
+  const std::string x(suffix);
+  return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
+}
+
+// The output format: --format, else the output file's extension (.sto or .csv), else the
+// scenario's. A file whose extension names the other format is refused.
+void chooseFormat(const RunOptions& options, Scenario& scenario) {
+  const std::string& file = scenario.output.file;
+  const char* by_extension = endsWith(file, ".sto") ? "sto" : endsWith(file, ".csv") ? "csv" : nullptr;
+  if (!options.format.empty())
+    scenario.output.format = options.format;
+  else if (by_extension && !options.output.empty())
+    scenario.output.format = by_extension;
+  if (by_extension && scenario.output.format != by_extension)
+    throw InputError("output file \"" + file + "\" has the extension of " + by_extension + " but the format is " +
+                     scenario.output.format + " (give --format " + by_extension + ", or a ." + scenario.output.format +
+                     " file)");
+}
+
 int runScenario(const RunOptions& options) {
   Scenario scenario = readScenarioXml(options.scenario_path);
   if (!options.output.empty()) scenario.output.file = options.output;
-  if (!options.format.empty()) scenario.output.format = options.format;
+  chooseFormat(options, scenario);
   const Model model = loadScenarioModel(scenario, options.ignore_wrapping);
   Simulation simulation(model, scenario);
 
   const bool terminal = !options.quiet && ::isatty(STDERR_FILENO);
   double last_draw = -1;
   ProgressCallback progress;
-  if (terminal)
+  if (terminal) {
     progress = [&](double t, double t_end, double wall) {
       if (wall - last_draw < 0.1 && t < t_end) return;
       last_draw = wall;
       drawProgress(t, scenario.start_time, t_end, wall);
     };
+  } else if (!options.quiet) {
+    // a log (not a terminal): one line every progress_interval of wall time
+    last_draw = 0;
+    progress = [&](double t, double t_end, double wall) {
+      if (wall - last_draw < options.progress_interval || t >= t_end) return;
+      last_draw = wall;
+      std::fprintf(stderr, "myospace: t = %.4g / %.4g s, wall %.1f s, %.3gx real time\n", t, t_end, wall,
+                   wall > 0 ? (t - scenario.start_time) / wall : 0.0);
+    };
+  }
   const Trajectory trajectory = simulation.run(progress);
   if (terminal) std::fprintf(stderr, "\n");
   // .sto is for OpenSim: its names for states and outputs (docs/cli.md); CSV keeps ours
@@ -84,9 +115,13 @@ void registerRunCommand(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("-o,--output", options->output,
                   "Output file (default: the scenario's <output file>, else <scenario>.csv)");
   cmd->add_option("--format", options->format,
-                  "Output format: csv (default) or sto (OpenSim storage with OpenSim 4 column names)")
+                  "Output format: csv or sto (OpenSim storage with OpenSim 4 column names); "
+                  "default: from the -o file's extension, else the scenario's (csv)")
       ->check(CLI::IsMember({"csv", "sto"}));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary line");
+  cmd->add_option("--progress-interval", options->progress_interval,
+                  "When stderr is not a terminal: seconds of wall time between progress lines (default 5)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--ignore-wrapping", options->ignore_wrapping,
                 "Drop the model's wrap objects (warned): muscle paths are the straight lines "
                 "through their points (any model file type)");

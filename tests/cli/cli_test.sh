@@ -51,6 +51,17 @@ scenario good "  <model file=\"$model\"/>
 [ $? -eq 0 ] && head -1 "$work/good_out.csv" | grep -q "^time,shoulder.q,shoulder.u" && [ "$(wc -l < "$work/good_out.csv")" -eq 7 ] && ok || bad "run good scenario: $(cat "$work/good.stderr")"
 "$bin" run "$work/good.xml" -o "$work/good_out.sto" --format sto -q 2> /dev/null && grep -q "^endheader" "$work/good_out.sto" && ok || bad "run --format sto"
 
+# the format follows the -o extension; a contradicting --format is refused, writing nothing
+"$bin" run "$work/good.xml" -o "$work/inferred.sto" -q 2> /dev/null && grep -q "^endheader" "$work/inferred.sto" && ok || bad "run -o x.sto infers sto"
+"$bin" run "$work/good.xml" -o "$work/mismatch.sto" --format csv -q 2> "$work/mismatch.stderr"
+[ $? -eq 2 ] && grep -q "mismatch.sto" "$work/mismatch.stderr" && [ ! -e "$work/mismatch.sto" ] && ok || bad "run -o x.sto --format csv refused"
+# a log (stderr not a terminal) gets progress lines at the interval of wall time
+"$bin" run "$root/data/scenarios/reach.xml" -o "$work/reach.csv" --progress-interval 0.05 2> "$work/progress.stderr" > /dev/null
+[ "$(grep -c '^myospace: t = .* s, wall .* real time$' "$work/progress.stderr")" -ge 2 ] && ok || bad "progress lines in a log: $(cat "$work/progress.stderr")"
+# --at outside the coordinate's range is refused
+"$bin" inspect "$model" --moment-arms elbow --at shoulder=9 > /dev/null 2> "$work/at_range.stderr"
+[ $? -eq 2 ] && grep -q "shoulder=9: 9 is outside the range" "$work/at_range.stderr" && ok || bad "inspect --at out of range: $(cat "$work/at_range.stderr")"
+
 # --- wrapping (data/models/elbow_wrap.xml: the triceps wraps a cylinder of radius 0.02 m
 # about the elbow axis, so its moment arm is exactly -0.02 m while it wraps) ---
 wrapped="$root/data/models/elbow_wrap.xml"

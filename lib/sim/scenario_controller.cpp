@@ -205,7 +205,8 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
       names = {"value"};
     else
       for (int axis : t.axes) names.push_back(axisName(axis));
-    for (const std::string& n : names) m_columns.push_back(t.name + "." + n);
+    // the task's own values are T.actual_<n> (T.<n> could be a station's column)
+    for (const std::string& n : names) m_columns.push_back(t.name + ".actual_" + n);
     for (const std::string& n : names) m_columns.push_back(t.name + ".target_" + n);
     m_columns.push_back(t.name + ".error");
   }

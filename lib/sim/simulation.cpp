@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "sim/cvode_integrator.h"
 #include "sim/plant.h"
@@ -222,6 +223,19 @@ struct Simulation::Impl {
   }
 };
 
+namespace {
+
+// Output column names are unique (a file with two "hand.x" columns cannot be read back).
+void requireUniqueColumns(const std::vector<std::string>& columns, const Scenario& scenario) {
+  std::set<std::string> seen;
+  for (const std::string& c : columns)
+    if (!seen.insert(c).second)
+      throw InputError(scenario.source, "<scenario name=\"" + scenario.name + "\">",
+                       "output column \"" + c + "\" would appear twice; rename one of the elements it comes from");
+}
+
+}  // namespace
+
 Simulation::Simulation(const Model& model, const Scenario& scenario)
     : m_impl(std::make_unique<Impl>(model, scenario)) {}
 Simulation::~Simulation() = default;
@@ -242,6 +256,7 @@ Trajectory Simulation::run(const ProgressCallback& progress) {
     // the task-level controller: an update at the start and at every control time
     im.controller = std::make_unique<ScenarioController>(s.controller, im.plant, s.start_time, y0);
     for (const std::string& c : im.controller->columns()) out.columns.push_back(c);
+    requireUniqueColumns(out.columns, s);
     im.controller->update(s.start_time, y0);
     const std::vector<double> updates = im.controller->updateTimes(s.start_time, s.end_time);
     boundaries.insert(boundaries.end(), updates.begin(), updates.end());

@@ -58,6 +58,9 @@ scenario good "  <model file=\"$model\"/>
 # a log (stderr not a terminal) gets progress lines at the interval of wall time
 "$bin" run "$root/data/scenarios/reach.xml" -o "$work/reach.csv" --progress-interval 0.05 2> "$work/progress.stderr" > /dev/null
 [ "$(grep -c '^myospace: t = .* s, wall .* real time$' "$work/progress.stderr")" -ge 2 ] && ok || bad "progress lines in a log: $(cat "$work/progress.stderr")"
+# output column names are unique (the reach has a station and a task both named "hand")
+[ -z "$(head -1 "$work/reach.csv" | tr ',' '\n' | sort | uniq -d)" ] && head -1 "$work/reach.csv" | grep -q "hand.actual_x" && ok || \
+  bad "unique column names: $(head -1 "$work/reach.csv" | tr ',' '\n' | sort | uniq -d)"
 # --at outside the coordinate's range is refused
 "$bin" inspect "$model" --moment-arms elbow --at shoulder=9 > /dev/null 2> "$work/at_range.stderr"
 [ $? -eq 2 ] && grep -q "shoulder=9: 9 is outside the range" "$work/at_range.stderr" && ok || bad "inspect --at out of range: $(cat "$work/at_range.stderr")"

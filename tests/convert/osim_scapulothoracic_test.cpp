@@ -89,6 +89,10 @@ TEST_CASE("the shoulder model's scapula poses match OpenSim 4.6", "[convert][sca
   CHECK(st.scapulothoracic.winging_axis_origin[0] == 0);
   CHECK(st.scapulothoracic.winging_axis_direction == 0);
   const int joint_index = static_cast<int>(&st - data.joints.data());
+  // the poses need the skeleton only; two muscles (SerratusAnterior_I, _S: stiff tendons
+  // with tendon_slack_length 0, which the native model rejects) would stop Model()
+  data.muscles.clear();
+  data.wrap_objects.clear();
 
   const test::CsvTable table = test::readCsv(test::repoPath("validation/reference/opensim46_scapulothoracic_poses.csv"));
   REQUIRE(table.rows.size() == 12);

@@ -268,7 +268,13 @@ void requireOpenUnitInterval(const SourceLocation& w, const std::string& e, cons
 void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, const std::string& e) {
   requirePositive(w, e, "max_isometric_force", p.max_isometric_force, " N");
   requirePositive(w, e, "optimal_fiber_length", p.optimal_fiber_length, " m");
-  requirePositive(w, e, "tendon_slack_length", p.tendon_slack_length, " m");
+  // a stiff tendon may have zero length (no tendon: OpenSim accepts it with
+  // ignore_tendon_compliance); an elastic one needs a slack length to strain
+  if (p.tendon == TendonModel::Stiff)
+    requireInRange(w, e, "tendon_slack_length", p.tendon_slack_length, 0.0, 1e300, true, " m",
+                   "[0, inf) for a stiff tendon");
+  else
+    requirePositive(w, e, "tendon_slack_length", p.tendon_slack_length, " m");
   requireInRange(w, e, "pennation_angle_at_optimal", p.pennation_angle_at_optimal, 0.0, kPi / 2, false,
                  " rad", "[0, pi/2)");
   requirePositive(w, e, "max_contraction_velocity", p.max_contraction_velocity, " optimal fiber lengths/s");

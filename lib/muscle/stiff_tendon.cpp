@@ -22,7 +22,8 @@ ContractionInfo calcStiffTendonContraction(const Musculotendon& muscle, double a
   out.pennation_angle = pen.angle;
   out.cos_pennation = pen.cos;
   out.tendon_length = musculotendon_length - l_m * pen.cos;
-  out.tendon_strain = out.tendon_length / p.tendon_slack_length - 1.0;
+  // a zero-length stiff tendon (no tendon) has no strain
+  out.tendon_strain = p.tendon_slack_length > 0 ? out.tendon_length / p.tendon_slack_length - 1.0 : 0.0;
   // fibre velocity v_M = l_dot cos(alpha); zero while the tendon is slack
   const bool buckled = out.tendon_length < p.tendon_slack_length * (1.0 - 1e-12);
   double v_norm = buckled ? 0.0 : musculotendon_speed * pen.cos / muscle.getMaxFiberVelocity();

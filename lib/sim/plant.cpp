@@ -233,6 +233,10 @@ void MusculoskeletalPlant::finishDerivative(VectorRef ydot) {
 }
 
 OdeStatus MusculoskeletalPlant::calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) {
+  if (!y.allFinite()) {  // a Newton iterate gone non-finite: Simbody would throw on it
+    ydot.setZero();
+    return OdeStatus::Recoverable;
+  }
   computeDerivative(t, y, ydot);
   for (int i = 0; i < ydot.size(); ++i)
     if (!std::isfinite(ydot[i])) {
@@ -386,6 +390,9 @@ OdeStatus MusculoskeletalPlant::calcJacobian(double t, const ConstVectorRef& y, 
       ++elastic_k;
     }
   }
+  // a column through a singular mass matrix (massless bodies) is not finite: let CVODE
+  // retry with a smaller step rather than solve with it
+  if (!jacobian.allFinite()) return OdeStatus::Recoverable;
   return OdeStatus::Ok;
 }
 

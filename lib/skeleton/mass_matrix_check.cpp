@@ -35,8 +35,9 @@ constexpr double kMovingBodyFraction = 1e-6;
 // A coordinate takes part in a zero-energy motion (scaled to largest component 1) when
 // its component exceeds this.
 constexpr double kMovingCoordinateFraction = 1e-6;
-// At most this many bodies are named in a message.
+// At most this many bodies (coordinates) are named in a message.
 constexpr size_t kMaxNamedBodies = 8;
+constexpr size_t kMaxNamedCoordinates = 12;
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
@@ -129,11 +130,14 @@ std::optional<MassMatrixSingularity> Skeleton::findMassMatrixSingularity() const
   }
 
   std::string coordinates;
-  for (int c : result.coordinates) coordinates += (coordinates.empty() ? "" : ", ") + model.coordinateNames()[static_cast<size_t>(c)];
+  for (size_t k = 0; k < result.coordinates.size() && k < kMaxNamedCoordinates; ++k)
+    coordinates += (k ? ", " : "") + model.coordinateNames()[static_cast<size_t>(result.coordinates[k])];
+  if (result.coordinates.size() > kMaxNamedCoordinates)
+    coordinates += " and " + std::to_string(result.coordinates.size() - kMaxNamedCoordinates) + " more";
   std::string& text = result.description;
   const bool all_massless =
       std::all_of(data.bodies.begin(), data.bodies.end(), [](const Body& b) { return b.mass == 0; });
-  if (all_massless) text = "every body is massless (the model has no inertia at all); ";
+  if (all_massless) text = "every body is massless: ";
   if (result.bodies.empty()) {
     text += "coordinates " + coordinates +
             " can change without moving any body (at this pose a joint's coordinates are dependent: e.g. "
@@ -146,11 +150,12 @@ std::optional<MassMatrixSingularity> Skeleton::findMassMatrixSingularity() const
     text += (k ? ", " : "") + quoted(data.bodies[static_cast<size_t>(result.bodies[k]) - 1].name);
   if (result.bodies.size() > kMaxNamedBodies)
     text += " and " + std::to_string(result.bodies.size() - kMaxNamedBodies) + " more";
-  text += " while every body with mass stays still (no kinetic energy)";
   if (all_massless) {
-    text += "; give the bodies their masses and inertias";
+    text += " with no kinetic energy (the model has no inertia at all); give the bodies their masses and "
+            "inertias";
     return result;
   }
+  text += " while every body with mass stays still (no kinetic energy)";
   for (size_t k = 0; k < result.bodies.size() && k < kMaxNamedBodies; ++k) {
     const int b = result.bodies[k];
     const Body& body = data.bodies[static_cast<size_t>(b) - 1];

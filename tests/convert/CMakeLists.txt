@@ -8,3 +8,6 @@ myospace_test(test_convert_simm
   DEPS myospace_sim myospace_convert)
 
 myospace_test(test_convert_roundtrip SOURCES roundtrip_test.cpp DEPS myospace_sim myospace_convert)
+
+# Massless bodies in OpenSim models (Arnold2010's walker knees).
+myospace_test(test_convert_massless SOURCES osim_massless_test.cpp DEPS myospace_sim myospace_convert)

@@ -131,8 +131,11 @@ TEST_CASE("joints listed child before parent are ordered parent before child") {
 }
 
 TEST_CASE("the model rejects unphysical bodies") {
+  requireRejected([](ModelData& d) { d.bodies[1].mass = -0.5; },
+                  "arm.xml:4: <body name=\"forearm\">: mass = -0.5 kg; must be >= 0");
+  // mass 0 is a massless body (tests/skeleton/massless_body_test.cpp), without inertia
   requireRejected([](ModelData& d) { d.bodies[1].mass = 0; },
-                  "arm.xml:4: <body name=\"forearm\">: mass = 0 kg; must be > 0");
+                  "arm.xml:4: <body name=\"forearm\">: mass = 0 kg with inertia moments");
   requireRejected([](ModelData& d) { d.bodies[1].mass = NAN; },
                   "arm.xml:4: <body name=\"forearm\">: mass = nan kg: must be finite");
   requireRejected([](ModelData& d) { d.bodies[0].inertia_moments = Vec3(0.01, -0.002, 0.01); },

@@ -165,17 +165,23 @@ SweepStates readSweepStates(const std::string& path, const Model& model, const S
 
 ComputationResult computeMomentArmSweep(const ValidationCase& c, const std::string& root) {
   const Attributes& a = c.computation;
-  a.allow({"kind", "model_file", "ignore_wrapping", "lenient", "states", "names", "min_wrapping_surfaces",
-           "max_wrapping_surfaces"});
+  a.allow({"kind", "model_file", "ignore_wrapping", "lenient", "states", "names", "skip_names", "coordinates",
+           "min_wrapping_surfaces", "max_wrapping_surfaces", "moment_arm", "reference_moment_arm"});
   const WrapCountFilter wrap_filter(a);
   const Model model = loadCaseModelFile(a, root);
-  std::set<std::string> names;
+  std::set<std::string> names, skip_names, coordinates;
   for (const std::string& w : a.words("names", {})) names.insert(w);
+  for (const std::string& w : a.words("skip_names", {})) skip_names.insert(w);
+  for (const std::string& w : a.words("coordinates", {})) coordinates.insert(w);
+  // constrained: along the motion unit speed of the coordinate produces under the
+  // constraints (OpenSim's MomentArmSolver); unconstrained: -dl/dq_c, the others held
+  const bool constrained = a.string("moment_arm", "constrained") == "constrained";
+  if (a.has("moment_arm")) a.requireWord("moment_arm", {"constrained", "unconstrained"});
   const ReferenceTable table = readReferenceTable(requireReferenceFile(c));
   const ReferenceBlock& block = table.findBlockWithColumn("moment_arm");
   const int col_muscle = table.requireColumn(block, "muscle"), col_coordinate = table.requireColumn(block, "coordinate");
   const int col_value = table.requireColumn(block, "value"), col_length = table.requireColumn(block, "length");
-  const int col_arm = table.requireColumn(block, "moment_arm");
+  const int col_arm = table.requireColumn(block, a.string("reference_moment_arm", "moment_arm"));
 
   Skeleton skeleton(model);
   MusclePaths paths(skeleton);
@@ -187,6 +193,7 @@ ComputationResult computeMomentArmSweep(const ValidationCase& c, const std::stri
   r.x_unit = "rad or m";
   r.columns = {{"length", "musculotendon length", "m"}, {"moment_arm", "moment arm -dl/dq", "m"}};
   std::map<std::string, size_t> index;  // series by coordinate, muscle and column
+  int reference_nan = 0;
   for (size_t row = 0; row < block.rows.size(); ++row) {
     const std::string where = table.file + ":" + std::to_string(block.row_lines[row]);
     const std::string& muscle_name = block.rows[row][col_muscle];
@@ -196,6 +203,15 @@ ComputationResult computeMomentArmSweep(const ValidationCase& c, const std::stri
     if (q < 0 || skeleton.coordinateQIndex(q) < 0)
       throw InputError(where + ": coordinate \"" + coordinate_name + "\" is not a scalar coordinate of the model");
     if (!names.empty() && !names.count(muscle_name)) continue;
+    if (skip_names.count(muscle_name)) continue;
+    if (!coordinates.empty() && !coordinates.count(coordinate_name)) continue;
+    // OpenSim reports NaN where two consecutive path points coincide (its force direction
+    // is undefined there); such rows have no reference to compare with
+    const std::string& arm_text = block.rows[row][col_arm];
+    if (arm_text == "nan" || arm_text == "NaN" || arm_text == "-nan") {
+      ++reference_nan;
+      continue;
+    }
     const double value = table.number(block, row, col_value);
     double moment_arm = 0;
     if (has_states) {
@@ -211,7 +227,7 @@ ComputationResult computeMomentArmSweep(const ValidationCase& c, const std::stri
       VectorX u = VectorX::Zero(skeleton.nu());
       u[skeleton.coordinateUIndex(q)] = 1;
       skeleton.setState(qv, u);
-      if (skeleton.calcConstraintErrors().size() > 0) skeleton.project(1e-12);
+      if (constrained && skeleton.calcConstraintErrors().size() > 0) skeleton.project(1e-12);
       paths.update();
       moment_arm = -paths.getLengtheningSpeeds()[m] / skeleton.u()[skeleton.coordinateUIndex(q)];
     } else {
@@ -238,7 +254,12 @@ ComputationResult computeMomentArmSweep(const ValidationCase& c, const std::stri
     }
   }
   r.notes.push_back("model converted from " + a.requireString("model_file") +
-                    "; each row: the model's default pose with one coordinate set (constraints projected)");
+                    (has_states ? "; each row at the reference's own pose (states file)"
+                                : "; each row: the model's default pose with one coordinate set (constraints projected)"));
+  if (reference_nan > 0)
+    r.notes.push_back(std::to_string(reference_nan) +
+                      " rows skipped: the reference's moment arm is NaN (OpenSim's force direction between two "
+                      "coincident path points)");
   return r;
 }
 

@@ -195,6 +195,38 @@ TEST_CASE("the shared models without wrapping simulate 1 s at constant excitatio
   }
 }
 
+// The four shared models with wrapping convert with their wraps (leniently where they hold
+// what is not wrapping: Rajagopal2016's CoordinateActuators, Arnold2010's Schutte1993
+// muscles, the shoulder's non-physical inertias) and simulate from OpenSim's default state
+// with every muscle at 0.5 without an integrator failure at contact onset or lift-off: arm26
+// 1 s, Rajagopal2016 0.2 s, the shoulder 0.2 s, Arnold2010 0.05 s (its 30 ellipsoids are
+// OpenSim's costly hybrid construction, ~30 us each).
+TEST_CASE("the shared models with wrapping convert with their wraps and simulate") {
+  MYO_REQUIRE_SHARED("models/opensim/Arm26/arm26.osim");
+  const std::pair<const char*, double> kRuns[] = {{"Arm26/arm26.osim", 1.0},
+                                                  {"Rajagopal2016/Rajagopal2016.osim", 0.2},
+                                                  {"ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim", 0.2},
+                                                  {"Arnold2010/Arnold2010_pelvisFixed.osim", 0.05}};
+  for (const auto& [file, end_time] : kRuns) {
+    INFO(file);
+    OsimInitialState initial;
+    const Model model(convertOsim(opensimModel(file), lenient(), nullptr, &initial));
+    size_t wraps = 0;
+    for (const Muscle& m : model.muscles()) wraps += m.path.wraps.size();
+    CHECK(wraps > 0);
+    Scenario scenario;
+    scenario.end_time = end_time;
+    scenario.default_excitation = Signal::constant(0.5);
+    scenario.initial_activations = initial.activations;
+    Simulation simulation(model, scenario);
+    const Trajectory trajectory = simulation.run();
+    INFO(trajectory.failure);
+    CHECK(trajectory.complete);
+    CHECK(trajectory.times.back() == Approx(end_time).margin(1e-12));
+    for (double v : trajectory.values) REQUIRE(std::isfinite(v));
+  }
+}
+
 // OpenSim 4.6's forward simulation (validation/reference/generate_osim_forward.py: constant
 // excitation 0.5, RK-Merson at accuracy 1e-8, from the default state with default
 // activations and equilibrated fibres) against ours (CVODE at rtol 1e-8).

@@ -37,7 +37,8 @@ class EquilibriumProblem {
       // series stiffnesses (static fibre force) share the path speed
       const double fiber_force = f_iso * (m_a * fal.value + fpe.value);
       const double fiber_stiffness = f_iso * (m_a * fal.slope + fpe.slope) / m_p.optimal_fiber_length;
-      const double dcos_dl = pen.sin * pen.sin / (pen.cos * l_m);
+      // d(cos alpha)/d(l_M); 0 when unpennated (also at l_M = 0, the Thelen minimum)
+      const double dcos_dl = pen.sin > 0 ? pen.sin * pen.sin / (pen.cos * l_m) : 0.0;
       const double k_fiber = (fiber_stiffness * pen.cos + fiber_force * dcos_dl) * pen.cos;
       const double k_tendon = fse.slope * f_iso / m_p.tendon_slack_length;
       double tendon_speed = m_l_dot;

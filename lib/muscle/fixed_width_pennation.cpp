@@ -13,7 +13,8 @@ FixedWidthPennation::FixedWidthPennation(double optimal_fiber_length, double pen
       m_sin_max(std::sin(max_pennation_angle)),
       m_cos_max(std::cos(max_pennation_angle)) {
   m_min_length = std::max(m_height / m_sin_max, minimum_fiber_length_floor);
-  const double sin_at_min = std::min(m_height / m_min_length, m_sin_max);
+  // (an unpennated fibre without a floor has minimum length 0: no angle to evaluate there)
+  const double sin_at_min = m_min_length > 0 ? std::min(m_height / m_min_length, m_sin_max) : 0.0;
   m_min_length_along_tendon = m_min_length * std::sqrt(1.0 - sin_at_min * sin_at_min);
 }
 

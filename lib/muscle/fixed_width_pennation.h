@@ -10,8 +10,9 @@
 /// is held at its maximum, so cos(alpha) >= cos(alpha_max) > 0 and nothing divides by 0.
 ///
 /// Reference: OpenSim 4.x OpenSim/Actuators/MuscleFixedWidthPennationModel.cpp.
-/// Deviation: for an unpennated muscle OpenSim's minimum length is h / sin(alpha_max) = 0;
-/// here a floor (a fraction of l_M^o, given by the caller) keeps every fibre length > 0.
+/// The caller may add a floor to the minimum length (Millard, De Groote: their curves' lower
+/// domain end). With floor 0 (Thelen, as OpenSim) an unpennated fibre's minimum is
+/// h / sin(alpha_max) = 0.
 
 namespace myospace {
 

@@ -1,6 +1,7 @@
 #include "muscle/musculotendon.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/error.h"
 
@@ -39,7 +40,12 @@ double minimumFiberLengthFloor(const MuscleParameters& p) {
     return p.millard.active_min_norm_fiber_length * p.optimal_fiber_length;
   if (p.family == MuscleFamily::DeGrooteFregly2016)
     return DeGrooteFregly2016Curves::kMinNormFiberLength * p.optimal_fiber_length;
-  return 0.01 * p.optimal_fiber_length;
+  // Thelen2003: as OpenSim 4.6 (MuscleFixedWidthPennationModel): h / sin(alpha_max), which
+  // is 0 for an unpennated muscle; 1 % of l_M^o only when alpha_max <= SimTK::SignificantReal.
+  // An unpennated fibre may shorten to l_M = 0, where the Thelen curves are finite
+  // (f_L = exp(-1 / gamma), f_PE = 0) and the clamp holds it.
+  const double kSignificantReal = std::pow(2.220446049250313e-16, 0.875);  // SimTK: eps^(7/8)
+  return p.max_pennation_angle > kSignificantReal ? 0.0 : 0.01 * p.optimal_fiber_length;
 }
 
 // the De Groote parameters, checked (defaults for other families)

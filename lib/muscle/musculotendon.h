@@ -21,8 +21,10 @@
 ///   force as its state; here, as for every family, the state is l_M.
 ///
 /// Minimum fibre length (the fibre-length clamp), as OpenSim:
-/// - Thelen2003: h / sin(alpha_max), with a floor of 0.01 l_M^o for unpennated muscles
-///   (OpenSim has 0 there; the floor only keeps lengths positive).
+/// - Thelen2003: h / sin(alpha_max), exactly OpenSim 4.6's (MuscleFixedWidthPennationModel):
+///   0 for an unpennated muscle, whose fibre may then shorten to zero length (gait2392's
+///   gemelli do at excitation 0.5); a floor of 1 % of l_M^o here moved their tendon by
+///   0.01 l_M^o and the hip by 2.6e-4 rad against OpenSim.
 /// - Millard2012: max(h / sin(alpha_max), min_norm_active_fiber_length l_M^o).
 /// - DeGrooteFregly2016: max(h / sin(alpha_max), 0.2 l_M^o) (the curves' lower domain end).
 

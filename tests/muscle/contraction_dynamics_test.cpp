@@ -156,6 +156,54 @@ TEST_CASE("A fibre at its minimum length that would shorten is held with no fibr
   CHECK(slack.force_velocity == 1.0);
 }
 
+TEST_CASE("An unpennated Thelen fibre shortens to zero length and is held there as in OpenSim 4.6") {
+  // gait2392's gem_r; reference: OpenSim 4.6 Thelen2003Muscle, activation 0.5, path speed 0
+  // (validation/reference/generate_osim_thelen_minimum_length.py)
+  MuscleParameters p;
+  p.family = MuscleFamily::Thelen2003;
+  p.max_isometric_force = 164;
+  p.optimal_fiber_length = 0.024;
+  p.tendon_slack_length = 0.039;
+  p.pennation_angle_at_optimal = 0;
+  p.max_contraction_velocity = 10;
+  p.thelen.tendon_strain_at_max_force = 0.033;
+  p.thelen.active_force_length_width = 0.5;
+  p.thelen.passive_force_length_shape = 4;
+  p.thelen.force_velocity_shape = 0.3;
+  p.thelen.max_lengthening_force = 1.8;
+  const Musculotendon m(p, "gem_r");
+  REQUIRE(m.getMinimumFiberLength() == 0.0);  // OpenSim: 0
+  constexpr double kRel = 1e-12;
+  struct Row {
+    double l, l_m, length, velocity, tendon_force, fiber_force, fal, tendon_length;
+  };
+  const Row rows[] = {
+      // taut tendon at zero length (and below it: evaluated at 0): the tendon pulls it longer
+      {0.03978, 0.0, 0, 4.3520301745208219, 53.407208452080432, 53.407208452080432,
+       0.1353352832366127, 0.03978},
+      {0.03978, -1e-4, 0, 4.3520301745208219, 53.407208452080432, 53.407208452080432,
+       0.1353352832366127, 0.03978},
+      // slack tendon at zero length: held, no force
+      {0.038, 0.0, 0, 0, 0, 0, 0.1353352832366127, 0.038},
+      // 1e-4 m (below the former 0.01 l_M^o floor, 2.4e-4 m): still free, shortening at
+      // (0.25 + 0.75 a) v_max l_M^o
+      {0.038, 1e-4, 1e-4, -0.14999999999999999, 0, 0, 0.13760499468544957, 0.0379},
+      {0.03978, 1e-4, 1e-4, 2.0745898625389354, 35.511424389139336, 35.511424389139336,
+       0.13760499468544957, 0.03968},
+  };
+  for (const Row& r : rows) {
+    INFO("l = " << r.l << " l_M state = " << r.l_m);
+    const ContractionInfo c = calcElasticTendonContraction(m, 0.5, r.l, 0.0, r.l_m);
+    CHECK(c.fiber_length == Approx(r.length).margin(1e-18));
+    CHECK(c.fiber_velocity == Approx(r.velocity).epsilon(kRel).margin(1e-15));
+    CHECK(c.tendon_force == Approx(r.tendon_force).epsilon(kRel).margin(1e-12));
+    CHECK(c.fiber_force == Approx(r.fiber_force).epsilon(kRel).margin(1e-12));
+    CHECK(c.active_force_length == Approx(r.fal).epsilon(kRel));
+    CHECK(c.tendon_length == Approx(r.tendon_length).epsilon(kRel));
+    CHECK(c.fiber_clamped == (r.velocity == 0));
+  }
+}
+
 TEST_CASE("Zero-activation Millard fibres move at the damping-limited speed") {
   MuscleParameters p = muscle(MuscleFamily::Millard2012);
   p.minimum_activation = 0.0;

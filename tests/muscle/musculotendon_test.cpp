@@ -25,10 +25,10 @@ TEST_CASE("The minimum fibre length follows OpenSim's rule for each family") {
   // Millard: also no shorter than min_norm_active_fiber_length l_M^o (0.4441 l_M^o here)
   CHECK(Musculotendon(base(MuscleFamily::Millard2012)).getMinimumFiberLength() ==
         Approx(0.04441).epsilon(1e-15));
-  // unpennated Thelen: the 0.01 l_M^o floor instead of OpenSim's 0
+  // unpennated Thelen: 0, as OpenSim 4.6 (h / sin(alpha_max) with h = 0)
   MuscleParameters straight = base(MuscleFamily::Thelen2003);
   straight.pennation_angle_at_optimal = 0;
-  CHECK(Musculotendon(straight).getMinimumFiberLength() == Approx(0.001).epsilon(1e-15));
+  CHECK(Musculotendon(straight).getMinimumFiberLength() == 0.0);
 }
 
 TEST_CASE("Millard's formulation and damping follow OpenSim's 0.001 threshold") {

@@ -35,13 +35,20 @@ Further runs, same settings unless said:
     rajagopal2016      Rajagopal2016 (39 coordinates, 80 muscles, free pelvis, no ground
                        contact) for 0.5 s, every muscle 0.5; its CoordinateActuators get no
                        controller, so their control is 0.
+    gait2392_thelen    Gait2392 (23 coordinates, 92 Thelen2003Muscles, free pelvis, no ground
+                       contact), every muscle 0.5 for 1 s; coordinate values only (with the
+                       muscle states the file would be ~350 KB).
+    gait2392_millard   the same model with Millard2012EquilibriumMuscles; coordinates only.
+    gait2354           Gait2354 (23 coordinates, 54 Thelen2003Muscles), every muscle 0.5 for
+                       1 s; coordinates only.
 The wall time of each run's integration (manager.integrate calls only) is printed.
 
 Usage (from the repository root, with ../shared/ present):
     pip install opensim==4.6
     python3 validation/reference/generate_osim_forward.py [MODEL ...]
 writes validation/reference/opensim46_forward_<model>.csv for every model (or the named
-ones: tug_of_war, leg6dof9musc, gait10dof18musc, arm26, arm26_flex_extend, rajagopal2016).
+ones: tug_of_war, leg6dof9musc, gait10dof18musc, arm26, arm26_flex_extend, rajagopal2016,
+rajagopal2016_exact, gait2392_thelen, gait2392_millard, gait2354).
 """
 import os
 import sys
@@ -60,6 +67,9 @@ MODELS = {
     "arm26_flex_extend": ("Arm26/arm26.osim", True),
     "rajagopal2016": ("Rajagopal2016/Rajagopal2016.osim", True),
     "rajagopal2016_exact": ("Rajagopal2016/Rajagopal2016.osim", True),
+    "gait2392_thelen": ("Gait2392_Simbody/gait2392_thelen2003muscle.osim", False),
+    "gait2392_millard": ("Gait2392_Simbody/gait2392_millard2012muscle.osim", False),
+    "gait2354": ("Gait2354_Simbody/gait2354_simbody.osim", False),
 }
 # rajagopal2016_exact: the wrap objects removed (with the PathWraps that use them) and the
 # coordinates locked, so that OpenSim 4.6's run is exact (see the docstring)

@@ -22,6 +22,7 @@
 #include "sim/simulation.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/skeleton.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 namespace myospace {
@@ -33,9 +34,9 @@ constexpr double kDegree = kPi / 180.0;
 
 std::string opensimModel(const std::string& relative) { return test::sharedPath("models/opensim/" + relative); }
 
-// a small .osim file in the system's temporary directory for the error and default tests
+// a small .osim file in this program's scratch directory for the error and default tests
 std::string writeTemporary(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("myospace_osim_test_" + name + ".osim")).string();
+  const std::string path = test::programScratchDirectory().file("osim_test_" + name + ".osim");
   std::ofstream(path) << text;
   return path;
 }
@@ -493,8 +494,12 @@ TEST_CASE("a DeGrooteFregly2016Muscle takes OpenSim's defaults; its activation l
   CHECK(p.degroote.passive_fiber_strain_at_one_norm_force == 0.6);
   CHECK(p.degroote.tendon_strain_at_one_norm_force == 0.049);
   CHECK(initial.activations.at("degroote") == 0.5);
+  // OpenSim's default is undamped with an elastic tendon: f_V is inverted, singular at
+  // zero activation, so activation gets the model's floor 0.01 (said in the warning)
+  CHECK(p.minimum_activation == 0.01);
   REQUIRE(report.warnings.size() == 1);
-  CHECK_THAT(report.warnings[0], Contains("<DeGrooteFregly2016Muscle name=\"degroote\">") && Contains("Thelen's law"));
+  CHECK_THAT(report.warnings[0], Contains("<DeGrooteFregly2016Muscle name=\"degroote\">") && Contains("Thelen's law") &&
+                                     Contains("activation is kept >= 0.01"));
   CHECK_NOTHROW(Model(data));
 }
 

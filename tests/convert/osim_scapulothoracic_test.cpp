@@ -14,6 +14,7 @@
 #include "model/model_compare.h"
 #include "skeleton/skeleton.h"
 #include "support/csv_table.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 namespace myospace {
@@ -37,8 +38,7 @@ const Joint& findJoint(const ModelData& data, const std::string& name) {
 }
 
 std::string writeTemporary(const std::string& name, const std::string& extension, const std::string& text) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("myospace_scapulothoracic_" + name + extension)).string();
+  const std::string path = test::programScratchDirectory().file("scapulothoracic_" + name + extension);
   std::ofstream(path) << text;
   return path;
 }

@@ -12,6 +12,7 @@
 #include "convert/simm_build.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/skeleton.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 using namespace myospace;
@@ -22,11 +23,11 @@ namespace {
 constexpr double kTransformTolerance = 1e-12;
 constexpr double kDegree = kPi / 180.0;
 
+// a fresh directory inside this program's scratch directory (removed at exit)
 std::string tempDir() {
-  char pattern[] = "/tmp/myospace_simm_cv_XXXXXX";
-  const char* dir = ::mkdtemp(pattern);
-  REQUIRE(dir != nullptr);
-  return dir;
+  std::string pattern = test::programScratchDirectory().file("simm_cv_XXXXXX");
+  REQUIRE(::mkdtemp(pattern.data()) != nullptr);
+  return pattern;
 }
 
 struct Files {

@@ -8,6 +8,7 @@
 
 #include "convert/simm_lexer.h"
 #include "convert/simm_preprocessor.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 using namespace myospace;
@@ -34,11 +35,11 @@ std::vector<std::string> content(const SimmPreprocessed& p) {
   return out;
 }
 
+// a fresh directory inside this program's scratch directory (removed at exit)
 std::string tempDir() {
-  char pattern[] = "/tmp/myospace_simm_pp_XXXXXX";
-  const char* dir = ::mkdtemp(pattern);
-  REQUIRE(dir != nullptr);
-  return dir;
+  std::string pattern = test::programScratchDirectory().file("simm_pp_XXXXXX");
+  REQUIRE(::mkdtemp(pattern.data()) != nullptr);
+  return pattern;
 }
 
 void writeFile(const std::string& path, const std::string& text) {

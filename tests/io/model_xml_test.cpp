@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "model/model_compare.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 using Catch::Matchers::Contains;
@@ -66,9 +67,8 @@ void requireSameAfterRoundTrip(const Model& model) {
   CHECK(modelToXml(again) == text);
 }
 
-std::string temporaryPath(const std::string& name) {
-  return "/tmp/myospace_io_test_" + std::to_string(static_cast<long>(::getpid())) + "_" + name;
-}
+// in this program's scratch directory: unique per run, removed at exit
+std::string temporaryPath(const std::string& name) { return test::programScratchDirectory().file("io_test_" + name); }
 
 }  // namespace
 

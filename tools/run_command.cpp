@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <unistd.h>
 
@@ -86,21 +87,28 @@ int runScenario(const RunOptions& options) {
                    wall > 0 ? (t - scenario.start_time) / wall : 0.0);
     };
   }
-  const Trajectory trajectory = simulation.run(progress);
-  if (terminal) std::fprintf(stderr, "\n");
-  // .sto is for OpenSim: its names for states and outputs (docs/cli.md); CSV keeps ours
-  if (scenario.output.format == "sto")
-    writeTrajectorySto(trajectory, scenario.output.file, scenario.name, openSimColumnNames(model, trajectory.columns));
+  // .sto is for OpenSim: a states file and an outputs file with its names (docs/cli.md);
+  // CSV keeps ours. The writers are made before the run (an unwritable directory fails
+  // now, not after it) and get each row as it is computed.
+  const bool sto = scenario.output.format == "sto";
+  const std::string outputs_file = sto ? openSimOutputsPath(scenario.output.file) : std::string();
+  std::unique_ptr<TrajectorySink> writer;
+  if (sto)
+    writer = std::make_unique<OpenSimStoWriter>(model, scenario.output.file, outputs_file, scenario.name);
   else
-    writeTrajectory(trajectory, scenario.output.file, scenario.output.format, scenario.name);
-  if (!trajectory.complete) {
+    writer = makeTrajectoryWriter(scenario.output.file, scenario.output.format, scenario.name);
+  const RunOutcome outcome = simulation.run(*writer, progress);
+  if (terminal) std::fprintf(stderr, "\n");
+  const std::string written = sto ? scenario.output.file + " (states) and " + outputs_file + " (outputs)"
+                                  : scenario.output.file;
+  if (!outcome.complete) {
     std::fprintf(stderr, "myospace: simulation failed: %s\nmyospace: the rows up to the failure are in %s (marked incomplete)\n",
-                 trajectory.failure.c_str(), scenario.output.file.c_str());
+                 outcome.failure.c_str(), written.c_str());
     return 3;
   }
   if (!options.quiet)
-    std::fprintf(stderr, "myospace: wrote %s (%zu rows, %zu columns); %s\n", scenario.output.file.c_str(),
-                 trajectory.numRows(), trajectory.columns.size() + 1, simulation.statistics().summary().c_str());
+    std::fprintf(stderr, "myospace: wrote %s (%zu rows, %zu columns); %s\n", written.c_str(), outcome.rows,
+                 outcome.columns.size() + 1, simulation.statistics().summary().c_str());
   return 0;
 }
 
@@ -115,7 +123,8 @@ void registerRunCommand(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("-o,--output", options->output,
                   "Output file (default: the scenario's <output file>, else <scenario>.csv)");
   cmd->add_option("--format", options->format,
-                  "Output format: csv or sto (OpenSim storage with OpenSim 4 column names); "
+                  "Output format: csv or sto (OpenSim storage with OpenSim 4 column names: the "
+                  "states in the -o file, the other columns in <name>_outputs.sto beside it); "
                   "default: from the -o file's extension, else the scenario's (csv)")
       ->check(CLI::IsMember({"csv", "sto"}));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary line");

@@ -11,7 +11,8 @@ namespace myospace {
 
 class AtomicOutputFile {
  public:
-  /// Opens "<path>.tmp-<pid>" for writing. @throws InputError if it cannot be created.
+  /// Opens a new temporary "<path>.tmp-<pid>-<n>" (a name no other writer holds) for
+  /// writing. @throws InputError if it cannot be created.
   explicit AtomicOutputFile(std::string path);
   ~AtomicOutputFile();
   AtomicOutputFile(const AtomicOutputFile&) = delete;
@@ -23,12 +24,20 @@ class AtomicOutputFile {
   /// Flushes, closes and renames onto the target. @throws InputError on I/O failure.
   void commit();
   const std::string& path() const { return m_path; }
+  /// The temporary written until commit().
+  const std::string& temporaryPath() const { return m_temp_path; }
 
  private:
   std::string m_path, m_temp_path;
   std::FILE* m_file = nullptr;
   bool m_committed = false;
 };
+
+/// A scratch file for data too large for memory, on the file system of `near_path` (not
+/// /tmp, which may be memory): created next to it and unlinked at once, so it has no name
+/// and nothing is left even when the process is killed. The caller fcloses it.
+/// @throws InputError if it cannot be created.
+std::FILE* openScratchFile(const std::string& near_path);
 
 /// Writes `contents` to `path` atomically.
 void writeFileAtomically(const std::string& path, const std::string& contents);

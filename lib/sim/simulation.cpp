@@ -131,31 +131,32 @@ struct Simulation::Impl {
         for (const char* axis : {"x", "y", "z"}) columns.push_back(st.name + "." + axis);
   }
 
-  void appendRow(double t, const VectorX& y, Trajectory& out) {
+  // the output row at (t, y) into `row` (cleared first)
+  void calcRow(double t, const VectorX& y, std::vector<double>& row) {
     plant.evaluate(t, y);
     const PlantLayout& L = plant.layout();
-    out.times.push_back(t);
+    row.clear();
     const OutputSettings& o = scenario.output;
     if (o.coordinates)
       for (const CoordinateColumn& cc : coordinate_columns) {
-        if (cc.q >= 0) out.values.push_back(y[L.q_begin() + cc.q]);
-        out.values.push_back(y[L.u_begin() + cc.u]);
+        if (cc.q >= 0) row.push_back(y[L.q_begin() + cc.q]);
+        row.push_back(y[L.u_begin() + cc.u]);
       }
     if (o.muscles) {
       const MuscleSetOutputs& m = plant.muscleOutputs();
       for (int i = 0; i < L.num_muscles; ++i) {
-        out.values.push_back(plant.excitations()[i]);
-        out.values.push_back(y[L.a_begin() + i]);
-        out.values.push_back(m.fiber_length[i]);
-        out.values.push_back(m.tendon_force[i]);
+        row.push_back(plant.excitations()[i]);
+        row.push_back(y[L.a_begin() + i]);
+        row.push_back(m.fiber_length[i]);
+        row.push_back(m.tendon_force[i]);
       }
     }
     if (o.stations)
       for (const Station& st : model.stations()) {
         const Vec3 p = plant.skeleton().calcStationPosition(model.findBodyIndex(st.body), st.location);
-        for (int k = 0; k < 3; ++k) out.values.push_back(p[k]);
+        for (int k = 0; k < 3; ++k) row.push_back(p[k]);
       }
-    if (controller) controller->appendOutputs(t, y, out.values);
+    if (controller) controller->appendOutputs(t, y, row);
   }
 
   VectorX initialState() {
@@ -245,18 +246,24 @@ const Model& Simulation::model() const { return m_impl->model; }
 const Scenario& Simulation::scenario() const { return m_impl->scenario; }
 
 Trajectory Simulation::run(const ProgressCallback& progress) {
+  TrajectoryRecorder recorder;
+  run(recorder, progress);
+  return std::move(recorder.trajectory());
+}
+
+RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progress) {
   Impl& im = *m_impl;
   const Scenario& s = im.scenario;
-  Trajectory out;
-  out.columns = im.columns;
+  RunOutcome outcome;
+  outcome.columns = im.columns;
   const VectorX y0 = im.initialState();
   std::vector<double> boundaries = im.boundaries();
   BoundaryCallback on_boundary;
   if (s.controller.enabled) {
     // the task-level controller: an update at the start and at every control time
     im.controller = std::make_unique<ScenarioController>(s.controller, im.plant, s.start_time, y0);
-    for (const std::string& c : im.controller->columns()) out.columns.push_back(c);
-    requireUniqueColumns(out.columns, s);
+    for (const std::string& c : im.controller->columns()) outcome.columns.push_back(c);
+    requireUniqueColumns(outcome.columns, s);
     im.controller->update(s.start_time, y0);
     const std::vector<double> updates = im.controller->updateTimes(s.start_time, s.end_time);
     boundaries.insert(boundaries.end(), updates.begin(), updates.end());
@@ -271,16 +278,22 @@ Trajectory Simulation::run(const ProgressCallback& progress) {
   auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
+  sink.begin(outcome.columns);
+  std::vector<double> row;  // reused: one row's values at a time
+  double last_time = s.start_time;
   try {
     integrator.integrate(s.start_time, y0, s.end_time, output_times, boundaries,
                          [&](double t, const VectorX& y) {
-                           im.appendRow(t, y, out);
+                           im.calcRow(t, y, row);
+                           sink.addRow(t, row);
+                           ++outcome.rows;
+                           last_time = t;
                            if (progress) progress(t, s.end_time, wall());
                          },
                          on_boundary);
   } catch (const SimulationError& e) {
-    out.complete = false;
-    out.failure = e.what();
+    outcome.complete = false;
+    outcome.failure = e.what();
   }
   const CvodeStatistics c = integrator.getStatistics();
   RunStatistics& r = im.statistics;
@@ -293,8 +306,9 @@ Trajectory Simulation::run(const ProgressCallback& progress) {
   r.error_test_failures = c.error_test_failures;
   r.restarts = c.reinitializations;
   r.wall_seconds = c.wall_time;
-  r.simulated_seconds = (out.times.empty() ? s.start_time : out.times.back()) - s.start_time;
-  return out;
+  r.simulated_seconds = last_time - s.start_time;
+  sink.end(outcome.complete, outcome.failure);
+  return outcome;
 }
 
 }  // namespace myospace

@@ -10,14 +10,18 @@
 ///     excitation at the start time); fibre lengths by static fibre-tendon equilibrium;
 ///  2. CVODE (BDF, Newton) from start to end, stopping and restarting at every input
 ///     discontinuity (excitation steps and corners, force windows);
-///  3. rows at the output rate from CVODE's dense output.
+///  3. rows at the output rate from CVODE's dense output, each handed to a TrajectorySink
+///     (io/trajectory.h) as soon as it is computed: a file writer streams them to disk,
+///     so a long run at a high rate holds no rows in memory; run() without a sink keeps
+///     them in the Trajectory it returns.
 /// A CVODE failure ends the run: the rows up to the failure are kept, the result is
 /// marked incomplete and the failure message (time, CVODE flag, worst state components)
-/// is in Trajectory::failure; run() then throws SimulationError only if asked to.
+/// is in Trajectory::failure (the sink's end()).
 
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/trajectory.h"
 #include "model/model.h"
@@ -42,6 +46,14 @@ struct RunStatistics {
   std::string summary() const;
 };
 
+/// How a run handed to a sink ended.
+struct RunOutcome {
+  std::vector<std::string> columns;  ///< not including "time"
+  size_t rows = 0;
+  bool complete = true;  ///< false: stopped early, `failure` says why
+  std::string failure;
+};
+
 /// Called after each output row: simulated time reached, end time, wall seconds so far.
 using ProgressCallback = std::function<void(double t, double t_end, double wall_seconds)>;
 
@@ -60,6 +72,12 @@ class Simulation {
   /// is marked incomplete (complete == false, failure set); no exception.
   /// @throws SimulationError only if the initial state cannot be built (equilibrium).
   Trajectory run(const ProgressCallback& progress = nullptr);
+  /// Runs the scenario handing the columns, each row as it is computed, and the outcome
+  /// to `sink` (begin, addRow..., end; on a numerical failure end(false, why) after the
+  /// rows up to it). Keeps no rows. An exception from the sink or the progress callback
+  /// ends the run without end(), so a file sink leaves no file.
+  /// @throws SimulationError only if the initial state cannot be built (equilibrium).
+  RunOutcome run(TrajectorySink& sink, const ProgressCallback& progress = nullptr);
 
   const RunStatistics& statistics() const;
   const Model& model() const;

@@ -13,6 +13,7 @@
 #include "io/model_xml.h"
 #include "io/table.h"
 #include "io/trajectory.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 using namespace myospace;
@@ -66,9 +67,8 @@ std::vector<std::string> splitTabs(const std::string& line) {
   return cells;
 }
 
-std::string temporaryPath(const std::string& stem) {
-  return "/tmp/myospace_" + stem + "_" + std::to_string(::getpid()) + ".sto";
-}
+// in this program's scratch directory: unique per run, removed at exit
+std::string temporaryPath(const std::string& stem) { return test::programScratchDirectory().file(stem + ".sto"); }
 
 }  // namespace
 

@@ -43,6 +43,12 @@ Further runs, same settings unless said:
                        1 s; coordinates only.
 The wall time of each run's integration (manager.integrate calls only) is printed.
 
+After each reference, when the myospace command is built (build/tools/myospace), the run's
+scenario (validation/scenarios/<model>[_constant_excitation].xml) is simulated with
+`--format sto` and check_opensim_states.py confirms that OpenSim's
+StatesTrajectory.createFromStatesStorage accepts the states file and that the tendon forces
+of the outputs file are the ones OpenSim computes from those states.
+
 Usage (from the repository root, with ../shared/ present):
     pip install opensim==4.6
     python3 validation/reference/generate_osim_forward.py [MODEL ...]
@@ -51,7 +57,10 @@ ones: tug_of_war, leg6dof9musc, gait10dof18musc, arm26, arm26_flex_extend, rajag
 rajagopal2016_exact, gait2392_thelen, gait2392_millard, gait2354).
 """
 import os
+import shutil
+import subprocess
 import sys
+import tempfile
 import time
 
 import opensim as osim
@@ -164,15 +173,42 @@ def run(name, relative, with_muscles):
     print("wrote", out, len(rows), "rows; integration %.2f s wall;" % wall, osim.GetVersionAndDate())
 
 
+def check_sto(name):
+    """Our .sto of run `name` is accepted by OpenSim (check_opensim_states.py); None if not built."""
+    cli = os.path.join(HERE, "..", "..", "build", "tools", "myospace")
+    scenarios = [os.path.join(HERE, "..", "scenarios", n + ".xml") for n in (name + "_constant_excitation", name)]
+    scenario = next((s for s in scenarios if os.path.exists(s)), None)
+    if not os.path.exists(cli) or scenario is None:
+        print("not checked: the .sto of %s (no build/tools/myospace or no scenario)" % name)
+        return True
+    sys.path.insert(0, HERE)
+    import check_opensim_states
+    scratch = tempfile.mkdtemp(prefix="myospace-sto-")
+    try:
+        states = os.path.join(scratch, name + ".sto")
+        subprocess.check_call([cli, "run", scenario, "-o", states, "--quiet"])
+        problems = check_opensim_states.check(os.path.join(SHARED, MODELS[name][0]), states)
+    finally:
+        shutil.rmtree(scratch)
+    for p in problems[:10]:
+        print("FAILED (%s .sto):" % name, p)
+    return not problems
+
+
 def main():
     if not os.path.isdir(SHARED):
         sys.exit("shared models not found: " + SHARED)
     names = sys.argv[1:] or list(MODELS)
+    failed = []
     for name in names:
         if name not in MODELS:
             sys.exit("unknown model %s; known: %s" % (name, ", ".join(MODELS)))
         relative, with_muscles = MODELS[name]
         run(name, relative, with_muscles)
+        if name not in DROPPED_WRAP_OBJECTS and name not in LOCKED and not check_sto(name):
+            failed.append(name)
+    if failed:
+        sys.exit("OpenSim refuses the .sto of: " + ", ".join(failed))
 
 
 if __name__ == "__main__":

@@ -35,17 +35,26 @@ void calcPotentialGradient(const PosturePotential& potential, Skeleton& skeleton
 
 // ---- joint centering
 
+bool JointCenteringPotential::centers(const Skeleton& skeleton, int c) {
+  const Coordinate& coordinate = skeleton.model().coordinate(c);
+  const double half_range = 0.5 * (coordinate.range_max - coordinate.range_min);
+  return skeleton.coordinateQIndex(c) >= 0 && !coordinate.locked && half_range > 0 && std::isfinite(half_range);
+}
+
 JointCenteringPotential::JointCenteringPotential(const Skeleton& skeleton, double weight)
+    : JointCenteringPotential(skeleton, std::vector<double>(skeleton.model().numCoordinates(), weight)) {}
+
+JointCenteringPotential::JointCenteringPotential(const Skeleton& skeleton, const std::vector<double>& weights)
     : m_nu(skeleton.nu()) {
   const Model& model = skeleton.model();
+  MYO_DEMAND(static_cast<int>(weights.size()) == model.numCoordinates(),
+             "JointCenteringPotential: one weight per coordinate");
   for (int c = 0; c < model.numCoordinates(); ++c) {
+    if (!centers(skeleton, c)) continue;
     const Coordinate& coordinate = model.coordinate(c);
-    const int q_index = skeleton.coordinateQIndex(c);
-    if (q_index < 0 || coordinate.locked) continue;
-    const double half_range = 0.5 * (coordinate.range_max - coordinate.range_min);
-    if (!(half_range > 0) || !std::isfinite(half_range)) continue;
-    m_terms.push_back({q_index, skeleton.coordinateUIndex(c),
-                       0.5 * (coordinate.range_max + coordinate.range_min), half_range, weight});
+    m_terms.push_back({skeleton.coordinateQIndex(c), skeleton.coordinateUIndex(c),
+                       0.5 * (coordinate.range_max + coordinate.range_min),
+                       0.5 * (coordinate.range_max - coordinate.range_min), weights[c]});
   }
 }
 
@@ -109,24 +118,35 @@ double calcMuscleEffort(const VectorX& g, const MatrixX& K, const std::vector<in
   return llt.matrixL().solve(gS).squaredNorm();
 }
 
+std::vector<int> findActuatedDofs(Skeleton& skeleton, MuscleActuation& muscles) {
+  MatrixX K;
+  VectorX passive;
+  muscles.calcActivationGains(skeleton, K, passive);
+  std::vector<int> dofs;
+  for (int i = 0; i < skeleton.nu(); ++i)
+    if (K.row(i).cwiseAbs().maxCoeff() > 0) dofs.push_back(i);
+  return dofs;
+}
+
 PosturePotential makeMuscleEffortPotential(Skeleton& skeleton, MuscleActuation& muscles,
-                                           MuscleEffortMeasure measure) {
+                                           MuscleEffortMeasure measure, const VectorX& dof_weights) {
   struct Scratch {
     MatrixX K;
     VectorX passive, gravity, weights, zero_u;
     MuscleTorqueBounds bounds;
     std::vector<int> dofs;
   };
+  const int nu = skeleton.nu();
+  MYO_DEMAND(dof_weights.size() == 0 || dof_weights.size() == nu, "makeMuscleEffortPotential: one weight per dof");
   auto scratch = std::make_shared<Scratch>();
-  // the actuated dofs, from the gains at the working state
-  muscles.calcActivationGains(skeleton, scratch->K, scratch->passive);
-  scratch->weights = VectorX::Zero(skeleton.nu());
-  for (int i = 0; i < skeleton.nu(); ++i) {
-    if (scratch->K.row(i).cwiseAbs().maxCoeff() > 0) {
-      scratch->dofs.push_back(i);
-      scratch->weights(i) = 1.0;
-    }
-  }
+  // the actuated dofs, from the gains at the working state; Eq 32's w_i on them only
+  scratch->dofs = findActuatedDofs(skeleton, muscles);
+  scratch->weights = VectorX::Zero(nu);
+  for (int i : scratch->dofs) scratch->weights(i) = dof_weights.size() == 0 ? 1.0 : dof_weights(i);
+  if (dof_weights.size() != 0)
+    for (int i = 0; i < nu; ++i)
+      MYO_DEMAND(dof_weights(i) >= 0 && (dof_weights(i) == 0 || scratch->weights(i) == dof_weights(i)),
+                 "makeMuscleEffortPotential: a weight < 0, or > 0 on a dof no muscle acts on");
   scratch->zero_u = VectorX::Zero(skeleton.nu());
   Skeleton* skel = &skeleton;
   MuscleActuation* act = &muscles;

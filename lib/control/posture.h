@@ -62,6 +62,11 @@ class JointCenteringPotential {
   /// All scalar coordinates of the skeleton's model (ball and free rotations skipped),
   /// each with weight `weight`. Unbounded ranges (h_i = 0 or infinite) are skipped.
   JointCenteringPotential(const Skeleton& skeleton, double weight = 1.0);
+  /// As above with one weight w_i >= 0 per model coordinate (size numCoordinates(); the
+  /// entries of skipped coordinates are unused).
+  JointCenteringPotential(const Skeleton& skeleton, const std::vector<double>& coordinate_weights);
+  /// Whether model coordinate c has a term (scalar, unlocked, with a finite range).
+  static bool centers(const Skeleton& skeleton, int coordinate);
   /// U_p at q (size nq).
   double calcValue(const VectorX& q) const;
   /// Analytic gradient in u space (size nu).
@@ -96,12 +101,19 @@ enum class MuscleEffortMeasure {
   MuscleEffort,   ///< Eq 33
 };
 
+/// The generalized speeds the muscles act on: the nonzero rows of K_Gamma at the
+/// skeleton's working state.
+std::vector<int> findActuatedDofs(Skeleton& skeleton, MuscleActuation& muscles);
+
 /// U_p(q) from the muscles: sets the skeleton to (q, 0), evaluates g(q), K_Gamma and
 /// Gamma_P (and for Eq 32 the bounds Gamma_B with a in [a_min, 1]). The dofs used are
-/// those with a nonzero row of K_Gamma at the skeleton's working state now (Eq 33), or
-/// weight 1 on those dofs (Eq 32). The skeleton and muscles are kept by reference.
+/// findActuatedDofs() now. Eq 32 weighs dof i by dof_weights(i) (size nu, >= 0; empty:
+/// 1 on every actuated dof); dofs no muscle acts on are left out (they have no torque
+/// bound) and must have weight 0 when weights are given. Eq 33 takes no weights (its
+/// coupling through K_Gamma is the weighting). The skeleton and muscles are kept by
+/// reference.
 PosturePotential makeMuscleEffortPotential(Skeleton& skeleton, MuscleActuation& muscles,
-                                           MuscleEffortMeasure measure);
+                                           MuscleEffortMeasure measure, const VectorX& dof_weights = VectorX());
 
 /// Posture servo gains of Eq 35/39.
 struct PostureGains {

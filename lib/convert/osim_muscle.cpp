@@ -22,8 +22,9 @@
 /// - ActivationFiberLengthMuscle / Millard: default_activation 0.05.
 /// - DeGrooteFregly2016Muscle: time constants 0.015/0.060 s, active_force_width_scale 1,
 ///   fiber_damping 0, passive_fiber_strain_at_one_norm_force 0.6,
-///   tendon_strain_at_one_norm_force 0.049, default_activation 0.5; no minimum activation.
-///   Its activation law (rate (u - a) times a tanh(0.1 (u - a)) blend of 1 / (tau_a (0.5 +
+///   tendon_strain_at_one_norm_force 0.049, default_activation 0.5; no minimum activation
+///   (ours: 0, or 0.01 with an elastic tendon and fiber_damping 0, whose fibre velocity is
+///   singular at zero activation, with the warning below). Its activation law (rate (u - a) times a tanh(0.1 (u - a)) blend of 1 / (tau_a (0.5 +
 ///   1.5 a)) and (0.5 + 1.5 a) / tau_d) becomes Thelen's law (the same time constants, a
 ///   hard switch at u = a), with a warning.
 
@@ -31,6 +32,7 @@
 #include <cstring>
 
 #include "convert/osim_reader.h"
+#include "muscle/musculotendon.h"
 
 namespace myospace::osim {
 namespace {
@@ -259,7 +261,6 @@ void OsimReader::readMuscle(const OsimNode& node) {
     p.family = MuscleFamily::DeGrooteFregly2016;
     p.activation_time_constant = node.number("activation_time_constant", 0.015);
     p.deactivation_time_constant = node.number("deactivation_time_constant", 0.060);
-    p.minimum_activation = 0.0;  // OpenSim's DeGrooteFregly2016Muscle does not bound activation
     default_activation = 0.5;
     DeGrooteFreglyCurveParameters& g = p.degroote;
     g = DeGrooteFreglyCurveParameters{};
@@ -272,8 +273,16 @@ void OsimReader::readMuscle(const OsimNode& node) {
     if (node.string("tendon_compliance_dynamics_mode", "explicit") != "explicit")
       m_diag.note(node, "tendon_compliance_dynamics_mode = " + node.string("tendon_compliance_dynamics_mode", "") +
                             ": the same dynamics, integrated with the fibre length as state");
+    // OpenSim's DeGrooteFregly2016Muscle does not bound activation; an undamped elastic
+    // tendon inverts f_V, singular at zero activation, so it gets the floor the model demands
+    p.minimum_activation = invertsForceVelocity(p) ? kMinimumActivationWithoutDamping : 0.0;
     m_diag.warn(node, "DeGrooteFregly2016's activation dynamics (tanh-smoothed switch between the time "
-                      "constants) is replaced by Thelen's law with the same time constants");
+                      "constants) is replaced by Thelen's law with the same time constants" +
+                          std::string(invertsForceVelocity(p)
+                                          ? ", and activation is kept >= " + num(kMinimumActivationWithoutDamping) +
+                                                " (OpenSim: unbounded): with fiber_damping = 0 its fibre velocity "
+                                                "is singular at zero activation"
+                                          : ""));
   } else if (tag == "Schutte1993Muscle" || tag == "Schutte1993Muscle_Deprecated") {
     m_diag.checkChildren(node, withCommon({"time_scale", "activation1", "activation2", "damping",
                                            "tendon_force_length_curve", "active_force_length_curve",

@@ -287,11 +287,19 @@ void readController(const xml::Element& e, Scenario& scenario) {
       c.posture.kd = child.number("kd", c.posture.kd);
       if (c.posture.kp < 0) child.fail("kp = " + detail::formatNumber(c.posture.kp) + "; must be >= 0");
       if (c.posture.kd < 0) child.fail("kd = " + detail::formatNumber(c.posture.kd) + "; must be >= 0");
+      const bool weighted = c.posture.potential == PostureSpec::Potential::GravityBounds ||
+                            c.posture.potential == PostureSpec::Potential::JointCentering;
       for (const xml::Element& w : child.children({"weight"})) {
         w.allowAttributes({"coordinate", "value"});
+        if (!weighted)
+          w.fail("potential = \"" + child.string("potential", "gravity_effort") +
+                 "\" has no per-coordinate weights; <weight> goes with gravity_bounds (Eq 32) or joint_centering");
+        const std::string coordinate = w.requireString("coordinate");
         const double value = w.requireNumber("value");
         if (value < 0) w.fail("value = " + detail::formatNumber(value) + "; weights must be >= 0");
-        c.posture.weights[w.requireString("coordinate")] = value;
+        if (!c.posture.weights.emplace(coordinate, value).second)
+          w.fail("coordinate = \"" + coordinate + "\" already has a weight");
+        c.posture.weight_sources[coordinate] = w.where();
       }
     } else {
       child.allowAttributes({"muscle", "value"});

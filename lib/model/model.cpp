@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "muscle/musculotendon.h"
+
 namespace myospace {
 namespace {
 
@@ -265,6 +267,33 @@ void requireOpenUnitInterval(const SourceLocation& w, const std::string& e, cons
   if (!(v > 0 && v < 1)) fail(w, e, std::string(field) + " = " + num(v) + "; must be in (0, 1)");
 }
 
+// which undamped formulation makes a muscle invert its force-velocity curve, and the
+// damping that would avoid it ("" for Thelen, which always inverts)
+std::string undampedClause(const MuscleParameters& p) {
+  switch (p.family) {
+    case MuscleFamily::Thelen2003:
+      return "";
+    case MuscleFamily::Millard2012:
+      return " with fiber_damping = " + num(p.millard.fiber_damping) + " (below " + num(kMillardMinimumDamping) +
+             ": classic Hill)";
+    case MuscleFamily::DeGrooteFregly2016:
+      return " with fiber_damping = 0";
+  }
+  return "";
+}
+
+std::string dampingRemedy(const MuscleParameters& p) {
+  switch (p.family) {
+    case MuscleFamily::Thelen2003:
+      return "";
+    case MuscleFamily::Millard2012:
+      return " (or give fiber_damping >= " + num(kMillardMinimumDamping) + ")";
+    case MuscleFamily::DeGrooteFregly2016:
+      return " (or give fiber_damping > 0)";
+  }
+  return "";
+}
+
 void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, const std::string& e) {
   requirePositive(w, e, "max_isometric_force", p.max_isometric_force, " N");
   requirePositive(w, e, "optimal_fiber_length", p.optimal_fiber_length, " m");
@@ -287,10 +316,12 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
   if (!(p.max_pennation_angle > p.pennation_angle_at_optimal))
     fail(w, e, "max_pennation_angle = " + num(p.max_pennation_angle) +
                    " rad; must be > pennation_angle_at_optimal = " + num(p.pennation_angle_at_optimal) + " rad");
-  if (p.family == MuscleFamily::Millard2012 && p.tendon == TendonModel::Elastic && p.minimum_activation <= 0 &&
-      p.millard.fiber_damping <= 0)
-    fail(w, e, std::string("minimum_activation = 0 with fiber_damping = 0: an elastic-tendon ") +
-                   familyName(p.family) + " muscle is singular at zero activation; give one of them > 0");
+  // the one rule on a_min the muscle numerics rely on (muscle/musculotendon.h)
+  if (invertsForceVelocity(p) && !(p.minimum_activation >= kMinimumActivationWithoutDamping))
+    fail(w, e, "minimum_activation = " + num(p.minimum_activation) + "; an elastic-tendon " + familyName(p.family) +
+                   " muscle" + undampedClause(p) + " needs >= " + num(kMinimumActivationWithoutDamping) +
+                   ": its fibre velocity inverts the force-velocity curve, which is singular at zero activation" +
+                   dampingRemedy(p));
 
   // Thelen (2003) curves (OpenSim Thelen2003Muscle property checks)
   const ThelenCurveParameters& t = p.thelen;

@@ -50,7 +50,10 @@ struct ExternalForce {
   std::string body;              ///< model body name (or the body of `station`)
   std::string station;           ///< optional: apply at this station instead of `point`
   Vec3 point = Vec3::Zero();     ///< m, in the body frame
-  Signal fx, fy, fz;             ///< N, in ground
+  /// N, in ground: each evaluated at every time t of [start, end). The XML reader gives
+  /// constants. Only start and end are integration boundaries, not the signals' own
+  /// steps or corners (Signal::breakpoints()).
+  Signal fx, fy, fz;
   double start = 0, end = 1e300; ///< s
   SourceLocation source;
 };
@@ -123,7 +126,10 @@ struct PostureSpec {
   };
   Potential potential = Potential::GravityEffort;
   double kp = 0.3, kd = 3.0;
-  std::map<std::string, double> weights;  ///< per coordinate (Eq 32, centering), default 1
+  /// w_i >= 0 by coordinate, default 1: of Eq 32 (the coordinate's generalized speed; it
+  /// must be one the muscles act on) or of joint centering. Eq 33 and None have none.
+  std::map<std::string, double> weights;
+  std::map<std::string, SourceLocation> weight_sources;  ///< where each weight was given
   SourceLocation source;
 };
 

@@ -64,8 +64,8 @@ struct MuscleSetOutputs {
 class MuscleSet {
  public:
   /// Compiles every muscle; equal Millard curve parameters share one curve set.
-  /// @param names one per muscle (for error messages), or empty.
-  /// @throws InputError for parameters the numerics cannot use (see Musculotendon).
+  /// @param parameters as a Model guarantees them (see the Musculotendon constructor).
+  /// @param names one per muscle (diagnostics), or empty.
   explicit MuscleSet(const std::vector<MuscleParameters>& parameters,
                      const std::vector<std::string>& names = {});
 

@@ -9,29 +9,14 @@ namespace myospace {
 
 namespace {
 
-std::string element(const std::string& name) { return "<muscle name=\"" + name + "\">"; }
-
-[[noreturn]] void fail(const std::string& name, const std::string& message) {
-  throw InputError(SourceLocation{}, element(name), message);
-}
-
-// the Thelen parameters, checked for what the closed forms need (defaults for other families)
-ThelenCurveParameters checkedThelen(const MuscleParameters& p, const std::string& name) {
+// the Thelen parameters (defaults for other families); the Model has checked them
+ThelenCurveParameters checkedThelen(const MuscleParameters& p) {
   if (p.family != MuscleFamily::Thelen2003) return ThelenCurveParameters{};
   const ThelenCurveParameters& t = p.thelen;
-  const double threshold = t.fv_linear_extrapolation_threshold;
-  if (!(t.max_lengthening_force > 1))
-    fail(name, "thelen max_lengthening_force = " + detail::formatNumber(t.max_lengthening_force) +
-                   "; must be > 1");
-  if (!(threshold < 1 && threshold * t.max_lengthening_force > 1))
-    fail(name, "thelen fv_linear_extrapolation_threshold = " + detail::formatNumber(threshold) +
-                   "; must be in (1 / max_lengthening_force, 1) = (" +
-                   detail::formatNumber(1 / t.max_lengthening_force) +
-                   ", 1) (at 1 the eccentric force-velocity branch is singular)");
-  if (p.tendon == TendonModel::Elastic && !(p.minimum_activation >= 0.01))
-    fail(name, "minimum_activation = " + detail::formatNumber(p.minimum_activation) +
-                   "; an elastic-tendon Thelen2003 muscle needs >= 0.01 (OpenSim's rule: its "
-                   "fibre velocity is singular at zero activation)");
+  // the eccentric force-velocity branch is extended linearly above threshold * Flen > 1
+  MYO_DEMAND(t.max_lengthening_force > 1 && t.fv_linear_extrapolation_threshold < 1 &&
+                 t.fv_linear_extrapolation_threshold * t.max_lengthening_force > 1,
+             "Thelen force-velocity extrapolation parameters not checked by the Model");
   return t;
 }
 
@@ -48,29 +33,30 @@ double minimumFiberLengthFloor(const MuscleParameters& p) {
   return p.max_pennation_angle > kSignificantReal ? 0.0 : 0.01 * p.optimal_fiber_length;
 }
 
-// the De Groote parameters, checked (defaults for other families)
-DeGrooteFreglyCurveParameters checkedDeGroote(const MuscleParameters& p, const std::string& name) {
+// the De Groote parameters (defaults for other families); the Model has checked them
+DeGrooteFreglyCurveParameters checkedDeGroote(const MuscleParameters& p) {
   if (p.family != MuscleFamily::DeGrooteFregly2016) return DeGrooteFreglyCurveParameters{};
   const DeGrooteFreglyCurveParameters& d = p.degroote;
-  if (!(d.active_force_width_scale >= 1))
-    fail(name, "degroote active_force_width_scale = " + detail::formatNumber(d.active_force_width_scale) +
-                   "; must be >= 1");
-  if (!(d.passive_fiber_strain_at_one_norm_force > 0))
-    fail(name, "degroote passive_fiber_strain_at_one_norm_force = " +
-                   detail::formatNumber(d.passive_fiber_strain_at_one_norm_force) + "; must be > 0");
-  if (!(d.tendon_strain_at_one_norm_force > 0))
-    fail(name, "degroote tendon_strain_at_one_norm_force = " +
-                   detail::formatNumber(d.tendon_strain_at_one_norm_force) + "; must be > 0");
-  if (!(d.fiber_damping >= 0))
-    fail(name, "degroote fiber_damping = " + detail::formatNumber(d.fiber_damping) + "; must be >= 0");
-  if (p.tendon == TendonModel::Elastic && d.fiber_damping == 0 && !(p.minimum_activation >= 0.01))
-    fail(name, "minimum_activation = " + detail::formatNumber(p.minimum_activation) +
-                   "; an elastic-tendon DeGrooteFregly2016 muscle without fibre damping needs >= 0.01 "
-                   "(its fibre velocity is singular at zero activation)");
+  MYO_DEMAND(d.active_force_width_scale >= 1 && d.passive_fiber_strain_at_one_norm_force > 0 &&
+                 d.tendon_strain_at_one_norm_force > 0 && d.fiber_damping >= 0,
+             "De Groote curve parameters not checked by the Model");
   return d;
 }
 
 }  // namespace
+
+bool invertsForceVelocity(const MuscleParameters& p) {
+  if (p.tendon != TendonModel::Elastic) return false;  // a stiff tendon gives v from l(q)
+  switch (p.family) {
+    case MuscleFamily::Thelen2003:
+      return true;
+    case MuscleFamily::Millard2012:
+      return Musculotendon::selectMillardFormulation(p) == MillardFormulation::ClassicHill;
+    case MuscleFamily::DeGrooteFregly2016:
+      return p.degroote.fiber_damping == 0;
+  }
+  return true;
+}
 
 MillardFormulation Musculotendon::selectMillardFormulation(const MuscleParameters& p) {
   if (p.tendon == TendonModel::Elastic && p.millard.fiber_damping < kMillardMinimumDamping)
@@ -85,19 +71,16 @@ Musculotendon::Musculotendon(const MuscleParameters& p, std::string name,
       m_activation(p),
       m_pennation(p.optimal_fiber_length, p.pennation_angle_at_optimal, p.max_pennation_angle,
                   minimumFiberLengthFloor(p)),
-      m_thelen(checkedThelen(p, m_name)),
-      m_degroote(checkedDeGroote(p, m_name)),
+      m_thelen(checkedThelen(p)),
+      m_degroote(checkedDeGroote(p)),
       m_max_fiber_velocity(p.max_contraction_velocity * p.optimal_fiber_length) {
+  MYO_DEMAND(!invertsForceVelocity(p) || p.minimum_activation >= kMinimumActivationWithoutDamping,
+             "minimum activation below the fibre-velocity inversion's need, not checked by the Model");
   switch (p.family) {
     case MuscleFamily::Thelen2003:
       break;
     case MuscleFamily::Millard2012: {
       m_millard_formulation = selectMillardFormulation(p);
-      if (m_millard_formulation == MillardFormulation::ClassicHill && !(p.minimum_activation >= 0.01))
-        fail(m_name, "minimum_activation = " + detail::formatNumber(p.minimum_activation) +
-                         "; an elastic-tendon Millard2012 muscle without fibre damping (fiber_damping "
-                         "= " + detail::formatNumber(p.millard.fiber_damping) +
-                         " < 0.001) needs >= 0.01 (OpenSim's rule)");
       m_damping = p.millard.fiber_damping >= kMillardMinimumDamping ? p.millard.fiber_damping : 0.0;
       if (shared_millard_curves) {
         MYO_DEMAND(shared_millard_curves->getFormulation() == m_millard_formulation,

@@ -41,15 +41,29 @@
 
 namespace myospace {
 
+/// Smallest a_min, dimensionless, of an elastic-tendon muscle whose fibre velocity inverts
+/// the force-velocity relation (see invertsForceVelocity()): that inverse is singular at
+/// zero activation. OpenSim's rule for Thelen2003 and undamped Millard2012; ours for
+/// undamped DeGrooteFregly2016.
+constexpr double kMinimumActivationWithoutDamping = 0.01;
+
+/// True when these parameters give an elastic-tendon muscle whose fibre velocity comes from
+/// inverting f_V (file doc): Thelen2003, Millard2012 with fiber_damping below
+/// kMillardMinimumDamping, or DeGrooteFregly2016 with fiber_damping = 0. Such a muscle
+/// needs minimum_activation >= kMinimumActivationWithoutDamping.
+bool invertsForceVelocity(const MuscleParameters& parameters);
+
 /// One musculotendon actuator's numerics (immutable once built).
 class Musculotendon {
  public:
-  /// @param parameters validated by the model (ranges); this constructor adds the checks
-  ///        the numerics need (see file doc) and throws InputError naming the muscle.
-  /// @param name used in error messages.
+  /// @param parameters as the Model guarantees them: the Model's muscle-parameter checks
+  ///        (model.h) are the only user-facing rules, with file:line; this constructor
+  ///        only demands (aborts on) the preconditions of the numerics that those rules
+  ///        imply (the Thelen force-velocity extrapolation, the De Groote curve
+  ///        parameters, a_min for invertsForceVelocity()).
+  /// @param name the muscle's name (diagnostics).
   /// @param shared_millard_curves optional prebuilt Millard curves for these exact
   ///        parameters and formulation (a MuscleSet shares one set between equal muscles).
-  /// @throws InputError for parameters the numerics cannot use.
   explicit Musculotendon(const MuscleParameters& parameters, std::string name = "",
                          std::shared_ptr<const Millard2012Curves> shared_millard_curves = nullptr);
 

@@ -30,6 +30,28 @@ double increment(double value, double scale) {
   return kSqrtEps * std::max(std::abs(value), scale);
 }
 
+// each family's own tendon strain at F_iso (its tendon force-length curve's parameter)
+double tendonStrainAtMaxIsometricForce(const MuscleParameters& p) {
+  switch (p.family) {
+    case MuscleFamily::Thelen2003:
+      return p.thelen.tendon_strain_at_max_force;
+    case MuscleFamily::Millard2012:
+      return p.millard.tendon_strain_at_one_norm_force;
+    case MuscleFamily::DeGrooteFregly2016:
+      return p.degroote.tendon_strain_at_one_norm_force;
+  }
+  return p.thelen.tendon_strain_at_max_force;
+}
+
+// a sampled signal must have samples: calcValue() demands them in the right-hand side
+void requireSamples(const ExternalForce& f, const Signal& s, const char* component) {
+  const bool sampled = s.kind == Signal::Kind::PiecewiseLinear || s.kind == Signal::Kind::Table;
+  if (sampled && (s.times.empty() || s.times.size() != s.values.size()))
+    throw InputError(f.source, "<force name=\"" + f.name + "\">",
+                     std::string(component) + " is a sampled signal with " + std::to_string(s.times.size()) +
+                         " times and " + std::to_string(s.values.size()) + " values");
+}
+
 std::string singularMassMatrixMessage(double t, const MassMatrixSingularity& s) {
   return "at t = " + detail::formatNumber(t) + " s the mass matrix is not positive definite " +
          "(smallest unit-diagonal-scaled eigenvalue " + detail::formatNumber(s.smallest_scaled_eigenvalue) +
@@ -60,10 +82,8 @@ MusculoskeletalPlant::MusculoskeletalPlant(const Model& model,
   // the tendon stretch at F_iso (strain at F_iso times slack length), not l_opt
   for (int k = 0; k < m_layout.num_elastic; ++k) {
     const MuscleParameters& p = m_model.muscles()[elasticMuscles()[k]].parameters;
-    const double strain = p.family == MuscleFamily::Millard2012
-                              ? p.millard.tendon_strain_at_one_norm_force
-                              : p.thelen.tendon_strain_at_max_force;
-    m_atol_scale[m_layout.lm_begin() + k] = std::min(p.optimal_fiber_length, strain * p.tendon_slack_length);
+    m_atol_scale[m_layout.lm_begin() + k] =
+        std::min(p.optimal_fiber_length, tendonStrainAtMaxIsometricForce(p) * p.tendon_slack_length);
   }
 
   m_held_excitation = VectorX::Zero(r);
@@ -121,7 +141,12 @@ void MusculoskeletalPlant::setExternalForces(const std::vector<ExternalForce>& f
       throw InputError(f.source, "<force name=\"" + f.name + "\">",
                        "body = \"" + body + "\" is not a body of the model");
     a.point = point;
-    a.force = Vec3(f.fx.calcValue(f.start), f.fy.calcValue(f.start), f.fz.calcValue(f.start));
+    requireSamples(f, f.fx, "fx");
+    requireSamples(f, f.fy, "fy");
+    requireSamples(f, f.fz, "fz");
+    a.fx = f.fx;
+    a.fy = f.fy;
+    a.fz = f.fz;
     a.start = f.start;
     a.end = f.end;
     m_external.push_back(a);
@@ -139,9 +164,14 @@ VectorX MusculoskeletalPlant::makeInitialState(double t, const VectorX& q, const
   VectorX y(L.size());
   y.segment(L.q_begin(), L.nq) = m_skeleton->q();
   y.segment(L.u_begin(), L.nu) = m_skeleton->u();
-  y.segment(L.a_begin(), L.num_muscles) = a;
+  // activations below a_min start at a_min: there da/dt is the rate at a_min (zero for an
+  // excitation at or below a_min), so the state would never rise to where the force is
+  VectorX activation(L.num_muscles);
+  for (int i = 0; i < L.num_muscles; ++i)
+    activation[i] = m_muscles->getMuscle(i).getActivationDynamics().clampActivation(a[i]);
+  y.segment(L.a_begin(), L.num_muscles) = activation;
   VectorX fiber_length(L.num_muscles);
-  m_muscles->calcEquilibriumFiberLengths(a, m_paths->getLengths(), m_paths->getLengtheningSpeeds(),
+  m_muscles->calcEquilibriumFiberLengths(activation, m_paths->getLengths(), m_paths->getLengtheningSpeeds(),
                                          fiber_length);
   for (int k = 0; k < L.num_elastic; ++k) y[L.lm_begin() + k] = fiber_length[elasticMuscles()[k]];
   return y;
@@ -168,10 +198,11 @@ void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
   m_muscles->calcDynamics(y.segment(L.a_begin(), L.num_muscles), m_excitation, m_paths->getLengths(),
                           m_paths->getLengtheningSpeeds(), m_fiber_length, m_out);
   computeTorques(t);
-  // external forces active in [start, end)
+  // external forces active in [start, end), their signals at this t
   m_point_forces.clear();
   for (const ActiveForce& f : m_external)
-    if (t >= f.start && t < f.end) m_point_forces.push_back({f.body, f.point, f.force});
+    if (t >= f.start && t < f.end)
+      m_point_forces.push_back({f.body, f.point, Vec3(f.fx.calcValue(t), f.fy.calcValue(t), f.fz.calcValue(t))});
 }
 
 void MusculoskeletalPlant::computeTorques(double t) {

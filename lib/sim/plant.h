@@ -83,12 +83,15 @@ class MusculoskeletalPlant : public OdeSystem {
   void setTorqueFunction(TorqueFunction f) { m_torque_function = std::move(f); }
   /// With false the muscles still evolve but apply no force (ideal-torque control).
   void setMuscleForcesEnabled(bool enabled) { m_muscle_forces = enabled; }
-  /// External forces, each active for start <= t < end.
+  /// External forces, each active for start <= t < end, its components the scenario's
+  /// signals evaluated at every time t of that window.
   void setExternalForces(const std::vector<ExternalForce>& forces);
 
   // ---- state ----
   /// A consistent initial state at time t: q, u given (size nq, nu) projected onto the
-  /// constraints, activations a (size r), and fibre lengths by static fibre-tendon
+  /// constraints, activations a (size r) clamped to each muscle's [a_min, 1] (below
+  /// a_min the activation rate is the one at a_min, so a state there would stay below
+  /// the activation that produces force), and fibre lengths by static fibre-tendon
   /// equilibrium at (q, u, a).
   /// @throws SimulationError if an equilibrium solve fails (naming the muscle).
   VectorX makeInitialState(double t, const VectorX& q, const VectorX& u, const VectorX& a);
@@ -118,8 +121,11 @@ class MusculoskeletalPlant : public OdeSystem {
   OdeStatus calcJacobian(double t, const ConstVectorRef& y, const ConstVectorRef& fy,
                          MatrixRef jacobian) override;
 
-  /// Relative scale of each state for absolute tolerances: 1 (rad, m), 10 (rad/s, m/s),
-  /// 1 (activation), l_M^o (fibre length). Multiply by the scalar atol.
+  /// Relative scale of each state for absolute tolerances: 1 (rad, m; rad/s, m/s;
+  /// activation), and for a fibre length min(l_M^o, e_T l_T^s), the tendon stretch at
+  /// F_iso with e_T the tendon strain at F_iso of the muscle's own family (Thelen's
+  /// FmaxTendonStrain, Millard's or De Groote's strain at one normalised force).
+  /// Multiply by the scalar atol.
   const VectorX& toleranceScale() const { return m_atol_scale; }
   /// Right-hand sides evaluated inside calcJacobian() so far (the integrator does not see them).
   long jacobianRhsEvaluations() const { return m_jacobian_rhs_evaluations; }
@@ -150,7 +156,7 @@ class MusculoskeletalPlant : public OdeSystem {
   struct ActiveForce {
     int body = 0;
     Vec3 point = Vec3::Zero();
-    Vec3 force = Vec3::Zero();
+    Signal fx, fy, fz;  // N in ground, evaluated at every time of the window
     double start = 0, end = 0;
   };
   std::vector<ActiveForce> m_external;

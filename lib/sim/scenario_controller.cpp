@@ -1,5 +1,6 @@
 #include "sim/scenario_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -45,6 +46,51 @@ class GoalSequence : public TaskTrajectory {
   };
   std::vector<Segment> m_segments;
 };
+
+// where a posture weight was given (the <posture> when built in code without one)
+const SourceLocation& weightSource(const PostureSpec& posture, const std::string& name) {
+  const auto it = posture.weight_sources.find(name);
+  return it != posture.weight_sources.end() ? it->second : posture.source;
+}
+
+// the model coordinate a posture <weight> names
+int weightedCoordinate(const Model& model, const PostureSpec& posture, const std::string& name) {
+  const int c = model.findCoordinateIndex(name);
+  if (c < 0)
+    throw InputError(weightSource(posture, name), "<weight coordinate=\"" + name + "\">",
+                     "coordinate = \"" + name + "\" is not a coordinate of the model");
+  return c;
+}
+
+// Eq 32's w_i by generalized speed: 1 on each dof the muscles act on, unless given
+VectorX jointStrengthWeights(const PostureSpec& posture, Skeleton& skeleton, MuscleActuation& muscles) {
+  VectorX w = VectorX::Zero(skeleton.nu());
+  const std::vector<int> actuated = findActuatedDofs(skeleton, muscles);
+  for (int i : actuated) w(i) = 1.0;
+  for (const auto& [name, value] : posture.weights) {
+    const int c = weightedCoordinate(skeleton.model(), posture, name);
+    const int u = skeleton.coordinateUIndex(c);
+    if (u < 0 || std::find(actuated.begin(), actuated.end(), u) == actuated.end())
+      throw InputError(weightSource(posture, name), "<weight coordinate=\"" + name + "\">",
+                       "no muscle acts on coordinate \"" + name + "\", so Eq 32 has no torque bound to weigh there");
+    w(u) = value;
+  }
+  return w;
+}
+
+// joint centering's w_i by model coordinate: 1 unless given
+std::vector<double> centeringWeights(const PostureSpec& posture, const Skeleton& skeleton) {
+  std::vector<double> w(static_cast<size_t>(skeleton.model().numCoordinates()), 1.0);
+  for (const auto& [name, value] : posture.weights) {
+    const int c = weightedCoordinate(skeleton.model(), posture, name);
+    if (!JointCenteringPotential::centers(skeleton, c))
+      throw InputError(weightSource(posture, name), "<weight coordinate=\"" + name + "\">",
+                       "coordinate \"" + name + "\" has no centering term (it is locked, a ball or free rotation, " +
+                           "or has no finite range)");
+    w[static_cast<size_t>(c)] = value;
+  }
+  return w;
+}
 
 ServoGains makeGains(const TaskSpec& t, int dimension) {
   auto matrix = [&](const std::vector<double>& g) {
@@ -214,13 +260,14 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
     case PostureSpec::Potential::None:
       break;
     case PostureSpec::Potential::GravityBounds:
-      im.potential = makeMuscleEffortPotential(skeleton, *im.actuation, MuscleEffortMeasure::JointStrength);
+      im.potential = makeMuscleEffortPotential(skeleton, *im.actuation, MuscleEffortMeasure::JointStrength,
+                                               jointStrengthWeights(spec.posture, skeleton, *im.actuation));
       break;
     case PostureSpec::Potential::GravityEffort:
       im.potential = makeMuscleEffortPotential(skeleton, *im.actuation, MuscleEffortMeasure::MuscleEffort);
       break;
     case PostureSpec::Potential::JointCentering:
-      im.potential = JointCenteringPotential(skeleton).asPotential();
+      im.potential = JointCenteringPotential(skeleton, centeringWeights(spec.posture, skeleton)).asPotential();
       break;
   }
   if (im.potential) im.controller->setPosturePotential(im.potential);

@@ -81,6 +81,54 @@ TEST_CASE("joint centering has the analytic gradient w (q - c) / h^2") {
   CHECK(analytic.head(3).isZero());
 }
 
+TEST_CASE("joint centering weighs each coordinate by its own weight") {
+  Skeleton skeleton(test::buildControlSpatialArm());
+  const int nc = skeleton.model().numCoordinates();
+  std::vector<double> weights(static_cast<size_t>(nc), 1.0);
+  weights[3] = 5.0;  // elbow flexion
+  const JointCenteringPotential weighted(skeleton, weights), uniform(skeleton, 1.0);
+  std::mt19937 rng(35);
+  test::setRandomState(skeleton, rng);
+  VectorX gw, g1;
+  weighted.calcGradient(skeleton.q(), gw);
+  uniform.calcGradient(skeleton.q(), g1);
+  // ranges [-3, 3]: w (q - 0) / 3^2 on elbow flexion, the uniform gradient elsewhere
+  const int u_elbow = skeleton.coordinateUIndex(3);
+  const double q_elbow = skeleton.q()(skeleton.coordinateQIndex(3));
+  CHECK(gw(u_elbow) == Approx(5.0 * q_elbow / 9.0).epsilon(1e-14));
+  for (int i = 0; i < skeleton.nu(); ++i)
+    if (i != u_elbow) CHECK(gw(i) == g1(i));
+  // U = 1/2 sum w x^2: the weighted value adds 4 times the elbow's uniform term
+  const double x = q_elbow / 3.0;
+  CHECK(weighted.calcValue(skeleton.q()) == Approx(uniform.calcValue(skeleton.q()) + 4.0 * 0.5 * x * x).epsilon(1e-14));
+  CHECK(JointCenteringPotential::centers(skeleton, 3));
+  CHECK_FALSE(JointCenteringPotential::centers(skeleton, 0));  // a ball rotation
+}
+
+TEST_CASE("Eq 32 takes the given weight of each actuated dof") {
+  Skeleton skeleton(test::buildControlPlanarChain(3));
+  test::SyntheticMuscles muscles(3, 12, 40.0);
+  std::mt19937 rng(36);
+  test::setRandomState(skeleton, rng);
+  const VectorX q = skeleton.q();
+  const VectorX w = (VectorX(3) << 2.0, 0.0, 3.0).finished();
+  const PosturePotential weighted = makeMuscleEffortPotential(skeleton, muscles, MuscleEffortMeasure::JointStrength, w);
+  const PosturePotential uniform = makeMuscleEffortPotential(skeleton, muscles, MuscleEffortMeasure::JointStrength);
+  // the sum of Eq 32 with these w_i, from g, K_Gamma and the bounds at (q, 0)
+  skeleton.setState(q, VectorX::Zero(3));
+  VectorX g, passive;
+  MatrixX K;
+  skeleton.calcGravity(g);
+  muscles.calcActivationGains(skeleton, K, passive);
+  MuscleTorqueBounds bounds;
+  calcMuscleTorqueBounds(K, passive, muscles.getMinimumActivations(), bounds);
+  const double expected = calcJointStrengthEffort(g, bounds, w);
+  CHECK(weighted(q) == Approx(expected).epsilon(1e-14));
+  CHECK(uniform(q) == Approx(calcJointStrengthEffort(g, bounds, VectorX::Ones(3))).epsilon(1e-14));
+  CHECK(std::abs(weighted(q) - uniform(q)) > 1e-6 * uniform(q));  // the weights matter here
+  CHECK(findActuatedDofs(skeleton, muscles) == std::vector<int>{0, 1, 2});
+}
+
 TEST_CASE("Eq 32 divides gravity by the bound in its direction") {
   // g = (2, -3): upper bound 4 for the first, lower bound -6 for the second
   MuscleTorqueBounds bounds{(VectorX(2) << -1.0, -6.0).finished(), (VectorX(2) << 4.0, 1.0).finished()};

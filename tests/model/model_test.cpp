@@ -2,9 +2,13 @@
 // Model constructor raises, each naming file, line, element and the bad value.
 
 #include "model/model.h"
+#include "muscle/contraction_dynamics.h"
+#include "muscle/musculotendon.h"
+#include "muscle/stiff_tendon.h"
 
 #include <cmath>
 #include <functional>
+#include <memory>
 
 #include "support/test_support.h"
 
@@ -436,23 +440,93 @@ TEST_CASE("the model rejects out-of-range muscle parameters, naming the value an
       {[](P& p) { p.millard.fv_isometric_slope = 0.5; }, "millard fv_isometric_slope = 0.5; must be > 1 = 1"},
       {[](P& p) { p.millard.fiber_damping = -0.1; }, "millard fiber_damping = -0.1; must be >= 0"},
       {[](P& p) { p.millard.tendon_norm_force_at_toe_end = 1; }, "millard tendon_norm_force_at_toe_end = 1; must be in (0, 1)"},
+      {[](P& p) { p.degroote.active_force_width_scale = 0.5; }, "degroote active_force_width_scale = 0.5; must be >= 1"},
+      {[](P& p) { p.degroote.tendon_strain_at_one_norm_force = 0; },
+       "degroote tendon_strain_at_one_norm_force = 0; must be > 0"},
+      {[](P& p) { p.degroote.fiber_damping = -0.1; }, "degroote fiber_damping = -0.1; must be >= 0"},
   };
   for (const auto& [edit, message] : cases)
     requireRejected([&](ModelData& d) { edit(d.muscles[0].parameters); }, m + message);
 }
 
-TEST_CASE("an elastic-tendon Millard muscle needs minimum activation or fiber damping") {
-  const auto millard = [](ModelData& d) {
-    MuscleParameters& p = d.muscles[0].parameters;
-    p.family = MuscleFamily::Millard2012;
-    p.minimum_activation = 0;
-    p.millard.fiber_damping = 0;
-  };
-  requireRejected(millard, "arm.xml:40: <muscle name=\"biceps\">: minimum_activation = 0 with fiber_damping = 0");
-  ModelData d = makeArm();
-  millard(d);
-  d.muscles[0].parameters.tendon = TendonModel::Stiff;
-  CHECK_NOTHROW(Model(d));
+TEST_CASE("an elastic-tendon muscle that inverts f_V needs minimum_activation >= 0.01, with file:line") {
+  const std::string m = "arm.xml:40: <muscle name=\"biceps\">: ";
+  // Thelen: the muscle library used to refuse this itself, without file:line
+  requireRejected([](ModelData& d) { d.muscles[0].parameters.minimum_activation = 0.005; },
+                  m + "minimum_activation = 0.005; an elastic-tendon thelen2003 muscle needs >= 0.01");
+  // Millard below 0.001 damping (classic Hill): the model used to demand only a_min > 0
+  requireRejected(
+      [](ModelData& d) {
+        MuscleParameters& p = d.muscles[0].parameters;
+        p.family = MuscleFamily::Millard2012;
+        p.minimum_activation = 0.005;
+        p.millard.fiber_damping = 0.0005;
+      },
+      m + "minimum_activation = 0.005; an elastic-tendon millard2012 muscle with fiber_damping = 0.0005 (below 0.001: "
+          "classic Hill) needs >= 0.01");
+  // De Groote without damping: the model used to accept it
+  requireRejected(
+      [](ModelData& d) {
+        MuscleParameters& p = d.muscles[0].parameters;
+        p.family = MuscleFamily::DeGrooteFregly2016;
+        p.minimum_activation = 0;
+      },
+      m + "minimum_activation = 0; an elastic-tendon degroote_fregly2016 muscle with fiber_damping = 0 needs >= 0.01");
+  // stiff tendons and damped fibres may have zero minimum activation
+  for (MuscleFamily family : {MuscleFamily::Thelen2003, MuscleFamily::Millard2012, MuscleFamily::DeGrooteFregly2016}) {
+    ModelData d = makeArm();
+    d.muscles[0].parameters.family = family;
+    d.muscles[0].parameters.minimum_activation = 0;
+    d.muscles[0].parameters.tendon = TendonModel::Stiff;
+    CHECK_NOTHROW(Model(d));
+  }
+  ModelData damped = makeArm();
+  damped.muscles[0].parameters.family = MuscleFamily::DeGrooteFregly2016;
+  damped.muscles[0].parameters.minimum_activation = 0;
+  damped.muscles[0].parameters.degroote.fiber_damping = 0.01;
+  CHECK_NOTHROW(Model(damped));
+}
+
+TEST_CASE("the model's muscle rules are the muscle library's: every accepted muscle compiles and runs") {
+  // one set of rules: whatever the Model accepts, Musculotendon builds (its constructor
+  // aborts on a precondition the Model did not guarantee) and gives a finite fibre
+  // velocity at zero activation (clamped to a_min), where an inverted f_V is singular
+  int accepted = 0, rejected = 0;
+  for (MuscleFamily family : {MuscleFamily::Thelen2003, MuscleFamily::Millard2012, MuscleFamily::DeGrooteFregly2016})
+    for (TendonModel tendon : {TendonModel::Elastic, TendonModel::Stiff})
+      for (double damping : {0.0, 0.0005, 0.001, 0.1})
+        for (double minimum : {0.0, 0.005, 0.01, 0.05}) {
+          ModelData d = makeArm();
+          MuscleParameters& p = d.muscles[0].parameters;
+          p.family = family;
+          p.tendon = tendon;
+          p.millard.fiber_damping = damping;
+          p.degroote.fiber_damping = damping;
+          p.minimum_activation = minimum;
+          std::unique_ptr<Model> model;
+          try {
+            model = std::make_unique<Model>(d);
+          } catch (const InputError& e) {
+            CHECK_THAT(e.what(), Contains("arm.xml:40: <muscle name=\"biceps\">: minimum_activation = "));
+            ++rejected;
+            continue;
+          }
+          ++accepted;
+          const Musculotendon muscle(model->muscles()[0].parameters, "biceps");
+          const double l = p.optimal_fiber_length * std::cos(p.pennation_angle_at_optimal) + p.tendon_slack_length;
+          const double fiber_length = p.optimal_fiber_length;
+          const ContractionInfo c = tendon == TendonModel::Elastic
+                                        ? calcElasticTendonContraction(muscle, 0.0, 1.05 * l, 0.0, fiber_length)
+                                        : calcStiffTendonContraction(muscle, 0.0, l, 0.0);
+          INFO("family " << static_cast<int>(family) << " tendon " << static_cast<int>(tendon) << " damping "
+                         << damping << " a_min " << minimum);
+          CHECK(std::isfinite(c.fiber_velocity));
+          CHECK(std::isfinite(c.tendon_force));
+        }
+  // rejected, each with a_min 0 or 0.005: Thelen elastic at any damping (4 x 2), Millard
+  // elastic with damping 0 or 0.0005 (2 x 2), De Groote elastic with damping 0 (1 x 2)
+  CHECK(rejected == 8 + 4 + 2);
+  CHECK(accepted == 3 * 2 * 4 * 4 - rejected);
 }
 
 TEST_CASE("every element needs a name") {

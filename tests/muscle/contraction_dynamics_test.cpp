@@ -214,22 +214,22 @@ TEST_CASE("Zero-activation Millard fibres move at the damping-limited speed") {
   CHECK(c.norm_fiber_velocity * 0.1 == Approx(c.norm_tendon_force / c.cos_pennation).epsilon(1e-12));
 }
 
-TEST_CASE("Parameters the numerics cannot use are rejected with an InputError naming the muscle") {
-  MuscleParameters p = muscle(MuscleFamily::Thelen2003);
-  p.minimum_activation = 0.0;
-  CHECK_THROWS_WITH(Musculotendon(p, "soleus"),
-                    Catch::Contains("<muscle name=\"soleus\">") &&
-                        Catch::Contains("minimum_activation = 0;"));
-  MuscleParameters classic = muscle(MuscleFamily::Millard2012, 0.0);
-  classic.minimum_activation = 0.005;
-  CHECK_THROWS_AS(Musculotendon(classic, "x"), InputError);
-  MuscleParameters threshold = muscle(MuscleFamily::Thelen2003);
-  threshold.thelen.fv_linear_extrapolation_threshold = 1.0;
-  CHECK_THROWS_WITH(Musculotendon(threshold, "y"),
-                    Catch::Contains("fv_linear_extrapolation_threshold = 1;"));
-  // a stiff-tendon Thelen muscle may have zero minimum activation
+TEST_CASE("The muscles that invert f_V (and so need a_min >= 0.01) are the undamped elastic ones") {
+  // musculotendon.h: Thelen2003 always; Millard2012 below fiber_damping 0.001 (classic
+  // Hill); De Groote at fiber_damping 0; never with a stiff tendon (v comes from l(q)).
+  // The Model rejects a_min < 0.01 for exactly these (tests/model/model_test.cpp).
+  CHECK(invertsForceVelocity(muscle(MuscleFamily::Thelen2003)));
+  CHECK(invertsForceVelocity(muscle(MuscleFamily::Millard2012, 0.0)));
+  CHECK(invertsForceVelocity(muscle(MuscleFamily::Millard2012, 0.0009)));
+  CHECK_FALSE(invertsForceVelocity(muscle(MuscleFamily::Millard2012, 0.001)));
+  MuscleParameters degroote = muscle(MuscleFamily::DeGrooteFregly2016);
+  CHECK(invertsForceVelocity(degroote));  // De Groote fiber_damping defaults to 0 (OpenSim)
+  degroote.degroote.fiber_damping = 0.01;
+  CHECK_FALSE(invertsForceVelocity(degroote));
   MuscleParameters stiff = muscle(MuscleFamily::Thelen2003);
   stiff.tendon = TendonModel::Stiff;
+  CHECK_FALSE(invertsForceVelocity(stiff));
+  // a stiff-tendon Thelen muscle may have zero minimum activation
   stiff.minimum_activation = 0.0;
   CHECK_NOTHROW(Musculotendon(stiff, "z"));
 }

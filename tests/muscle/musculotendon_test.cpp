@@ -55,19 +55,12 @@ TEST_CASE("Curve evaluation dispatches to the muscle's family") {
   CHECK(millard.getMaxFiberVelocity() == Approx(1.0));  // 10 l_M^o/s * 0.1 m
 }
 
-TEST_CASE("De Groote parameters the numerics cannot use are rejected naming the muscle") {
-  MuscleParameters p = base(MuscleFamily::DeGrooteFregly2016);
+TEST_CASE("A De Groote muscle's minimum fibre length is the curves' lower domain end") {
+  const MuscleParameters p = base(MuscleFamily::DeGrooteFregly2016);
   CHECK_NOTHROW(Musculotendon(p, "gastroc"));
   MuscleParameters straight = p;
   straight.pennation_angle_at_optimal = 0;
   CHECK(Musculotendon(straight).getMinimumFiberLength() == Approx(0.02).epsilon(1e-15));  // 0.2 l_M^o
-  p.degroote.active_force_width_scale = 0.5;
-  CHECK_THROWS_WITH(Musculotendon(p, "gastroc"),
-                    Catch::Contains("<muscle name=\"gastroc\">") &&
-                        Catch::Contains("active_force_width_scale = 0.5;"));
-  MuscleParameters undamped = base(MuscleFamily::DeGrooteFregly2016);
-  undamped.minimum_activation = 0.0;  // fiber_damping defaults to 0 (OpenSim)
-  CHECK_THROWS_WITH(Musculotendon(undamped, "soleus"), Catch::Contains("minimum_activation = 0;"));
-  undamped.degroote.fiber_damping = 0.01;
-  CHECK_NOTHROW(Musculotendon(undamped, "soleus"));
+  // parameters the numerics cannot use are the Model's to reject, with file:line
+  // (tests/model/model_test.cpp); the constructor only demands what the Model guarantees
 }

@@ -89,14 +89,16 @@ int runValidate(const ValidateOptions& options) {
 
 void registerValidateCommand(CLI::App& app, std::function<int()>& action) {
   auto options = std::make_shared<ValidateOptions>();
-  std::string kinds;
+  // the kinds belong to `validate --help` only: the top-level help lists each command in a line
+  std::string kinds = "Computation kinds (<computation kind=\"...\"> of a case file):";
   for (const validate::ComputationKindInfo& k : validate::listComputationKinds())
     kinds += std::string("\n  ") + k.name + ": " + k.description;
   CLI::App* cmd = app.add_subcommand(
       "validate",
       "Run the validation cases (validation/cases/*.xml, docs/validation.md) against published data and "
       "reference simulators; write DIR/index.html (self-contained report with plots) and DIR/summary.csv. "
-      "Exit status 1 if any case fails.\nComputation kinds:" + kinds);
+      "Exit status 1 if any case fails.");
+  cmd->footer(kinds);
   cmd->add_option("cases", options->cases, "Case names (validation/cases/<name>.xml) or case files (*.xml); default: all");
   cmd->add_option("-o,--output", options->output, "Report directory (default: validation-report)");
   cmd->add_option("--root", options->root,

@@ -35,6 +35,9 @@ struct Series {
   std::string column;  ///< ColumnInfo::name
   /// Label and unit of x in this series' plot (empty: ComputationResult::x_label, x_unit).
   std::string x_label, x_unit;
+  /// Non-empty: x is categorical, x = k (1-based) stands for x_categories[k - 1] (e.g.
+  /// joints, model variants); the plot names the categories and joins no points.
+  std::vector<std::string> x_categories;
   std::vector<double> x, reference, computed;
   /// Optional dense curve of ours for the plot (e.g. a model curve over the range of
   /// scattered experimental points); the metric never uses it.

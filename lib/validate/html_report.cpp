@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -21,6 +22,13 @@ namespace {
 const char* const kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 constexpr int kPaletteSize = 10;
+
+// Large cases (hundreds of muscles over dozens of coordinates) would make hundreds of plots
+// nobody can read: a plot shows at most the worst kMaxSeriesPerPlot series of its group
+// (by the metric), a case at most the kMaxComparedPlots (group, column) plots holding the
+// worst series; the per-series table lists every series.
+constexpr size_t kMaxSeriesPerPlot = 6;
+constexpr size_t kMaxComparedPlots = 12;
 
 const char* kStyle = R"(
 body { font-family: -apple-system, "Segoe UI", "DejaVu Sans", Helvetica, Arial, sans-serif; margin: 24px auto;
@@ -83,15 +91,17 @@ std::string errorAxisLabel(const MetricSpec& m, const ColumnInfo& column, const 
   return "";
 }
 
-// the value and error plots of one (group, column)
+// the value and error plots of one (group, column): of its `total` series those `shown`
 void renderGroupPlots(std::ostringstream& html, const CaseOutcome& o, const std::string& group, const ColumnInfo& column,
-                      int& plot_counter) {
+                      const std::vector<const Series*>& shown, size_t total, int& plot_counter) {
   const ComputationResult& r = o.result;
   const MetricSpec& m = o.spec.metric;
   PlotSpec values, errors;
   values.id = o.spec.name + "-" + std::to_string(plot_counter++);
   errors.id = o.spec.name + "-" + std::to_string(plot_counter++);
   values.title = (group.empty() ? "" : group + ": ") + column.label;
+  if (shown.size() < total)
+    values.title += " (the " + std::to_string(shown.size()) + " worst of " + std::to_string(total) + " series)";
   errors.title = "error: " + values.title;
   values.y_label = axisLabel(column.label, column.unit);
   errors.y_label = errorAxisLabel(m, column, r);
@@ -113,8 +123,9 @@ void renderGroupPlots(std::ostringstream& html, const CaseOutcome& o, const std:
   values.lines.push_back(computed_style);
   int color = 0;
   bool reference_drawn = false;
-  for (const Series& s : r.series) {
-    if (s.group != group || s.column != column.name) continue;
+  for (const Series* shown_series : shown) {
+    const Series& s = *shown_series;
+    values.x_categories = errors.x_categories = s.x_categories;
     const std::string x_label = s.x_label.empty() ? r.x_label : s.x_label;
     const std::string x_unit = s.x_label.empty() ? r.x_unit : s.x_unit;
     values.x_label = errors.x_label = axisLabel(x_label, x_unit);
@@ -190,6 +201,7 @@ void renderIllustrationPlot(std::ostringstream& html, const CaseOutcome& o, cons
   for (const Series& s : o.result.series) {
     if (s.group != group || s.column != column.name) continue;
     plot.x_label = s.x_label.empty() ? axisLabel(o.result.x_label, o.result.x_unit) : axisLabel(s.x_label, s.x_unit);
+    plot.x_categories = s.x_categories;
     const std::string c = kPalette[color++ % kPaletteSize];
     PlotLine curve;
     curve.color = c;
@@ -205,6 +217,110 @@ void renderIllustrationPlot(std::ostringstream& html, const CaseOutcome& o, cons
     plot.lines.push_back(points);
   }
   html << renderSvgPlot(plot);
+}
+
+// the metric's value of each series, by (group, name, column)
+using SeriesKey = std::tuple<std::string, std::string, std::string>;
+std::map<SeriesKey, double> seriesValues(const CaseOutcome& o) {
+  std::map<SeriesKey, double> values;
+  for (const SeriesMetric& m : o.per_series) values.emplace(SeriesKey{m.group, m.name, m.column}, m.value);
+  return values;
+}
+
+// one (group, column) plot pair and the series it draws
+struct PlannedPlot {
+  std::string group;
+  const ColumnInfo* column = nullptr;
+  std::vector<const Series*> shown;
+  size_t total = 0;
+  double worst = 0;  // the metric's largest value among its series
+};
+
+struct PlotSelection {
+  std::vector<PlannedPlot> plots;
+  size_t series_total = 0, series_shown = 0, series_left_out = 0, plots_left_out = 0;  // compared series
+};
+
+// the plots of a case, one per (group, column) in order of appearance, each with its worst
+// kMaxSeriesPerPlot series, and of the compared ones the kMaxComparedPlots worst
+PlotSelection selectPlots(const CaseOutcome& o) {
+  const std::map<SeriesKey, double> values = seriesValues(o);
+  auto value = [&](const Series& s) {
+    const auto it = values.find(SeriesKey{s.group, s.name, s.column});
+    return it == values.end() ? -1.0 : it->second;  // not evaluated (no point in the x range): least interesting
+  };
+  std::vector<std::string> groups;
+  for (const Series& s : o.result.series)
+    if (std::find(groups.begin(), groups.end(), s.group) == groups.end()) groups.push_back(s.group);
+  PlotSelection selection;
+  for (const std::string& group : groups)
+    for (const ColumnInfo& column : o.result.columns) {
+      if (!column.illustration && !columnSelected(o.spec.metric, column.name)) continue;
+      PlannedPlot plot{group, &column, {}, 0, -1};
+      for (const Series& s : o.result.series)
+        if (s.group == group && s.column == column.name) plot.shown.push_back(&s);
+      if (plot.shown.empty()) continue;
+      plot.total = plot.shown.size();
+      if (!column.illustration) {
+        // the worst first, ties in order of appearance; then back in order for stable colours
+        std::stable_sort(plot.shown.begin(), plot.shown.end(),
+                         [&](const Series* a, const Series* b) { return value(*a) > value(*b); });
+        plot.worst = value(*plot.shown.front());
+        if (plot.shown.size() > kMaxSeriesPerPlot) plot.shown.resize(kMaxSeriesPerPlot);
+        std::sort(plot.shown.begin(), plot.shown.end());  // pointers into one vector: order of appearance
+      }
+      selection.plots.push_back(std::move(plot));
+    }
+  std::vector<const PlannedPlot*> compared;
+  for (const PlannedPlot& plot : selection.plots)
+    if (!plot.column->illustration) compared.push_back(&plot);
+  if (compared.size() > kMaxComparedPlots) {
+    std::stable_sort(compared.begin(), compared.end(),
+                     [](const PlannedPlot* a, const PlannedPlot* b) { return a->worst > b->worst; });
+    compared.resize(kMaxComparedPlots);
+    std::vector<PlannedPlot> plots;
+    for (PlannedPlot& plot : selection.plots) {
+      const bool keep =
+          plot.column->illustration || std::find(compared.begin(), compared.end(), &plot) != compared.end();
+      if (keep) plots.push_back(std::move(plot));
+      else ++selection.plots_left_out;
+    }
+    selection.plots = std::move(plots);
+  }
+  for (const PlannedPlot& plot : selection.plots)
+    if (!plot.column->illustration) selection.series_shown += plot.shown.size();
+  for (const Series& s : o.result.series) {
+    const ColumnInfo* column = o.result.findColumn(s.column);
+    selection.series_total += column != nullptr && !column->illustration && columnSelected(o.spec.metric, s.column);
+  }
+  selection.series_left_out = selection.series_total - selection.series_shown;
+  return selection;
+}
+
+// the metric per series (collapsed); worst first when not every series is plotted
+void renderSeriesTable(std::ostringstream& html, const CaseOutcome& o, bool worst_first) {
+  std::vector<const SeriesMetric*> rows;
+  for (const SeriesMetric& s : o.per_series) rows.push_back(&s);
+  if (worst_first)
+    std::stable_sort(rows.begin(), rows.end(), [](const SeriesMetric* a, const SeriesMetric* b) { return a->value > b->value; });
+  // a categorical x is named by its category
+  std::map<SeriesKey, const Series*> series;
+  for (const Series& s : o.result.series) series.emplace(SeriesKey{s.group, s.name, s.column}, &s);
+  html << "<details><summary>per-series values (" << o.per_series.size() << (worst_first ? ", worst first" : "")
+       << ")</summary>\n<table>\n<tr><th>group</th><th>series</th><th>column</th><th>points</th><th>"
+       << metricKindName(o.spec.metric.kind) << "</th><th>at x</th></tr>\n";
+  for (const SeriesMetric* s : rows) {
+    std::string at = formatShort(s->worst_x, 4);
+    const auto it = series.find(SeriesKey{s->group, s->name, s->column});
+    if (it != series.end() && !it->second->x_categories.empty()) {
+      const size_t k = static_cast<size_t>(std::lround(s->worst_x));
+      if (k >= 1 && k <= it->second->x_categories.size()) at = it->second->x_categories[k - 1];
+    }
+    html << "<tr><td>" << escapeXml(s->group) << "</td><td>" << escapeXml(s->name) << "</td><td>" << escapeXml(s->column)
+         << "</td><td class=\"num\">" << s->points << "</td><td class=\"num\">" << formatShort(s->value, 3)
+         << "</td><td class=\"num\">" << escapeXml(at) << "</td></tr>\n";
+  }
+  html << "</table>\n</details>\n";
 }
 
 void renderCase(std::ostringstream& html, const CaseOutcome& o) {
@@ -237,34 +353,26 @@ void renderCase(std::ostringstream& html, const CaseOutcome& o) {
   }
   for (const std::string& note : o.result.notes) html << "<p class=\"note\">Note: " << escapeXml(note) << "</p>\n";
 
-  // per-series values
-  html << "<details><summary>per-series values (" << o.per_series.size() << ")</summary>\n<table>\n"
-       << "<tr><th>group</th><th>series</th><th>column</th><th>points</th><th>" << metricKindName(c.metric.kind)
-       << "</th><th>at x</th></tr>\n";
-  for (const SeriesMetric& s : o.per_series)
-    html << "<tr><td>" << escapeXml(s.group) << "</td><td>" << escapeXml(s.name) << "</td><td>" << escapeXml(s.column)
-         << "</td><td class=\"num\">" << s.points << "</td><td class=\"num\">" << formatShort(s.value, 3)
-         << "</td><td class=\"num\">" << formatShort(s.worst_x, 4) << "</td></tr>\n";
-  html << "</table>\n</details>\n";
-
-  // plots: one pair per (group, compared column), groups in order of appearance
-  std::vector<std::string> groups;
-  for (const Series& s : o.result.series)
-    if (std::find(groups.begin(), groups.end(), s.group) == groups.end()) groups.push_back(s.group);
+  const PlotSelection selection = selectPlots(o);
+  if (selection.series_left_out > 0)
+    html << "<p class=\"note\">Plots: " << selection.series_shown << " of " << selection.series_total
+         << " series are drawn: in each plot at most the " << kMaxSeriesPerPlot << " worst of its group (by "
+         << metricKindName(c.metric.kind) << ")"
+         << (selection.plots_left_out > 0 ? ", and only the " + std::to_string(selection.plots.size()) +
+                                                " plots holding the worst series (" +
+                                                std::to_string(selection.plots_left_out) + " more left out)"
+                                          : std::string())
+         << ". The table below lists every series, worst first.</p>\n";
+  renderSeriesTable(html, o, selection.series_left_out > 0);
   int counter = 0;
-  for (const std::string& group : groups)
-    for (const ColumnInfo& column : o.result.columns) {
-      if (!column.illustration && !columnSelected(c.metric, column.name)) continue;
-      bool present = false;
-      for (const Series& s : o.result.series) present = present || (s.group == group && s.column == column.name);
-      if (!present) continue;
-      html << "<div class=\"plots\">\n";
-      if (column.illustration)
-        renderIllustrationPlot(html, o, group, column, counter);
-      else
-        renderGroupPlots(html, o, group, column, counter);
-      html << "</div>\n";
-    }
+  for (const PlannedPlot& plot : selection.plots) {
+    html << "<div class=\"plots\">\n";
+    if (plot.column->illustration)
+      renderIllustrationPlot(html, o, plot.group, *plot.column, counter);
+    else
+      renderGroupPlots(html, o, plot.group, *plot.column, plot.shown, plot.total, counter);
+    html << "</div>\n";
+  }
   html << "</section>\n";
 }
 

@@ -118,8 +118,7 @@ ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::
   Skeleton first_skeleton(first_model);
   const int sweep_q = first_skeleton.coordinateQIndex(sweep);
 
-  r.x_label = "joint (1 " + first_model.coordinateNames()[0] + ", 2 " + first_model.coordinateNames()[1] + ", 3 " +
-              first_model.coordinateNames()[2] + ")";
+  r.x_label = "joint";
   r.x_unit = "";
   r.reference_label = "U_p minimum";
   r.computed_label = "settled";
@@ -129,6 +128,7 @@ ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::
     s.group = "settled vs minimum";
     s.name = run.name;
     s.column = "posture_deg";
+    s.x_categories = first_model.coordinateNames();
     for (int k = 0; k < 3; ++k) {
       const int qi = first_skeleton.coordinateQIndex(k);
       s.x.push_back(k + 1);
@@ -153,7 +153,8 @@ ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::
     s.group = sweep_name + " side of nominal";
     s.name = "max(0, margin - shift)";
     s.column = "side_shortfall_deg";
-    s.x_label = "variant (1 raised: " + a.string("raised", "-") + ", 2 lowered: " + a.string("lowered", "-") + ")";
+    s.x_label = "variant (expected side of " + nominal.name + ")";
+    s.x_categories = {"raised: " + a.string("raised", "-"), "lowered: " + a.string("lowered", "-")};
     std::string shifts;
     for (const char* attribute : {"raised", "lowered"}) {
       if (!a.has(attribute)) continue;

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "png_check.h"
+#include "svg_text_check.h"
 #include "support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -117,6 +118,46 @@ TEST_CASE("myospace validate passes the whole suite within its budget and writes
   const std::string without_namespace = std::regex_replace(html, std::regex("xmlns=\"http://www.w3.org/2000/svg\""), "");
   CHECK(without_namespace.find("http://") == std::string::npos);
   CHECK(without_namespace.find("https://") == std::string::npos);
+
+  // every text of every plot inside its SVG, by the plots' conservative width estimate
+  const std::vector<std::string> outside = test::findTextOutsideSvg(html);
+  INFO(outside.size() << " texts outside their SVG; the first: " << (outside.empty() ? "" : outside.front()));
+  CHECK(outside.empty());
+}
+
+TEST_CASE("The report's plots keep their texts inside and draw categorical x as categories") {
+  // cases that need nothing from ../shared: the Fig 5 and 7 postures (categorical x:
+  // joints, variants), log axes with tolerance guides (convergence), long error titles
+  const TemporaryDirectory tmp;
+  const CommandResult r =
+      runValidate("fig5_effort_manifold fig7_strength_variants convergence_planar_arm task_error_response -o " +
+                      quoted(tmp.path + "/report"),
+                  tmp);
+  INFO(r.output);
+  REQUIRE(test::fileExists(tmp.path + "/report/index.html"));
+  const std::string html = test::readFile(tmp.path + "/report/index.html");
+  const std::vector<std::string> outside = test::findTextOutsideSvg(html);
+  INFO(outside.size() << " texts outside their SVG; the first: " << (outside.empty() ? "" : outside.front()));
+  CHECK(outside.empty());
+  // the posture plots: joints and variants by name, markers only
+  const std::regex posture_plot("<svg[^>]*>\\s*<title>(error: )?settled vs minimum: joint angle[^<]*</title>[\\s\\S]*?</svg>");
+  const std::regex side_plot("<svg[^>]*>\\s*<title>(error: )?shoulder side of nominal: side shortfall[^<]*</title>[\\s\\S]*?</svg>");
+  size_t posture_plots = 0, side_plots = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), posture_plot); it != std::sregex_iterator(); ++it) {
+    const std::string svg = it->str();
+    ++posture_plots;
+    CHECK(svg.find("<polyline") == std::string::npos);
+    for (const char* joint : {">shoulder</text>", ">elbow</text>", ">wrist</text>"}) CHECK(svg.find(joint) != std::string::npos);
+  }
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), side_plot); it != std::sregex_iterator(); ++it) {
+    const std::string svg = it->str();
+    ++side_plots;
+    CHECK(svg.find("<polyline") == std::string::npos);
+    CHECK(svg.find(">raised: distal_strong</text>") != std::string::npos);
+    CHECK(svg.find(">lowered: proximal_strong</text>") != std::string::npos);
+  }
+  CHECK(posture_plots == 4);  // values and error, in fig5 and fig7
+  CHECK(side_plots == 2);     // fig7 only
 }
 
 TEST_CASE("A deliberately broken reference makes myospace validate fail and name the case") {

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <validation_case version="1" title="arm26 TRIlong where two of its surfaces touch: against OpenSim 4.6 (report)"
-    description="TRIlong of OpenSim's arm26 wraps the TRIlongglen cylinder and the TRIlonghh ellipsoid at once at 90 deg shoulder elevation. OpenSim 4.6 measures such paths with tangent points it has since moved (Point::getLocationInGround caches a wrap point's ground position at its first use; PathWrapPoint::setLocation does not invalidate it): at shoulder 90, elbow 0 its reported length is 0.329506 m while its own final path, measured consistently, is 0.325732 m; ours is 0.325750 m. Reported, not judged: the reference is not exact here (docs/model-format.md, Wrapping).">
+    description="TRIlong of OpenSim's arm26 wraps the TRIlongglen cylinder and the TRIlonghh ellipsoid at once at 90 deg shoulder elevation. OpenSim 4.6 measures such paths with tangent points it has since moved (Point::getLocationInGround caches a wrap point's ground position at its first use; PathWrapPoint::setLocation does not invalidate it): at shoulder 90, elbow 0 its reported length is 0.329506 m while its own final path, measured consistently, is 0.325732 m; ours is 0.325729 m. Reported, not judged: the reference is not exact here (docs/model-format.md, Wrapping).">
   <computation kind="moment_arms" model_file="../shared/models/opensim/Arm26/arm26.osim"
       names="TRIlong" min_wrapping_surfaces="2"/>
   <reference label="OpenSim 4.6" file="../shared/data/published/opensim46_reference_outputs/opensim46_arm26_moment_arms.csv"

@@ -43,10 +43,15 @@
 /// the tangent points of the path's other wraps) is wrapped over the surface by the pure
 /// function of its kind; a segment that crosses the surface (MandatoryWrap) is taken at
 /// once, otherwise the wrapped segment that lengthens the path least; the surface's two
-/// tangent points are inserted into the path. With two or more wraps the loop repeats (at
-/// most 8 times) until the length changes by less than kWrapLoopLengthTolerance, and if on
-/// the first pass the first wrap did not wrap while the second found a point inside its
-/// surface, the first two are swapped, as OpenSim does. The length is the sum of the
+/// tangent points are inserted into the path. With two or more wraps the loop repeats
+/// until the length changes by less than kWrapLoopLengthTolerance (at most
+/// kWrapLoopMaxIterations passes), and if on the first pass the first wrap did not wrap
+/// while the second found a point inside its surface, the first two are swapped, as
+/// OpenSim does. Deviation: OpenSim stops at 0.5 mm and 8 passes; where that matters (two
+/// surfaces in contact at once) OpenSim's length is not exact anyway (stale tangent points,
+/// docs/model-format.md), and the loose stop makes the length jump by up to 0.5 mm when
+/// the number of passes changes, which costs the integrator rejected steps (Rajagopal2016,
+/// 0.2 s at rtol 1e-6: 126 rejected steps with OpenSim's stop, 86 with ours). The length is the sum of the
 /// straight segments plus each wrap's arc on its surface. (3) The muscle Jacobian by the
 /// same virtual-power argument as straight paths: the tangent points are taken as points
 /// fixed on the surface's body, so a wrap adds one more body to the wrench step, and the
@@ -90,10 +95,11 @@ constexpr int kCatmullRomNodesPerPanel = 16;
 /// m: straight segments shorter than this have no direction (e = 0).
 constexpr double kCoincidentPointDistance = 1e-12;
 
-/// m: OpenSim's convergence test of its loop over two or more wraps of one path.
-constexpr double kWrapLoopLengthTolerance = 0.0005;
-/// OpenSim's iteration limit of that loop.
-constexpr int kWrapLoopMaxIterations = 8;
+/// m: the convergence test of the loop over two or more wraps of one path (OpenSim: 5e-4).
+constexpr double kWrapLoopLengthTolerance = 1e-6;
+/// Passes of that loop at most (OpenSim: 8); it converges geometrically, in 4-10 passes on
+/// the shared models.
+constexpr int kWrapLoopMaxIterations = 40;
 
 /// The wrap surface of a model wrap object, for wrap_geometry.h (method from the
 /// path's PathWrap).

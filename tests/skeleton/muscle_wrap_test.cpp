@@ -207,8 +207,8 @@ TEST_CASE("a belt under two cylinders: the wrap loop converges to the common tan
   REQUIRE(rig.paths.getNumPathNodes(belt) == 6);
   CHECK(rig.paths.getWrapGeometry(belt, 0).wraps());
   CHECK(rig.paths.getWrapGeometry(belt, 1).wraps());
-  // OpenSim's loop stops once a pass changes the length by less than 0.5 mm; here it
-  // converges geometrically, so the remaining error is well below that
+  // the loop stops once a pass changes the length by less than kWrapLoopLengthTolerance
+  // (1e-6 m); it converges geometrically, so the remaining error is below that
   const double error = std::abs(rig.paths.getLengths()[belt] - exact);
   INFO("length " << rig.paths.getLengths()[belt] << " closed form " << exact);
   CHECK(error < kWrapLoopLengthTolerance);

@@ -5,5 +5,5 @@
       relative_tolerances="1e-3 1e-4 1e-5 1e-6 1e-7 1e-8" reference_tolerance="1e-11" error_scale="1"/>
   <reference source="self-convergence: myospace at rtol = atol = 1e-11 (CVODE BDF), whose own error is far below the loosest runs' (the error at 1e-8 bounds it)"/>
   <metric kind="max_ratio" tolerance="250"
-      reason="global error per unit of requested tolerance (x 1 rad): CVODE controls the local error per step, so the global error of this short, non-chaotic run is a modest multiple of the tolerance (observed 15 to 96, varying with the step sequence); a ratio beyond 250 would mean the runs no longer honour their tolerance"/>
+      reason="global error per unit of requested tolerance (x 1 rad): CVODE controls the local error per step, so the global error of this short, non-chaotic run is a modest multiple of the tolerance (observed 19 to 195, varying with the step sequence: 195 at rtol 1e-5); a ratio beyond 250 would mean the runs no longer honour their tolerance"/>
 </validation_case>

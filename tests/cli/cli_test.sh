@@ -50,6 +50,16 @@ scenario good "  <model file=\"$model\"/>
 "$bin" run "$work/good.xml" -o "$work/good_out.csv" -q 2> "$work/good.stderr"
 [ $? -eq 0 ] && head -1 "$work/good_out.csv" | grep -q "^time,shoulder.q,shoulder.u" && [ "$(wc -l < "$work/good_out.csv")" -eq 7 ] && ok || bad "run good scenario: $(cat "$work/good.stderr")"
 "$bin" run "$work/good.xml" -o "$work/good_out.sto" --format sto -q 2> /dev/null && grep -q "^endheader" "$work/good_out.sto" && ok || bad "run --format sto"
+# .sto: the states in the -o file (OpenSim's state names only), the rest in <name>_outputs.sto
+labels() { sed -n '/^endheader/{n;p;q}' "$1" | tr '\t' '\n'; }
+[ -n "$(labels "$work/good_out.sto" | grep '/jointset/shoulder/shoulder/value')" ] && [ -z "$(labels "$work/good_out.sto" | grep '|')" ] &&
+  [ -n "$(labels "$work/good_out_outputs.sto" | grep '|tendon_force$')" ] && [ -z "$(labels "$work/good_out_outputs.sto" | grep '/value$')" ] &&
+  ok || bad "run --format sto: states and outputs files"
+# the top-level help lists the commands, not the validation kinds (validate --help has them)
+! grep -q "moment_arm_sweep\|activation_rates" "$work/help.txt" && ok || bad "--help is cluttered by the validation kinds"
+# the ./myospace wrapper on an up-to-date build prints nothing of the build on stderr
+MYOSPACE_BUILD_DIR="$(cd "$(dirname "$bin")/.." && pwd)" "$root/myospace" --help > /dev/null 2> "$work/wrapper.stderr"
+[ $? -eq 0 ] && [ ! -s "$work/wrapper.stderr" ] && ok || bad "./myospace --help stderr: $(cat "$work/wrapper.stderr")"
 
 # the format follows the -o extension; a contradicting --format is refused, writing nothing
 "$bin" run "$work/good.xml" -o "$work/inferred.sto" -q 2> /dev/null && grep -q "^endheader" "$work/inferred.sto" && ok || bad "run -o x.sto infers sto"

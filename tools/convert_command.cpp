@@ -11,6 +11,7 @@
 #include "convert/convert.h"
 #include "io/model_xml.h"
 #include "tools/commands.h"
+#include "tools/output_guard.h"
 
 namespace myospace::tools {
 namespace {
@@ -27,6 +28,7 @@ int runConvert(const ConvertCommandOptions& o) {
   options.lenient = o.lenient;
   options.ignore_wrapping = o.ignore_wrapping;
   ConversionReport report;
+  refuseOutputOntoInputs(o.output, o.inputs, "-o");
   const Model model = loadModelFiles(o.inputs, options, &report);
   writeModelXml(model, o.output);
   const ModelData& d = model.data();

@@ -14,6 +14,7 @@
 #include "common/error.h"
 #include "model/model.h"
 #include "tools/commands.h"
+#include "tools/output_guard.h"
 #include "tools/model_loading.h"
 
 namespace myospace::tools {
@@ -27,6 +28,7 @@ struct InspectOptions {
   std::string path_muscle;
   std::vector<std::string> at;
   std::string output;
+  bool output_given = false;  ///< -o was given (so "" is an error, not stdout)
   int points = 0;
 };
 
@@ -144,6 +146,7 @@ int runInspect(const InspectOptions& options) {
   ConvertOptions convert;
   convert.lenient = options.lenient;
   convert.ignore_wrapping = options.ignore_wrapping;
+  if (options.output_given) refuseOutputOntoInputs(options.output, options.model_files, "-o");
   const Model model = loadModel(options.model_files, convert);
   if (!options.path_muscle.empty()) return writePathReport(model, options.path_muscle, options.at, std::cout);
   if (options.moment_arm_coordinate.empty()) {
@@ -181,7 +184,8 @@ void registerInspectCommand(CLI::App& app, std::function<int()>& action) {
       ->allow_extra_args(false);
   cmd->add_option("--points", options->points,
                   "Number of sweep points (default: 1 degree or 1 mm steps, at least 11)");
-  cmd->add_option("-o,--output", options->output, "Write the CSV here (default: stdout)");
+  cmd->add_option("-o,--output", options->output, "Write the CSV here (default: stdout); never the model file")
+      ->each([options](const std::string&) { options->output_given = true; });
   cmd->callback([&action, options] { action = [options] { return runInspect(*options); }; });
 }
 

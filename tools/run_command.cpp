@@ -16,6 +16,7 @@
 #include "sim/simulation.h"
 #include "tools/commands.h"
 #include "tools/model_loading.h"
+#include "tools/output_guard.h"
 
 namespace myospace::tools {
 namespace {
@@ -27,6 +28,7 @@ struct RunOptions {
   bool quiet = false;
   bool ignore_wrapping = false;
   double progress_interval = 5.0;  ///< s of wall time between progress lines in a log
+  bool output_given = false;       ///< -o was on the command line (so "" is an error, not the default)
 };
 
 // one progress line, redrawn in place
@@ -63,8 +65,12 @@ void chooseFormat(const RunOptions& options, Scenario& scenario) {
 
 int runScenario(const RunOptions& options) {
   Scenario scenario = readScenarioXml(options.scenario_path);
+  if (options.output_given) refuseOutputOntoInputs(options.output, {}, "-o");
   if (!options.output.empty()) scenario.output.file = options.output;
   chooseFormat(options, scenario);
+  const std::vector<std::string> inputs = scenarioInputs(options.scenario_path, scenario);
+  refuseOutputOntoInputs(scenario.output.file, inputs, "output");
+  if (scenario.output.format == "sto") refuseOutputOntoInputs(openSimOutputsPath(scenario.output.file), inputs, "outputs file");
   const Model model = loadScenarioModel(scenario, options.ignore_wrapping);
   Simulation simulation(model, scenario);
 
@@ -121,7 +127,9 @@ void registerRunCommand(CLI::App& app, std::function<int()>& action) {
              "<element>.<quantity> columns in SI units.");
   cmd->add_option("scenario", options->scenario_path, "Scenario file (.xml)")->required();
   cmd->add_option("-o,--output", options->output,
-                  "Output file (default: the scenario's <output file>, else <scenario>.csv)");
+                  "Output file (default: the scenario's <output file>, else <scenario>.csv); never one of "
+                  "the run's inputs")
+      ->each([options](const std::string&) { options->output_given = true; });
   cmd->add_option("--format", options->format,
                   "Output format: csv or sto (OpenSim storage with OpenSim 4 column names: the "
                   "states in the -o file, the other columns in <name>_outputs.sto beside it); "

@@ -2,7 +2,10 @@
 /// @file atomic_file.h
 /// Output files that are either complete or absent: data goes to a temporary file next
 /// to the target, which is renamed onto the target only by commit(). An AtomicOutputFile
-/// destroyed without commit() (an exception, a failed run) removes its temporary file.
+/// destroyed without commit() (an exception, a failed run) removes its temporary file; so
+/// does SIGINT, SIGTERM or SIGHUP (a handler installed on first use where the program has
+/// none; it re-raises the signal). A temporary left by a process of this host that was
+/// killed outright (SIGKILL) is removed by the next writer of the same target.
 
 #include <cstdio>
 #include <string>
@@ -11,8 +14,9 @@ namespace myospace {
 
 class AtomicOutputFile {
  public:
-  /// Opens a new temporary "<path>.tmp-<pid>-<n>" (a name no other writer holds) for
-  /// writing. @throws InputError if it cannot be created.
+  /// Removes stale temporaries of `path` (their process is gone), then opens a new
+  /// temporary "<path>.tmp-<host>-<pid>-<n>" (a name no other writer holds) for writing.
+  /// @throws InputError if it cannot be created.
   explicit AtomicOutputFile(std::string path);
   ~AtomicOutputFile();
   AtomicOutputFile(const AtomicOutputFile&) = delete;
@@ -31,6 +35,7 @@ class AtomicOutputFile {
   std::string m_path, m_temp_path;
   std::FILE* m_file = nullptr;
   bool m_committed = false;
+  int m_signal_slot = -1;  // in the table of temporaries removed on SIGINT/SIGTERM/SIGHUP
 };
 
 /// A scratch file for data too large for memory, on the file system of `near_path` (not

@@ -3,6 +3,8 @@
 
 #include "convert/osim_xml.h"
 
+#include "common/decimal.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -101,7 +103,7 @@ std::vector<double> OsimNode::ownNumbers(int count) const {
     errno = 0;
     const double v = std::strtod(p, &end);
     const bool separated = end != p && (*end == '\0' || *end == ' ' || *end == '\t' || *end == '\r' || *end == '\n');
-    if (!separated) fail("\"" + s + "\" is not a list of numbers");
+    if (!separated || !isDecimalNumberText(p, end)) fail("\"" + s + "\" is not a list of decimal numbers");
     if (!std::isfinite(v)) fail("\"" + s + "\" holds a non-finite number");
     values.push_back(v);
     p = end;

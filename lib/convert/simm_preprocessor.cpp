@@ -6,8 +6,12 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cerrno>
+#include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -62,6 +66,17 @@ size_t skipLiteral(const std::string& s, size_t i) {
   return i < s.size() ? i + 1 : i;
 }
 
+// nesting of parentheses and unary operators in one #if or {} expression: far beyond any
+// real file, well within the stack (each level is a few frames of a few hundred bytes)
+constexpr int kMaxExpressionNesting = 256;
+// an included or top-level SIMM file: the largest shared one is ~1 MB
+constexpr std::uintmax_t kMaxSimmFileBytes = 64u << 20;
+
+// an expression quoted in a message: its first 60 characters
+std::string shortened(const std::string& text) {
+  return text.size() <= 60 ? text : text.substr(0, 60) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 struct Macro {
   std::string body;
   SourceLocation where;
@@ -81,7 +96,7 @@ class IfExpression {
 
  private:
   [[noreturn]] void error(const std::string& what) {
-    fail(m_where, "#if expression \"" + trim(m_s) + "\": " + what);
+    fail(m_where, "#if expression \"" + shortened(trim(m_s)) + "\": " + what);
   }
   void skipSpace() {
     while (m_i < m_s.size() && isSpace(m_s[m_i])) ++m_i;
@@ -103,7 +118,48 @@ class IfExpression {
     m_i += n;
     return true;
   }
+  // checked C arithmetic: an overflow is an error naming the operation, not undefined
+  // behaviour (which traps as SIGFPE for LLONG_MIN / -1)
+  long long add(long long a, long long b) {
+    long long r;
+    if (__builtin_add_overflow(a, b, &r)) overflow(a, "+", b);
+    return r;
+  }
+  long long subtract(long long a, long long b) {
+    long long r;
+    if (__builtin_sub_overflow(a, b, &r)) overflow(a, "-", b);
+    return r;
+  }
+  long long multiply(long long a, long long b) {
+    long long r;
+    if (__builtin_mul_overflow(a, b, &r)) overflow(a, "*", b);
+    return r;
+  }
+  long long shiftLeft(long long a, long long b) {
+    if (b < 0 || b >= 63 || a < 0 || a > (std::numeric_limits<long long>::max() >> b)) overflow(a, "<<", b);
+    return a << b;
+  }
+  long long shiftRight(long long a, long long b) {
+    if (b < 0 || b >= 64) overflow(a, ">>", b);
+    return a >> b;
+  }
+  [[noreturn]] void overflow(long long a, const char* op, long long b) {
+    error(std::to_string(a) + " " + op + " " + std::to_string(b) + " is outside the range of long long (" +
+          std::to_string(std::numeric_limits<long long>::min()) + " to " +
+          std::to_string(std::numeric_limits<long long>::max()) + ")");
+  }
+  // parentheses, '?:' and unary operators recurse: bounded, so deep nesting is an error,
+  // not a stack overflow
+  struct Nesting {
+    explicit Nesting(IfExpression& e) : m_e(e) {
+      if (++m_e.m_depth > kMaxExpressionNesting)
+        m_e.error("nests deeper than " + std::to_string(kMaxExpressionNesting) + " levels");
+    }
+    ~Nesting() { --m_e.m_depth; }
+    IfExpression& m_e;
+  };
   long long conditional() {
+    const Nesting nesting(*this);
     const long long c = logicalOr();
     if (accept("?")) {
       const long long a = conditional();
@@ -165,16 +221,16 @@ class IfExpression {
   long long shift() {
     long long v = additive();
     for (;;) {
-      if (accept("<<")) v = v << additive();
-      else if (accept(">>")) v = v >> additive();
+      if (accept("<<")) v = shiftLeft(v, additive());
+      else if (accept(">>")) v = shiftRight(v, additive());
       else return v;
     }
   }
   long long additive() {
     long long v = multiplicative();
     for (;;) {
-      if (accept("+")) v += multiplicative();
-      else if (accept("-")) v -= multiplicative();
+      if (accept("+")) v = add(v, multiplicative());
+      else if (accept("-")) v = subtract(v, multiplicative());
       else return v;
     }
   }
@@ -182,11 +238,12 @@ class IfExpression {
     long long v = unary();
     for (;;) {
       if (accept("*")) {
-        v *= unary();
+        v = multiply(v, unary());
       } else if (accept("/") || accept("%")) {
         const bool divide = m_s[m_i - 1] == '/';
         const long long r = unary();
         if (r == 0) error("division by zero");
+        if (r == -1 && v == std::numeric_limits<long long>::min()) overflow(v, divide ? "/" : "%", r);
         v = divide ? v / r : v % r;
       } else {
         return v;
@@ -194,10 +251,22 @@ class IfExpression {
     }
   }
   long long unary() {
-    if (accept("!")) return !unary();
-    if (accept("~")) return ~unary();
-    if (accept("-")) return -unary();
-    if (accept("+")) return unary();
+    if (accept("!")) {
+      const Nesting nesting(*this);
+      return !unary();
+    }
+    if (accept("~")) {
+      const Nesting nesting(*this);
+      return ~unary();
+    }
+    if (accept("-")) {
+      const Nesting nesting(*this);
+      return subtract(0, unary());
+    }
+    if (accept("+")) {
+      const Nesting nesting(*this);
+      return unary();
+    }
     return primary();
   }
   long long primary() {
@@ -214,9 +283,11 @@ class IfExpression {
       while (!number.empty() && (number.back() == 'u' || number.back() == 'U' || number.back() == 'l' || number.back() == 'L'))
         number.pop_back();
       char* stop = nullptr;
+      errno = 0;
       const long long v = std::strtoll(number.c_str(), &stop, 0);
       if (stop == number.c_str() || *stop != '\0')
         error("\"" + number + "\" is not an integer (C #if allows integers only)");
+      if (errno == ERANGE) error("\"" + number + "\" is outside the range of long long");
       return v;
     }
     if (m_i < m_s.size() && m_s[m_i] == '\'') {
@@ -238,6 +309,7 @@ class IfExpression {
   const std::string& m_s;
   SourceLocation m_where;
   size_t m_i = 0;
+  int m_depth = 0;
 };
 
 // ---- floating-point expressions of {} ----
@@ -249,12 +321,13 @@ class BraceExpression {
     const double v = additive();
     skipSpace();
     if (m_i != m_s.size()) error("unexpected \"" + m_s.substr(m_i) + "\"");
+    if (!std::isfinite(v)) error("the value overflows (" + std::to_string(v) + ")");
     return v;
   }
 
  private:
   [[noreturn]] void error(const std::string& what) {
-    fail(m_where, "{" + trim(m_s) + "}: " + what);
+    fail(m_where, "{" + shortened(trim(m_s)) + "}: " + what);
   }
   void skipSpace() {
     while (m_i < m_s.size() && isSpace(m_s[m_i])) ++m_i;
@@ -290,9 +363,11 @@ class BraceExpression {
     }
   }
   double unary() {
-    if (accept('-')) return -unary();
-    if (accept('+')) return unary();
-    return primary();
+    if (++m_depth > kMaxExpressionNesting)
+      error("nests deeper than " + std::to_string(kMaxExpressionNesting) + " levels");
+    const double v = accept('-') ? -unary() : accept('+') ? unary() : primary();
+    --m_depth;
+    return v;
   }
   double primary() {
     skipSpace();
@@ -326,6 +401,7 @@ class BraceExpression {
   const std::string& m_s;
   SourceLocation m_where;
   size_t m_i = 0;
+  int m_depth = 0;
 };
 
 struct Conditional {
@@ -348,11 +424,24 @@ class Preprocessor {
   }
 
   static std::string readFile(const std::string& path, const SourceLocation& included_from) {
+    auto refuse = [&](const std::string& why) -> void {
+      if (included_from.file.empty()) throw InputError("SIMM file \"" + path + "\": " + why);
+      fail(included_from, "#include \"" + path + "\": " + why);
+    };
+    // a directory ("."), a FIFO or a device (/dev/zero) is no file to read: refused before
+    // opening, so nothing blocks or reads without end
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) refuse("cannot open it (no such file)");
+    if (!std::filesystem::is_regular_file(status))
+      refuse(std::string("is not a regular file (") +
+             (std::filesystem::is_directory(status) ? "a directory" : "a FIFO, socket or device") + ")");
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxSimmFileBytes)
+      refuse("is " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxSimmFileBytes) +
+             " a SIMM file may have");
     std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      if (included_from.file.empty()) throw InputError("cannot open SIMM file \"" + path + "\"");
-      fail(included_from, "#include: cannot open \"" + path + "\"");
-    }
+    if (!in) refuse("cannot open it");
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();

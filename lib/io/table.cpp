@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/decimal.h"
+#include "common/input_file.h"
 
 namespace myospace {
 namespace {
@@ -44,8 +46,7 @@ int Table::findColumn(const std::string& name) const {
 }
 
 Table readTable(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open table: " + std::strerror(errno));
+  std::istringstream in(readInputFile(path, "table"));
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -76,9 +77,8 @@ Table readTable(const std::string& path) {
       throw InputError(where + "row has " + std::to_string(cells.size()) + " cells; the header has " +
                        std::to_string(table.columns.size()));
     for (size_t c = 0; c < cells.size(); ++c) {
-      char* end = nullptr;
-      const double v = std::strtod(cells[c].c_str(), &end);
-      if (cells[c].empty() || end == nullptr || *end != '\0' || !std::isfinite(v))
+      double v = 0;
+      if (!parseDecimal(cells[c], v))
         throw InputError(where + "column \"" + table.columns[c] + "\" = \"" + cells[c] +
                          "\" is not a finite number");
       table.data[c].push_back(v);

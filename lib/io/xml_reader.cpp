@@ -3,6 +3,9 @@
 
 #include "io/xml_reader.h"
 
+#include "common/decimal.h"
+#include "common/input_file.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -29,12 +32,15 @@ bool isBlank(const char* text) {
 }
 
 // parses one number token; returns false if it is not entirely a number
+// (decimal only: hexadecimal is not a number of the formats; "inf" and "nan" parse, so
+// that the finiteness check names them "must be finite")
 bool parseNumber(const std::string& token, double& value) {
   if (token.empty()) return false;
   errno = 0;
   char* end = nullptr;
   value = std::strtod(token.c_str(), &end);
-  return end == token.c_str() + token.size() && errno != ERANGE;
+  if (end != token.c_str() + token.size() || errno == ERANGE) return false;
+  return !std::isfinite(value) || isDecimalNumberText(token.data(), token.data() + token.size());
 }
 
 std::vector<std::string> splitWhitespace(const std::string& text) {
@@ -169,13 +175,6 @@ Element Document::root(const char* root_tag) const {
   return Element(root, m_file.get());
 }
 
-std::string readTextFile(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read " + what + ": " + std::strerror(errno));
-  return contents.str();
-}
+std::string readTextFile(const std::string& path, const char* what) { return readInputFile(path, what); }
 
 }  // namespace myospace::xml

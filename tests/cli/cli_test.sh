@@ -158,5 +158,48 @@ if [ "$rc" -eq 3 ] && grep -q "CV_TOO_MUCH_WORK" "$work/too_much_work.stderr" &&
 "$bin" inspect "$work/nothing_here.xml" > /dev/null 2> "$work/inspect_missing.stderr"
 [ $? -eq 2 ] && grep -q "nothing_here.xml" "$work/inspect_missing.stderr" && ok || bad "inspect missing file"
 
+# --- robustness: numbers are decimal, outputs never overwrite inputs, no stray files ---
+scenario hex_number "  <model file=\"$model\"/>
+  <time end=\"0x1p3\"/>"
+expect_error hex_number 2 "hex_number.xml:3:" "0x1p3"
+
+# an output path that names an input is refused, the input intact (exit 2, nothing written)
+cp "$model" "$work/arm_copy.xml"
+scenario self_output "  <model file=\"$work/arm_copy.xml\"/>
+  <time end=\"0.05\"/>"
+sum_scenario="$(md5sum < "$work/self_output.xml")"
+sum_model="$(md5sum < "$work/arm_copy.xml")"
+"$bin" run "$work/self_output.xml" -o "$work/self_output.xml" -q 2> "$work/self1.stderr"
+[ $? -eq 2 ] && grep -q "is the input file" "$work/self1.stderr" && [ "$(md5sum < "$work/self_output.xml")" = "$sum_scenario" ] && ok || bad "run -o onto the scenario: $(cat "$work/self1.stderr")"
+"$bin" run "$work/self_output.xml" -o "$work/../$(basename "$work")/arm_copy.xml" -q 2> "$work/self2.stderr"
+[ $? -eq 2 ] && grep -q "is the input file" "$work/self2.stderr" && [ "$(md5sum < "$work/arm_copy.xml")" = "$sum_model" ] && ok || bad "run -o onto the model: $(cat "$work/self2.stderr")"
+"$bin" convert "$work/arm_copy.xml" -o "$work/arm_copy.xml" 2> "$work/self3.stderr"
+[ $? -eq 2 ] && grep -q "is the input file" "$work/self3.stderr" && [ "$(md5sum < "$work/arm_copy.xml")" = "$sum_model" ] && ok || bad "convert -o onto the input: $(cat "$work/self3.stderr")"
+"$bin" inspect "$work/arm_copy.xml" --moment-arms elbow -o "$work/arm_copy.xml" 2> "$work/self4.stderr"
+[ $? -eq 2 ] && grep -q "is the input file" "$work/self4.stderr" && [ "$(md5sum < "$work/arm_copy.xml")" = "$sum_model" ] && ok || bad "inspect -o onto the model: $(cat "$work/self4.stderr")"
+"$bin" run "$work/self_output.xml" -o "" -q 2> "$work/empty_o.stderr"
+[ $? -eq 2 ] && grep -q "output path is empty" "$work/empty_o.stderr" && [ ! -e "$work/self_output.csv" ] && ok || bad "run -o \"\": $(cat "$work/empty_o.stderr")"
+# a FIFO as the model is refused at once (timeout: it must not block on opening it)
+mkfifo "$work/fifo_model.xml"
+scenario fifo "  <model file=\"$work/fifo_model.xml\"/>
+  <time end=\"0.05\"/>"
+timeout 20 "$bin" run "$work/fifo.xml" -o "$work/fifo.csv" -q 2> "$work/fifo.stderr"
+[ $? -eq 2 ] && grep -q "not a regular file" "$work/fifo.stderr" && ok || bad "FIFO model: $(cat "$work/fifo.stderr")"
+rm -f "$work/fifo_model.xml"
+# a run stopped by SIGTERM leaves nothing; one killed outright (SIGKILL) leaves its
+# temporary, which the next run onto the same target removes
+long_run() {
+  "$bin" run "$root/data/scenarios/reach.xml" -o "$work/killed.csv" -q 2> /dev/null &
+  local pid=$! i
+  for i in $(seq 1 200); do ls "$work" | grep -q '^killed\.csv\.tmp-' && break; sleep 0.05; done
+  kill "-$1" "$pid" 2> /dev/null; wait "$pid" 2> /dev/null
+}
+long_run TERM
+[ -z "$(ls "$work" | grep '^killed\.csv')" ] && ok || bad "SIGTERM left: $(ls "$work" | grep '^killed')"
+long_run KILL
+ls "$work" | grep -q '^killed\.csv\.tmp-' && ok || bad "SIGKILL: no temporary seen (the run ended before the kill?)"
+"$bin" run "$work/self_output.xml" -o "$work/killed.csv" -q 2> /dev/null
+[ -z "$(ls "$work" | grep '^killed\.csv\.tmp-')" ] && [ -s "$work/killed.csv" ] && ok || bad "stale temporary kept: $(ls "$work" | grep '^killed')"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

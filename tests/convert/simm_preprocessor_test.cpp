@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "convert/simm_lexer.h"
@@ -157,4 +158,54 @@ TEST_CASE("SIMM numbers: C syntax accepted, Fortran 'd' exponents refused with a
                     Catch::Contains("t.jnt:7:") && Catch::Contains("Fortran") && Catch::Contains("1.0e-3"));
   CHECK_THROWS_WITH(parseSimmNumber("1.0.0", here, "<x>", "v"), Catch::Contains("is not a number"));
   CHECK_THROWS_WITH(parseSimmNumber("nan", here, "<x>", "v"), Catch::Contains("is not a number"));
+}
+
+TEST_CASE("#if arithmetic that overflows long long is an error naming the operation, not a trap") {
+  // each of these is undefined behaviour in C; LLONG_MIN / -1 traps as SIGFPE on x86
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"#if (-9223372036854775807 - 1) / -1\n#endif\n", "-9223372036854775808 / -1"},
+      {"#if (-9223372036854775807 - 1) % -1\n#endif\n", "-9223372036854775808 % -1"},
+      {"#if 9223372036854775807 + 1\n#endif\n", "9223372036854775807 + 1"},
+      {"#if 4611686018427387904 * 2\n#endif\n", "4611686018427387904 * 2"},
+      {"#if 1 << 64\n#endif\n", "1 << 64"},
+      {"#if -(-9223372036854775807 - 1)\n#endif\n", "0 - -9223372036854775808"},
+      {"#if 99999999999999999999\n#endif\n", "outside the range of long long"},
+  };
+  for (const auto& [text, message] : cases) {
+    INFO(text);
+    CHECK_THROWS_WITH(preprocessSimmText(text, "o.jnt"), Catch::Contains("o.jnt:1") && Catch::Contains(message));
+  }
+  // the largest values themselves are fine
+  CHECK(content(preprocessSimmText("#if 9223372036854775806 + 1 == 9223372036854775807\nyes\n#endif\n", "o.jnt")) ==
+        std::vector<std::string>{"2:yes"});
+}
+
+TEST_CASE("deeply nested expressions are an error, not a stack overflow") {
+  const std::string deep(100000, '(');
+  CHECK_THROWS_WITH(preprocessSimmText("#if " + deep + "1\n#endif\n", "d.jnt"),
+                    Catch::Contains("d.jnt:1") && Catch::Contains("nests deeper than 256 levels"));
+  CHECK_THROWS_WITH(preprocessSimmText("x {" + deep + "1}\n", "d.jnt"),
+                    Catch::Contains("d.jnt:1") && Catch::Contains("nests deeper than 256 levels"));
+  CHECK_THROWS_WITH(preprocessSimmText("#if " + std::string(100000, '-') + "1\n#endif\n", "d.jnt"),
+                    Catch::Contains("nests deeper than 256 levels"));
+  // 200 levels are fine (the limit is 256)
+  CHECK(content(preprocessSimmText("#if " + std::string(200, '(') + "1" + std::string(200, ')') + "\nyes\n#endif\n",
+                                   "d.jnt")) == std::vector<std::string>{"2:yes"});
+}
+
+TEST_CASE("{} arithmetic that overflows a double is an error") {
+  CHECK_THROWS_WITH(preprocessSimmText("x {1e308 * 10}\n", "f.jnt"),
+                    Catch::Contains("f.jnt:1") && Catch::Contains("overflows"));
+}
+
+TEST_CASE("#include of a directory, a device or a FIFO is refused before reading") {
+  const std::string dir = tempDir();
+  const std::string fifo = dir + "/pipe.jnt";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  for (const std::string& target : {std::string("."), std::string("/dev/zero"), std::string("pipe.jnt")}) {
+    INFO(target);
+    writeFile(dir + "/main.jnt", "#include \"" + target + "\"\n");
+    CHECK_THROWS_WITH(preprocessSimmFile(dir + "/main.jnt"),
+                      Catch::Contains("main.jnt:1") && Catch::Contains("is not a regular file"));
+  }
 }

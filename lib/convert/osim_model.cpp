@@ -179,6 +179,7 @@ std::vector<Body> mergeWeldedBodies(ModelData& d) {
         if (p.body1 == name) p.body1 = parent, p.point1 = X.apply(p.point1);
         if (p.body2 == name) p.body2 = parent, p.point2 = X.apply(p.point2);
       }
+      moveLineDistanceAndForces(d, name, parent, X.R, X.t);  // osim_forces.cpp
       if (parent != "ground")
         for (Body& p : d.bodies)
           if (p.name == parent) addRigidly(p, d.bodies[bi], X.R, X.t);
@@ -320,7 +321,7 @@ void OsimReader::readModel(const OsimNode& model) {
       b.inertia_products.setZero();
     }
 
-  unrepresentableObjects(model, "ContactGeometrySet", "contact geometry is not represented");
+  checkContactGeometry(model);  // osim_forces.cpp
   unrepresentableObjects(model, "ControllerSet", "controllers are not represented (the scenario gives excitations)");
   unrepresentableObjects(model, "ProbeSet", "probes are not represented");
   unrepresentableObjects(model, "ComponentSet", "components of this kind are not represented");
@@ -805,10 +806,10 @@ void OsimReader::readConstraint(const OsimNode& c) {
     p.point1 = c.vec3("location_body_1", Vec3::Zero());
     p.point2 = c.vec3("location_body_2", Vec3::Zero());
     m_data.points.push_back(std::move(p));
-  } else {
+  } else if (!readLineOrDistanceConstraint(c)) {  // osim_forces.cpp
     m_diag.unrepresentable(c, "constraint class " + tag +
                                   " is not represented (CoordinateCouplerConstraint, WeldConstraint, "
-                                  "PointConstraint are)");
+                                  "PointConstraint, PointOnLineConstraint, ConstantDistanceConstraint are)");
   }
 }
 

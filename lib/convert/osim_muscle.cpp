@@ -115,6 +115,8 @@ void OsimReader::readForces(const OsimNode& model) {
         tag == "Schutte1993Muscle_Deprecated" || tag == "RigidTendonMuscle" || tag == "DeGrooteFregly2016Muscle" ||
         tag == "Thelen2003Muscle_Deprecated") {
       readMuscle(force);
+    } else if (isPassiveForce(tag)) {
+      readPassiveForce(force, model);  // osim_forces.cpp
     } else {
       m_diag.unrepresentable(force, "force class " + tag +
                                         " is not represented (muscles only: Thelen2003Muscle, "

@@ -25,6 +25,11 @@ struct ResolvedFrame {
   FrameOffset offset;
 };
 
+/// Re-expresses the point-on-line and constant-distance constraints and the force elements
+/// on body `from` on body `to` (x_to = R x_from + t), when welded bodies are merged.
+void moveLineDistanceAndForces(ModelData& d, const std::string& from, const std::string& to,
+                               const Eigen::Matrix3d& R, const Vec3& t);
+
 class OsimReader {
  public:
   OsimReader(const std::string& file, const ConvertOptions& options, ConversionReport* report);
@@ -66,6 +71,13 @@ class OsimReader {
   void readMuscle(const OsimNode& muscle);  // osim_muscle.cpp
   void readPath(const OsimNode& muscle, const OsimNode& path, const std::string& owner, Muscle& m);  // osim_muscle.cpp
   void unrepresentableObjects(const OsimNode& model, const char* set_tag, const char* what);
+  // osim_forces.cpp: forces other than muscles, contact geometry, line/distance constraints
+  static bool isPassiveForce(const std::string& tag);
+  void readPassiveForce(const OsimNode& force, const OsimNode& model);
+  ContactSurface readContactGeometry(const OsimNode& model, const std::string& name, const OsimNode& where);
+  void checkContactGeometry(const OsimNode& model);
+  bool readLineOrDistanceConstraint(const OsimNode& constraint);  // false: not one of these
+  std::string socketBody(const OsimNode& node, const char* socket, const char* older, const std::string& owner);
   std::string normalisePath(const std::string& path, const std::string& owner) const;
 
   std::string m_file;
@@ -89,6 +101,7 @@ class OsimReader {
   std::set<std::string> m_coordinate_names;
   std::map<std::string, double> m_default_activations;
   std::set<std::string> m_dropped_wraps;  // wrap objects left out (lenient)
+  std::set<std::string> m_used_contact_geometry;  // ContactGeometrySet members a force uses
 };
 
 }  // namespace myospace::osim

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "common/atomic_file.h"
+#include "io/forces_xml.h"
 #include "io/wrap_xml.h"
 #include "io/xml_reader.h"
 
@@ -454,7 +455,7 @@ ModelData readModelData(const xml::Document& document) {
   ModelData d;
   d.source = root.where();
   d.name = root.string("name", "");
-  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles"});
+  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles", "forces"});
   if (const std::optional<Element> gravity = root.optionalChild("gravity")) {
     gravity->allowAttributes({"value"});
     gravity->children({});
@@ -470,10 +471,13 @@ ModelData readModelData(const xml::Document& document) {
   }
   if (const std::optional<Element> constraints = root.optionalChild("constraints")) {
     constraints->allowAttributes({});
-    for (const Element& e : constraints->children({"coupler", "weld", "point"})) {
+    for (const Element& e :
+         constraints->children({"coupler", "weld", "point", "point_on_line", "constant_distance"})) {
       const std::string tag = e.tag();
       if (tag == "coupler") d.couplers.push_back(readCoupler(e));
       else if (tag == "weld") d.welds.push_back(readWeld(e));
+      else if (tag == "point_on_line") d.points_on_line.push_back(readPointOnLine(e));  // io/forces_xml.cpp
+      else if (tag == "constant_distance") d.constant_distances.push_back(readConstantDistance(e));
       else d.points.push_back(readPoint(e));
     }
   }
@@ -487,6 +491,8 @@ ModelData readModelData(const xml::Document& document) {
     muscles->allowAttributes({});
     for (const Element& e : muscles->children({"muscle"})) d.muscles.push_back(readMuscle(e));
   }
+  if (const std::optional<Element> forces = root.optionalChild("forces"))
+    readForceElements(*forces, d.forces);  // io/forces_xml.cpp
   return d;
 }
 
@@ -676,7 +682,8 @@ std::string modelDataToXml(const ModelData& d) {
   w.open("joints");
   for (const Joint& j : d.joints) w.joint(j);
   w.close();
-  if (!d.couplers.empty() || !d.welds.empty() || !d.points.empty()) {
+  if (!d.couplers.empty() || !d.welds.empty() || !d.points.empty() || !d.points_on_line.empty() ||
+      !d.constant_distances.empty()) {
     w.open("constraints");
     for (const CoordinateCouplerConstraint& k : d.couplers) {
       w.open("coupler");
@@ -704,6 +711,7 @@ std::string modelDataToXml(const ModelData& d) {
       w.attribute("point2", k.point2);
       w.close();
     }
+    writeLineAndDistanceConstraints(w.printer(), d);  // io/forces_xml.cpp
     w.close();
   }
   if (!d.stations.empty()) {
@@ -723,6 +731,7 @@ std::string modelDataToXml(const ModelData& d) {
     for (const Muscle& m : d.muscles) w.muscle(m);
     w.close();
   }
+  writeForceElements(w.printer(), d.forces);  // io/forces_xml.cpp
   w.close();
   return w.text();
 }

@@ -421,6 +421,7 @@ class Validator {
     checkStations();
     checkWrapObjects();
     checkMuscles();
+    validateForceElements(m_data);  // force_elements.cpp
   }
 
  private:
@@ -607,7 +608,39 @@ class Validator {
       requireFinite(p.source, e, "point1", p.point1);
       requireFinite(p.source, e, "point2", p.point2);
     }
+    checkLineAndDistanceConstraints();
+  }
 
+  // point-on-line and constant-distance constraints (names optional, as in OpenSim)
+  void checkLineAndDistanceConstraints() {
+    auto label = [](const char* tag, const std::string& name) {
+      return name.empty() ? std::string("<") + tag + ">" : element(tag, name);
+    };
+    for (const PointOnLineConstraint& c : m_data.points_on_line) {
+      const std::string e = label("point_on_line", c.name);
+      if (!c.name.empty()) addConstraintName("point_on_line", c.name, c.source);
+      if (!bodyExists(c.line_body)) fail(c.source, e, "line_body = " + quote(c.line_body) + " is not a body");
+      if (!bodyExists(c.follower_body))
+        fail(c.source, e, "follower_body = " + quote(c.follower_body) + " is not a body");
+      if (c.line_body == c.follower_body)
+        fail(c.source, e, "line_body = follower_body = " + quote(c.line_body) + ": a body cannot be constrained to itself");
+      requireFinite(c.source, e, "line_direction", c.line_direction);
+      if (!(c.line_direction.norm() > 0))
+        fail(c.source, e, "line_direction = " + quote(vec(c.line_direction)) + ": must be nonzero");
+      requireFinite(c.source, e, "point_on_line", c.point_on_line);
+      requireFinite(c.source, e, "point_on_follower", c.point_on_follower);
+    }
+    for (const ConstantDistanceConstraint& c : m_data.constant_distances) {
+      const std::string e = label("constant_distance", c.name);
+      if (!c.name.empty()) addConstraintName("constant_distance", c.name, c.source);
+      if (!bodyExists(c.body1)) fail(c.source, e, "body1 = " + quote(c.body1) + " is not a body");
+      if (!bodyExists(c.body2)) fail(c.source, e, "body2 = " + quote(c.body2) + " is not a body");
+      if (c.body1 == c.body2)
+        fail(c.source, e, "body1 = body2 = " + quote(c.body1) + ": a body cannot be constrained to itself");
+      requireFinite(c.source, e, "point1", c.point1);
+      requireFinite(c.source, e, "point2", c.point2);
+      requirePositive(c.source, e, "distance", c.distance, " m");
+    }
   }
 
   void checkStations() {

@@ -26,16 +26,12 @@
 
 #include "common/error.h"
 #include "common/math.h"
+#include "model/force_elements.h"
+#include "model/frame_offset.h"
 #include "model/function.h"
 #include "muscle/muscle_parameters.h"
 
 namespace myospace {
-
-/// A frame fixed on a body: origin position and body-fixed X-Y-Z Euler angles.
-struct FrameOffset {
-  Vec3 position = Vec3::Zero();     ///< m, in the body frame.
-  Vec3 orientation = Vec3::Zero();  ///< rad, body-fixed X-Y-Z rotation sequence.
-};
 
 /// A rigid body. Inertia is about the centre of mass, in the body frame.
 struct Body {
@@ -135,6 +131,28 @@ struct PointConstraint {
   SourceLocation source;
 };
 
+/// A point fixed on the follower body stays on a line fixed on the line body (Simbody
+/// Constraint::PointOnLine, OpenSim PointOnLineConstraint; two equations). The name is
+/// optional (OpenSim's constraints may be unnamed).
+struct PointOnLineConstraint {
+  std::string name;
+  std::string line_body, follower_body;
+  Vec3 line_direction = Vec3::UnitX();  ///< in the line body's frame, nonzero (normalised)
+  Vec3 point_on_line = Vec3::Zero();    ///< m, in the line body's frame
+  Vec3 point_on_follower = Vec3::Zero();  ///< m, in the follower body's frame
+  SourceLocation source;
+};
+
+/// Two points, one on each body, stay `distance` apart (Simbody Constraint::Rod, OpenSim
+/// ConstantDistanceConstraint; one equation). The name is optional.
+struct ConstantDistanceConstraint {
+  std::string name;
+  std::string body1, body2;
+  Vec3 point1 = Vec3::Zero(), point2 = Vec3::Zero();  ///< m, in each body frame
+  double distance = 0;  ///< m, > 0
+  SourceLocation source;
+};
+
 /// A named point on a body, for tasks and outputs.
 struct Station {
   std::string name;
@@ -223,6 +241,9 @@ struct ModelData {
   std::vector<Muscle> muscles;
   SourceLocation source;  ///< the file (line of the root element)
   std::vector<WrapObject> wrap_objects;  ///< referenced by MusclePath::wraps by name
+  std::vector<PointOnLineConstraint> points_on_line;
+  std::vector<ConstantDistanceConstraint> constant_distances;
+  ForceElements forces;  ///< passive force elements other than muscles (force_elements.h)
 };
 
 /// Where a coordinate lives: joint index and index within that joint.

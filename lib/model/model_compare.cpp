@@ -127,6 +127,104 @@ void compareParameters(Comparer& c, const std::string& w, const MuscleParameters
   c.field(g + "fiber_damping", ga.fiber_damping, gb.fiber_damping);
 }
 
+// point-on-line and constant-distance constraints, and the passive force elements
+void compareLineDistanceAndForces(Comparer& c, const ModelData& a, const ModelData& b) {
+  c.count("points_on_line", a.points_on_line.size(), b.points_on_line.size());
+  for (size_t i = 0; i < a.points_on_line.size() && !c.different(); ++i) {
+    const PointOnLineConstraint &x = a.points_on_line[i], &y = b.points_on_line[i];
+    const std::string w = item("points_on_line", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".line_body", x.line_body, y.line_body);
+    c.field(w + ".follower_body", x.follower_body, y.follower_body);
+    c.field(w + ".line_direction", x.line_direction, y.line_direction);
+    c.field(w + ".point_on_line", x.point_on_line, y.point_on_line);
+    c.field(w + ".point_on_follower", x.point_on_follower, y.point_on_follower);
+  }
+  c.count("constant_distances", a.constant_distances.size(), b.constant_distances.size());
+  for (size_t i = 0; i < a.constant_distances.size() && !c.different(); ++i) {
+    const ConstantDistanceConstraint &x = a.constant_distances[i], &y = b.constant_distances[i];
+    const std::string w = item("constant_distances", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".body1", x.body1, y.body1);
+    c.field(w + ".body2", x.body2, y.body2);
+    c.field(w + ".point1", x.point1, y.point1);
+    c.field(w + ".point2", x.point2, y.point2);
+    c.field(w + ".distance", x.distance, y.distance);
+  }
+  const ForceElements &fa = a.forces, &fb = b.forces;
+  c.count("coordinate_limits", fa.coordinate_limits.size(), fb.coordinate_limits.size());
+  for (size_t i = 0; i < fa.coordinate_limits.size() && !c.different(); ++i) {
+    const CoordinateLimitForce &x = fa.coordinate_limits[i], &y = fb.coordinate_limits[i];
+    const std::string w = item("coordinate_limits", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".coordinate", x.coordinate, y.coordinate);
+    c.field(w + ".upper_limit", x.upper_limit, y.upper_limit);
+    c.field(w + ".lower_limit", x.lower_limit, y.lower_limit);
+    c.field(w + ".upper_stiffness", x.upper_stiffness, y.upper_stiffness);
+    c.field(w + ".lower_stiffness", x.lower_stiffness, y.lower_stiffness);
+    c.field(w + ".damping", x.damping, y.damping);
+    c.field(w + ".transition", x.transition, y.transition);
+  }
+  c.count("coordinate_springs", fa.coordinate_springs.size(), fb.coordinate_springs.size());
+  for (size_t i = 0; i < fa.coordinate_springs.size() && !c.different(); ++i) {
+    const CoordinateSpring &x = fa.coordinate_springs[i], &y = fb.coordinate_springs[i];
+    const std::string w = item("coordinate_springs", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".coordinate", x.coordinate, y.coordinate);
+    c.field(w + ".stiffness", x.stiffness, y.stiffness);
+    c.field(w + ".rest_value", x.rest_value, y.rest_value);
+    c.field(w + ".viscosity", x.viscosity, y.viscosity);
+  }
+  c.count("point_springs", fa.point_springs.size(), fb.point_springs.size());
+  for (size_t i = 0; i < fa.point_springs.size() && !c.different(); ++i) {
+    const PointSpring &x = fa.point_springs[i], &y = fb.point_springs[i];
+    const std::string w = item("point_springs", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".body1", x.body1, y.body1);
+    c.field(w + ".body2", x.body2, y.body2);
+    c.field(w + ".point1", x.point1, y.point1);
+    c.field(w + ".point2", x.point2, y.point2);
+    c.field(w + ".stiffness", x.stiffness, y.stiffness);
+    c.field(w + ".rest_length", x.rest_length, y.rest_length);
+  }
+  c.count("bushings", fa.bushings.size(), fb.bushings.size());
+  for (size_t i = 0; i < fa.bushings.size() && !c.different(); ++i) {
+    const Bushing &x = fa.bushings[i], &y = fb.bushings[i];
+    const std::string w = item("bushings", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".body1", x.body1, y.body1);
+    c.field(w + ".body2", x.body2, y.body2);
+    c.frame(w + ".frame1", x.frame1, y.frame1);
+    c.frame(w + ".frame2", x.frame2, y.frame2);
+    c.field(w + ".rotational_stiffness", x.rotational_stiffness, y.rotational_stiffness);
+    c.field(w + ".translational_stiffness", x.translational_stiffness, y.translational_stiffness);
+    c.field(w + ".rotational_damping", x.rotational_damping, y.rotational_damping);
+    c.field(w + ".translational_damping", x.translational_damping, y.translational_damping);
+  }
+  c.count("contacts", fa.contacts.size(), fb.contacts.size());
+  for (size_t i = 0; i < fa.contacts.size() && !c.different(); ++i) {
+    const ContactForce &x = fa.contacts[i], &y = fb.contacts[i];
+    const std::string w = item("contacts", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".transition_velocity", x.transition_velocity, y.transition_velocity);
+    c.count(w + ".surfaces", x.surfaces.size(), y.surfaces.size());
+    for (size_t k = 0; k < x.surfaces.size() && !c.different(); ++k) {
+      const ContactSurface &p = x.surfaces[k], &q = y.surfaces[k];
+      const std::string v = w + "." + item("surfaces", k, p.name);
+      c.field(v + ".name", p.name, q.name);
+      c.enumField(v + ".shape", p.shape, q.shape);
+      c.field(v + ".body", p.body, q.body);
+      c.frame(v + ".frame", p.frame, q.frame);
+      c.field(v + ".radius", p.radius, q.radius);
+      c.field(v + ".stiffness", p.stiffness, q.stiffness);
+      c.field(v + ".dissipation", p.dissipation, q.dissipation);
+      c.field(v + ".static_friction", p.static_friction, q.static_friction);
+      c.field(v + ".dynamic_friction", p.dynamic_friction, q.dynamic_friction);
+      c.field(v + ".viscous_friction", p.viscous_friction, q.viscous_friction);
+    }
+  }
+}
+
 }  // namespace
 
 bool sameModel(const ModelData& a, const ModelData& b, std::string* first_difference) {
@@ -276,6 +374,7 @@ bool sameModel(const ModelData& a, const ModelData& b, std::string* first_differ
     }
   }
 
+  compareLineDistanceAndForces(c, a, b);
   if (c.different() && first_difference) *first_difference = c.difference();
   return !c.different();
 }

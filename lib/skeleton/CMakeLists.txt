@@ -10,6 +10,7 @@ myospace_module(skeleton
     wrap_torus.cpp
     muscle_torques.cpp
     skeleton_build.cpp
+    passive_forces.cpp
     mass_matrix_check.cpp
     simbody_function.cpp
     spatial_transform_mobilizer.cpp

@@ -19,8 +19,13 @@
 /// (+ constraint forces), Eq 1 of the paper, with g the generalized gravity *load*
 /// (so that g = -J^T m*gravity).
 ///
+/// Passive force elements (Model::data().forces: coordinate limits, coordinate springs,
+/// point springs, bushings, Hunt-Crossley contact) are Simbody force elements of the
+/// system, as OpenSim adds them: calcAccelerations() includes them, calcEnergy() their
+/// potential energy; b(q,u) and g(q) do not (they are muscle-free, force-free terms).
+///
 /// Constraints: coordinate couplers (dependent - f(independent) = 0), welds (6 equations),
-/// points (3) and locks: a locked scalar coordinate is held at its default value (1
+/// points (3), points on lines (2), constant distances (1) and locks: a locked scalar coordinate is held at its default value (1
 /// equation, Simbody PrescribedMotion, as OpenSim locks); a locked ball or free rotation,
 /// all three coordinates together, keeps its default orientation (3 equations). A
 /// coordinate's `clamped` range is not enforced by the dynamics (as in OpenSim, where it
@@ -197,8 +202,8 @@ class Skeleton {
 
   // ---- constraints ----
   /// Position constraint errors (size numConstraintEquations()), in the order couplers,
-  /// welds, points, then locks (model coordinate order); units of each equation's own
-  /// (m, rad, or the coupler's dependent coordinate).
+  /// welds, points, points on lines, constant distances, then locks (model coordinate
+  /// order); units of each equation's own (m, rad, or the coupler's dependent coordinate).
   VectorX calcConstraintErrors() const;
   /// Projects the working q, then u, onto the constraint manifold (also normalises
   /// quaternions). Returns true if anything changed. @throws SimulationError on failure.

@@ -12,7 +12,8 @@
 /// coordinates as its q = u (OpenSim's Ellipsoid + Pin + Weld chain in one mobilizer).
 /// Couplers are Constraint::CoordinateCoupler with
 /// c = q_dependent - f(q_independent) (OpenSim CoordinateCouplerConstraint), welds
-/// Constraint::Weld, points Constraint::Ball. A locked coordinate is held at its default
+/// Constraint::Weld, points Constraint::Ball, points on lines Constraint::PointOnLine,
+/// constant distances Constraint::Rod. Passive force elements: passive_forces.cpp. A locked coordinate is held at its default
 /// value by Constraint::PrescribedMotion (as OpenSim locks coordinates); a locked ball or
 /// free rotation (all three together) by Constraint::ConstantOrientation of M relative to
 /// F at the default rotation. A clamped
@@ -153,6 +154,7 @@ Skeleton::Impl::Impl(const Model& model_in, const std::vector<CoordinatePrescrip
   addMobilizers();
   addCoordinateSlots();
   addConstraints();
+  addForceElements();
   addPrescriptions(prescriptions);
   realizeAndIndex();
   computeDefaults();
@@ -290,6 +292,20 @@ void Skeleton::Impl::addConstraints() {
     SimTK::MobilizedBody& body2 = matter.updMobilizedBody(body_mobods[model.findBodyIndex(point.body2)]);
     constraints.push_back(SimTK::Constraint::Ball(body1, toSimTK(point.point1), body2,
                                                   toSimTK(point.point2)));
+  }
+  // OpenSim PointOnLineConstraint (the direction normalised) and ConstantDistanceConstraint
+  for (const PointOnLineConstraint& c : data.points_on_line) {
+    SimTK::MobilizedBody& line = matter.updMobilizedBody(body_mobods[model.findBodyIndex(c.line_body)]);
+    SimTK::MobilizedBody& follower = matter.updMobilizedBody(body_mobods[model.findBodyIndex(c.follower_body)]);
+    constraints.push_back(SimTK::Constraint::PointOnLine(line, SimTK::UnitVec3(toSimTK(c.line_direction)),
+                                                         toSimTK(c.point_on_line), follower,
+                                                         toSimTK(c.point_on_follower)));
+  }
+  for (const ConstantDistanceConstraint& c : data.constant_distances) {
+    SimTK::MobilizedBody& body1 = matter.updMobilizedBody(body_mobods[model.findBodyIndex(c.body1)]);
+    SimTK::MobilizedBody& body2 = matter.updMobilizedBody(body_mobods[model.findBodyIndex(c.body2)]);
+    constraints.push_back(
+        SimTK::Constraint::Rod(body1, toSimTK(c.point1), body2, toSimTK(c.point2), c.distance));
   }
   for (int c = 0; c < model.numCoordinates(); ++c) {
     const Coordinate& coordinate = model.coordinate(c);

@@ -34,6 +34,7 @@ struct Skeleton::Impl {
                                          const Body& body);
   void addCoordinateSlots();
   void addConstraints();
+  void addForceElements();  // passive_forces.cpp: the model's <forces> as Simbody forces
   void addPrescriptions(const std::vector<CoordinatePrescription>& prescriptions);
   void realizeAndIndex();
   void computeDefaults();

@@ -13,7 +13,8 @@ that the muscles can hold the arm against gravity), and the Hill-type parameters
 at the reference pose (60, 70, 50 deg) each fibre is at its optimal length with the
 tendon at slack length (l_opt = 0.8 l_ref, l_ts = 0.2 l_ref: short tendons, whose
 force follows activation within ~10 ms, so the task servo's loop is not slowed by tendon
-compliance).
+compliance). Each joint has a coordinate limit force (OpenSim CoordinateLimitForce) that keeps
+it within its range: zero inside, stiff from the range's ends (LIMIT_* below).
 
 Variants:
   planar_arm.xml                  nominal strengths
@@ -46,6 +47,15 @@ MUSCLES = [
 DISTAL = {"m7_wrist_flexor", "m8_wrist_extensor", "m9_elbow_wrist_flexor"}
 PROXIMAL = {"m1_shoulder_flexor", "m2_shoulder_extensor", "m5_biarticular_flexor", "m6_biarticular_extensor"}
 STRENGTH_SCALE = 10.0
+# Joint range limits (OpenSim CoordinateLimitForce semantics, docs/model-format.md): each
+# coordinate's limit force starts LIMIT_INSET inside its range and reaches its full
+# stiffness over LIMIT_TRANSITION, at the range's end; the stiffness holds the strongest
+# muscle torques (~40 N m at the shoulder) within a few degrees beyond that, the damping
+# stops a fast swing (10 rad/s) into the limit.
+LIMIT_INSET = 5.0  # deg
+LIMIT_TRANSITION = 5.0  # deg
+LIMIT_STIFFNESS = 1000.0  # N m/rad
+LIMIT_DAMPING = 10.0  # N m s/rad
 
 
 def fmt(x):
@@ -80,6 +90,13 @@ def model_xml(name, description, scale_of, coupled):
                        % (jname, fmt(default * deg), fmt(lo * deg), fmt(hi * deg)))
         out.append("    </joint>")
     out.append("  </joints>")
+    out.append("  <forces>")
+    for jname, parent, child, offset, (lo, hi), default in joints:
+        out.append('    <coordinate_limit name="%s_limit" coordinate="%s" lower_limit="%s" upper_limit="%s"'
+                   % (jname, jname, fmt((lo + LIMIT_INSET) * deg), fmt((hi - LIMIT_INSET) * deg)))
+        out.append('        lower_stiffness="%s" upper_stiffness="%s" damping="%s" transition="%s"/>'
+                   % (fmt(LIMIT_STIFFNESS), fmt(LIMIT_STIFFNESS), fmt(LIMIT_DAMPING), fmt(LIMIT_TRANSITION * deg)))
+    out.append("  </forces>")
     if coupled:
         out.append("  <constraints>")
         out.append('    <coupler name="wrist_follows_elbow" dependent="wrist" independent="elbow">')

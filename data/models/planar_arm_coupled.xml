@@ -22,6 +22,14 @@
       <coordinate name="wrist" default_value="0.7926990817" range="0.0872664626 1.745329252"/>
     </joint>
   </joints>
+  <forces>
+    <coordinate_limit name="shoulder_limit" coordinate="shoulder" lower_limit="0.1745329252" upper_limit="2.967059728"
+        lower_stiffness="1000" upper_stiffness="1000" damping="10" transition="0.0872664626"/>
+    <coordinate_limit name="elbow_limit" coordinate="elbow" lower_limit="0.1745329252" upper_limit="2.967059728"
+        lower_stiffness="1000" upper_stiffness="1000" damping="10" transition="0.0872664626"/>
+    <coordinate_limit name="wrist_limit" coordinate="wrist" lower_limit="0.1745329252" upper_limit="1.658062789"
+        lower_stiffness="1000" upper_stiffness="1000" damping="10" transition="0.0872664626"/>
+  </forces>
   <constraints>
     <coupler name="wrist_follows_elbow" dependent="wrist" independent="elbow">
       <linear slope="0.5" intercept="0.4"/>

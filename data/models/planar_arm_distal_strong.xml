@@ -22,6 +22,14 @@
       <coordinate name="wrist" default_value="0.7853981634" range="0.0872664626 1.745329252"/>
     </joint>
   </joints>
+  <forces>
+    <coordinate_limit name="shoulder_limit" coordinate="shoulder" lower_limit="0.1745329252" upper_limit="2.967059728"
+        lower_stiffness="1000" upper_stiffness="1000" damping="10" transition="0.0872664626"/>
+    <coordinate_limit name="elbow_limit" coordinate="elbow" lower_limit="0.1745329252" upper_limit="2.967059728"
+        lower_stiffness="1000" upper_stiffness="1000" damping="10" transition="0.0872664626"/>
+    <coordinate_limit name="wrist_limit" coordinate="wrist" lower_limit="0.1745329252" upper_limit="1.658062789"
+        lower_stiffness="1000" upper_stiffness="1000" damping="10" transition="0.0872664626"/>
+  </forces>
   <stations>
     <station name="hand" body="hand" location="0.15 0 0"/>
     <station name="elbow_point" body="forearm" location="0 0 0"/>

@@ -22,6 +22,7 @@
     <body name="foot_r"    mass="1.2"  mass_center="0.06 -0.02 0" inertia="0.0012 0.004 0.0045"/>
     <body name="tool"      mass="0.5"  mass_center="0 -0.1 0"    inertia="0.0038 0.0002 0.0038"/>
     <body name="puck"      mass="0.3"  mass_center="0 0 0"       inertia="0.0002 0.0002 0.000375"/>
+    <body name="bead"      mass="0.05" mass_center="0 0 0"       inertia="1e-05 1e-05 1e-05"/>
   </bodies>
 
   <joints>
@@ -99,6 +100,15 @@
       <coordinate name="puck_tx" range="-1 1" default_speed="0.1"/>
       <coordinate name="puck_ty" range="-1 1" default_speed="-0.05"/>
     </joint>
+
+    <joint name="bead_free" kind="free" parent="ground" child="bead">
+      <coordinate name="bead_rx"/>
+      <coordinate name="bead_ry"/>
+      <coordinate name="bead_rz" default_speed="1"/>
+      <coordinate name="bead_tx" default_value="1"/>
+      <coordinate name="bead_ty" default_value="1"/>
+      <coordinate name="bead_tz"/>
+    </joint>
   </joints>
 
   <constraints>
@@ -109,7 +119,35 @@
     <weld name="grip" body1="hand_r" body2="tool">
       <frame1 position="0 -0.08 0"/>
     </weld>
+    <!-- a bead on a free joint, held on the vertical line x = 1, z = 0 (unnamed, as OpenSim
+         allows) and 0.5 m from a point of that line: its position is fixed, it may spin -->
+    <point_on_line follower_body="bead" line_body="ground" line_direction="0 1 0" point_on_line="1 0 0"/>
+    <constant_distance name="bead_tether" body1="ground" point1="1 0.5 0" body2="bead" distance="0.5"/>
   </constraints>
+
+  <!-- passive forces: an elbow range limit, a spring on the hip, a spring from the torso to
+       the tool, a bushing between torso and humerus, heel contact with the floor -->
+  <forces>
+    <coordinate_limit name="elbow_r_limit" coordinate="elbow_flex_r" lower_limit="0" upper_limit="2.4"
+        lower_stiffness="200" upper_stiffness="200" damping="2" transition="0.1"/>
+    <coordinate_spring name="hip_r_spring" coordinate="hip_flex_r" stiffness="5" rest_value="0.1" viscosity="0.5"/>
+    <point_spring name="tool_tether" body1="torso" point1="0.2 0.3 0" body2="tool" point2="0 -0.25 0"
+        stiffness="20" rest_length="0.5"/>
+    <bushing name="shoulder_r_bushing" body1="torso" body2="humerus_r" rotational_stiffness="1 1 1"
+        rotational_damping="0.05 0.05 0.05">
+      <frame1 position="0 0.25 0.17"/>
+    </bushing>
+    <contact name="heel_r_contact" transition_velocity="0.1">
+      <half_space name="floor" body="ground" stiffness="1e7" dissipation="1" static_friction="0.9"
+          dynamic_friction="0.8" viscous_friction="0.5">
+        <frame orientation="0 0 -1.5707963267948966"/>
+      </half_space>
+      <sphere name="heel_r" body="foot_r" radius="0.03" stiffness="1e7" dissipation="1"
+          static_friction="0.9" dynamic_friction="0.8" viscous_friction="0.5">
+        <frame position="-0.05 -0.03 0"/>
+      </sphere>
+    </contact>
+  </forces>
 
   <stations>
     <station name="hand_r_palm" body="hand_r"  location="0 -0.08 0"/>

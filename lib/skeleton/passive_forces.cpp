@@ -162,9 +162,10 @@ void Skeleton::Impl::addForceElements() {
                                 SimTK::Vec6(cs[0], cs[1], cs[2], ct[0], ct[1], ct[2]));
   }
   if (f.contacts.empty()) return;
-  // as OpenSim's Model: one GeneralContactSubsystem (owned by the system), a contact set
-  // and a HuntCrossleyForce per element
-  SimTK::GeneralContactSubsystem contacts(system);
+  // as OpenSim's Model: one GeneralContactSubsystem, a contact set and a HuntCrossleyForce
+  // per element (the force keeps a reference to this handle: it is a member of Impl)
+  this->contacts = std::make_unique<SimTK::GeneralContactSubsystem>(system);
+  SimTK::GeneralContactSubsystem& contacts = *this->contacts;
   for (const ContactForce& c : f.contacts) {
     const SimTK::ContactSetIndex set = contacts.createContactSet();
     SimTK::HuntCrossleyForce force(forces, contacts, set);

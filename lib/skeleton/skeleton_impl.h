@@ -5,6 +5,7 @@
 
 #include <Simbody.h>
 
+#include <memory>
 #include <vector>
 
 #include "common/error.h"
@@ -46,6 +47,9 @@ struct Skeleton::Impl {
   SimTK::SimbodyMatterSubsystem matter;
   SimTK::GeneralForceSubsystem forces;
   SimTK::Force::DiscreteForces applied_forces;
+  /// Hunt-Crossley contact (passive_forces.cpp): the handle Simbody's HuntCrossleyForce
+  /// keeps a reference to, so it lives as long as the system; null without contact.
+  std::unique_ptr<SimTK::GeneralContactSubsystem> contacts;
 
   std::vector<SimTK::MobilizedBodyIndex> body_mobods;  ///< model body index -> mobod
   std::vector<CoordinateSlot> coordinates;             ///< model coordinate order

@@ -11,3 +11,7 @@ myospace_test(test_convert_roundtrip SOURCES roundtrip_test.cpp DEPS myospace_si
 
 # Massless bodies in OpenSim models (Arnold2010's walker knees).
 myospace_test(test_convert_massless SOURCES osim_massless_test.cpp DEPS myospace_sim myospace_convert)
+
+# Forces other than muscles and point-on-line / constant-distance constraints in .osim files
+# (BouncingBlock against OpenSim 4.6's forward run).
+myospace_test(test_convert_osim_forces SOURCES osim_forces_test.cpp DEPS myospace_sim myospace_convert)

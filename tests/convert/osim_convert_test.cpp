@@ -58,17 +58,17 @@ const SharedModel kSharedModels[] = {
     {"Arm26/arm26.osim", true, 0},
     {"Arm26/tutorial_CMC/InverseKinematics/arm26.osim", true, 0},
     {"Arm26/tutorial_CMC/OutputReference/arm26_with_bucket.osim", true, 0},
-    // 2 PointOnLineConstraint, HuntCrossleyForce, PointToPointSpring, CoordinateLimitForce,
-    // BushingForce, ContactHalfSpace, ContactSphere
-    {"BouncingBlock/bouncing_block.osim", false, 8},
-    {"BouncingBlock/bouncing_block_weak_spring.osim", false, 8},
+    // 2 PointOnLineConstraint, HuntCrossleyForce (ContactHalfSpace, ContactSphere),
+    // PointToPointSpring, CoordinateLimitForce, BushingForce: all represented
+    {"BouncingBlock/bouncing_block.osim", true, 0},
+    {"BouncingBlock/bouncing_block_weak_spring.osim", true, 0},
     {"DoublePendulum/double_pendulum.osim", false, 2},  // 2 CoordinateActuators
     {"Gait10dof18musc/gait10dof18musc.osim", true, 0},
     {"Gait10dof18musc/subject01.osim", true, 0},
     {"Gait10dof18musc/subject01_metabolics.osim", false, 1},                // Umberger2010 probe
     {"Gait10dof18musc/subject01_metabolics_path_actuator.osim", false, 2},  // PathActuator, probe
     {"Gait10dof18musc/subject01_metabolics_path_spring.osim", false, 2},    // PathSpring, probe
-    {"Gait10dof18musc/subject01_metabolics_spring.osim", false, 2},         // CoordinateLimitForce, probe
+    {"Gait10dof18musc/subject01_metabolics_spring.osim", false, 1},         // probe (its CoordinateLimitForce converts)
     {"Gait2354_Simbody/gait2354_simbody.osim", true, 0},
     {"Gait2354_Simbody/subject01_simbody.osim", true, 0},
     {"Gait2392_Simbody/gait2392_millard2012muscle.osim", true, 0},

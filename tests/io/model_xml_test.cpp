@@ -72,7 +72,7 @@ std::string temporaryPath(const std::string& name) { return test::programScratch
 
 }  // namespace
 
-TEST_CASE("the showcase model uses every joint kind, constraint kind and function kind") {
+TEST_CASE("the showcase model uses every joint kind, constraint kind, force element kind and function kind") {
   const Model model = readModelXml(test::repoPath("data/models/showcase.xml"));
   std::set<JointKind> kinds;
   for (const Joint& j : model.joints()) kinds.insert(j.kind);
@@ -86,6 +86,15 @@ TEST_CASE("the showcase model uses every joint kind, constraint kind and functio
   CHECK(functions.count(FunctionKind::NaturalCubicSpline) == 1);
   CHECK(model.data().couplers.size() == 1);
   CHECK(model.data().welds.size() == 1);
+  CHECK(model.data().points_on_line.size() == 1);
+  CHECK(model.data().constant_distances.size() == 1);
+  const ForceElements& forces = model.data().forces;
+  CHECK(forces.coordinate_limits.size() == 1);
+  CHECK(forces.coordinate_springs.size() == 1);
+  CHECK(forces.point_springs.size() == 1);
+  CHECK(forces.bushings.size() == 1);
+  REQUIRE(forces.contacts.size() == 1);
+  CHECK(forces.contacts[0].surfaces.size() == 2);
   bool via = false, moving = false, catmull = false;
   for (const Muscle& m : model.muscles()) {
     catmull = catmull || m.path.interpolation == PathInterpolation::CatmullRom;

@@ -30,3 +30,7 @@ myospace_test(test_muscle_wrap SOURCES muscle_wrap_test.cpp ../support/allocatio
 # Massless bodies: dynamics against lumped chains and closed forms, singular mass matrices
 # refused at construction and diagnosed in simulation (myospace_sim first: link order).
 myospace_test(test_massless_bodies SOURCES massless_body_test.cpp DEPS myospace_sim myospace_io)
+
+# Passive force elements (closed forms, OpenSim 4.6's BouncingBlock forces at sampled states)
+# and the point-on-line and constant-distance constraints in forward runs.
+myospace_test(test_passive_forces SOURCES passive_forces_test.cpp DEPS myospace_sim myospace_convert myospace_io)

@@ -5,6 +5,7 @@
 
 #include <Simbody.h>
 
+#include <memory>
 #include <vector>
 
 #include "common/error.h"
@@ -34,6 +35,7 @@ struct Skeleton::Impl {
                                          const Body& body);
   void addCoordinateSlots();
   void addConstraints();
+  void addForceElements();  // passive_forces.cpp: the model's <forces> as Simbody forces
   void addPrescriptions(const std::vector<CoordinatePrescription>& prescriptions);
   void realizeAndIndex();
   void computeDefaults();
@@ -45,6 +47,9 @@ struct Skeleton::Impl {
   SimTK::SimbodyMatterSubsystem matter;
   SimTK::GeneralForceSubsystem forces;
   SimTK::Force::DiscreteForces applied_forces;
+  /// Hunt-Crossley contact (passive_forces.cpp): the handle Simbody's HuntCrossleyForce
+  /// keeps a reference to, so it lives as long as the system; null without contact.
+  std::unique_ptr<SimTK::GeneralContactSubsystem> contacts;
 
   std::vector<SimTK::MobilizedBodyIndex> body_mobods;  ///< model body index -> mobod
   std::vector<CoordinateSlot> coordinates;             ///< model coordinate order

@@ -133,7 +133,24 @@ void printSummary(const Model& model, std::ostream& out) {
         << " (" << (m.path.interpolation == PathInterpolation::Straight ? "straight" : "catmull_rom") << ")";
     for (size_t w = 0; w < m.path.wraps.size(); ++w)
       out << (w == 0 ? ", wraps " : ", ") << describeWrap(d, m.path.wraps[w]);
+    if (!m.applies_force) out << "  (applies no force)";
     out << "\n";
+  }
+  if (!d.actuators.empty()) {
+    out << "\nactuators: " << d.actuators.size() << "\n";
+    for (const Actuator& a : d.actuators) {
+      out << "  " << a.name << "  " << actuatorKindName(a.kind);
+      if (a.kind == ActuatorKind::Coordinate) out << " on " << a.coordinate;
+      if (a.kind == ActuatorKind::Torque) out << " on " << a.body_a << (a.body_b.empty() ? "" : " / " + a.body_b);
+      if (a.kind == ActuatorKind::Point) out << " on " << a.body;
+      if (a.kind == ActuatorKind::PathSpring)
+        out << "  resting " << num(a.resting_length) << " m  stiffness " << num(a.stiffness) << " N/m";
+      else
+        out << "  optimal_force " << num(a.optimal_force);
+      if (a.kind == ActuatorKind::Path || a.kind == ActuatorKind::PathSpring) out << "  path " << a.path.points.size() << " points";
+      if (!a.applies_force) out << "  (applies no force)";
+      out << "\n";
+    }
   }
   out << "\nstations: " << d.stations.size() << "\n";
   for (const Station& s : d.stations)

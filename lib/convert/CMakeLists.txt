@@ -9,5 +9,6 @@ myospace_module(convert
     osim_xml.cpp
     osim_model.cpp
     osim_muscle.cpp
+    osim_actuator.cpp
     osim_wrapping.cpp
   DEPS myospace_io)

@@ -149,7 +149,9 @@ std::vector<Body> mergeWeldedBodies(ModelData& d) {
       for (const Muscle& m : d.muscles)
         for (const PathPoint& p : m.path.points)
           movable = movable && !(p.body == name && p.kind == PathPointKind::Moving && !identity);
+      movable = movable && canMoveActuatorsToParent(d, name, identity);  // osim_actuator.cpp
       if (!movable) continue;
+      moveActuatorsToParent(d, name, parent, X.R, X.t);
       for (Joint& j : d.joints)
         if (j.parent_body == name) {
           j.parent_body = parent;
@@ -254,7 +256,7 @@ void OsimReader::checkUnits(const OsimNode& model) {
 void OsimReader::readModel(const OsimNode& model) {
   m_diag.checkChildren(model, {"Ground", "gravity", "length_units", "force_units", "BodySet", "JointSet",
                                "ConstraintSet", "ForceSet", "MarkerSet", "ContactGeometrySet",
-                               "ControllerSet", "ProbeSet", "ComponentSet", "defaults", "AnalysisSet",
+                               "ControllerSet", "ProbeSet", "ComponentSet", "defaults", "AnalysisSet", "components",
                                "assembly_accuracy", "credits", "publications"});
   m_data.name = model.name();
   m_data.source = model.where();

@@ -109,16 +109,19 @@ const Coordinate* OsimReader::findCoordinate(const std::string& name) const {
 }
 
 void OsimReader::readForces(const OsimNode& model) {
-  for (const OsimNode& force : model.objects("ForceSet")) {
+  for (const OsimNode& force : forceObjects(model)) {  // ForceSet, <components>
     const std::string tag = force.tag();
     if (tag == "Thelen2003Muscle" || tag == "Millard2012EquilibriumMuscle" || tag == "Schutte1993Muscle" ||
         tag == "Schutte1993Muscle_Deprecated" || tag == "RigidTendonMuscle" || tag == "DeGrooteFregly2016Muscle" ||
         tag == "Thelen2003Muscle_Deprecated") {
       readMuscle(force);
+    } else if (isActuatorClass(tag)) {
+      readActuator(force);  // osim_actuator.cpp
     } else {
       m_diag.unrepresentable(force, "force class " + tag +
-                                        " is not represented (muscles only: Thelen2003Muscle, "
-                                        "Millard2012EquilibriumMuscle, DeGrooteFregly2016Muscle)");
+                                        " is not represented (muscles: Thelen2003Muscle, "
+                                        "Millard2012EquilibriumMuscle, DeGrooteFregly2016Muscle; actuators: "
+                                        "CoordinateActuator, TorqueActuator, PointActuator, PathActuator, PathSpring)");
     }
   }
 }
@@ -132,11 +135,9 @@ void OsimReader::readMuscle(const OsimNode& node) {
   MuscleParameters& p = m.parameters;
   p = MuscleParameters{};
   p.activation_law = ActivationLaw::Thelen2003;
-  const bool applies = node.has("appliesForce") ? node.flag("appliesForce", true) : !node.flag("isDisabled", false);
-  if (!applies) {
-    m_diag.unrepresentable(node, "a disabled muscle (appliesForce = false) is not represented");
-    return;
-  }
+  // appliesForce = false (isDisabled = true before 4.0): kept, applies no force
+  m.applies_force = node.has("appliesForce") ? node.flag("appliesForce", true) : !node.flag("isDisabled", false);
+  if (!m.applies_force) m_diag.note(node, "appliesForce = false: kept, applies no force");
 
   // the Muscle base properties
   p.max_isometric_force = node.number("max_isometric_force", 1000.0);

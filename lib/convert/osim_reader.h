@@ -19,6 +19,14 @@
 
 namespace myospace::osim {
 
+/// Re-expresses everything actuators hold on body `name` (bodies, points, directions, axes,
+/// path points) on `parent`, whose frame has x_parent = R x_name + t (osim_actuator.cpp;
+/// for the merge of welded bodies). False (nothing changed) if a moving path point on
+/// `name` cannot be carried (R, t not the identity).
+bool canMoveActuatorsToParent(const ModelData& d, const std::string& name, bool identity);
+void moveActuatorsToParent(ModelData& d, const std::string& name, const std::string& parent,
+                           const Eigen::Matrix3d& R, const Vec3& t);
+
 /// A frame resolved to the body it is fixed on and its offset in that body.
 struct ResolvedFrame {
   std::string body;  ///< "ground" for ground
@@ -65,6 +73,11 @@ class OsimReader {
   void readForces(const OsimNode& model);  // osim_muscle.cpp
   void readMuscle(const OsimNode& muscle);  // osim_muscle.cpp
   void readPath(const OsimNode& muscle, const OsimNode& path, const std::string& owner, Muscle& m);  // osim_muscle.cpp
+  // osim_actuator.cpp: CoordinateActuator, TorqueActuator, PointActuator, PathActuator,
+  // PathSpring; the ForceSet's objects and the Model's <components> (Moco-era files)
+  static bool isActuatorClass(const std::string& tag);
+  void readActuator(const OsimNode& actuator);
+  std::vector<OsimNode> forceObjects(const OsimNode& model) const;
   void unrepresentableObjects(const OsimNode& model, const char* set_tag, const char* what);
   std::string normalisePath(const std::string& path, const std::string& owner) const;
 

@@ -17,6 +17,14 @@ void stripWrapping(ModelData& data, ConversionReport* report) {
     }
     m.path.wraps.clear();
   }
+  for (Actuator& a : data.actuators) {  // path actuators and springs wrap like muscles
+    if (a.path.wraps.empty()) continue;
+    if (report)
+      report->warnings.push_back(a.source.prefix() + "<" + actuatorKindName(a.kind) + " name=\"" + a.name +
+                                 "\">: wrapping ignored (--ignore-wrapping): the path is the straight line through "
+                                 "its points");
+    a.path.wraps.clear();
+  }
   if (!data.wrap_objects.empty() && report)
     report->notes.push_back(std::to_string(data.wrap_objects.size()) + " wrap object(s) removed (--ignore-wrapping)");
   data.wrap_objects.clear();

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "common/atomic_file.h"
+#include "io/actuator_xml.h"
 #include "io/wrap_xml.h"
 #include "io/xml_reader.h"
 
@@ -390,6 +391,23 @@ PathPoint readPathPoint(const Element& e) {
   return p;
 }
 
+}  // namespace
+
+MusclePath readPathElement(const xml::Element& path) {
+  MusclePath out;
+  path.allowAttributes({"interpolation"});
+  out.interpolation = path.word("interpolation", "a path interpolation", kInterpolations, PathInterpolation::Straight);
+  for (const Element& point : path.children({"fixed_point", "via_point", "moving_point", "wrap"})) {
+    if (std::strcmp(point.tag(), "wrap") == 0)
+      out.wraps.push_back(readPathWrap(point));  // io/wrap_xml.cpp
+    else
+      out.points.push_back(readPathPoint(point));
+  }
+  return out;
+}
+
+namespace {
+
 template <typename Struct>
 void readNumberFields(const Element& e, const std::vector<NumberField<Struct>>& fields, Struct& out) {
   for (const NumberField<Struct>& f : fields)
@@ -404,7 +422,7 @@ std::vector<std::string> attributeNames(const std::vector<NumberField<Struct>>& 
 }
 
 Muscle readMuscle(const Element& e) {
-  e.allowAttributes(attributeNames(kMuscleFields, {"name", "family", "activation_law", "tendon"}));
+  e.allowAttributes(attributeNames(kMuscleFields, {"name", "family", "activation_law", "tendon", "applies_force"}));
   e.children({"thelen", "millard", "degroote", "path"});
   Muscle m;
   m.source = e.where();
@@ -415,6 +433,7 @@ Muscle readMuscle(const Element& e) {
   p.tendon = e.word("tendon", "a tendon model", kTendons, p.tendon);
   for (const char* required : kRequiredMuscleFields) e.requireString(required);
   readNumberFields(e, kMuscleFields, p);
+  m.applies_force = e.boolean("applies_force", true);
   if (const std::optional<Element> thelen = e.optionalChild("thelen")) {
     thelen->allowAttributes(attributeNames(kThelenFields));
     thelen->children({});
@@ -432,15 +451,7 @@ Muscle readMuscle(const Element& e) {
   }
   const std::optional<Element> path = e.optionalChild("path");
   if (!path) e.fail("missing required element <path>");
-  path->allowAttributes({"interpolation"});
-  m.path.interpolation = path->word("interpolation", "a path interpolation", kInterpolations,
-                                    PathInterpolation::Straight);
-  for (const Element& point : path->children({"fixed_point", "via_point", "moving_point", "wrap"})) {
-    if (std::strcmp(point.tag(), "wrap") == 0)
-      m.path.wraps.push_back(readPathWrap(point));  // io/wrap_xml.cpp
-    else
-      m.path.points.push_back(readPathPoint(point));
-  }
+  m.path = readPathElement(*path);
   return m;
 }
 
@@ -454,7 +465,7 @@ ModelData readModelData(const xml::Document& document) {
   ModelData d;
   d.source = root.where();
   d.name = root.string("name", "");
-  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles"});
+  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles", "actuators"});
   if (const std::optional<Element> gravity = root.optionalChild("gravity")) {
     gravity->allowAttributes({"value"});
     gravity->children({});
@@ -487,6 +498,8 @@ ModelData readModelData(const xml::Document& document) {
     muscles->allowAttributes({});
     for (const Element& e : muscles->children({"muscle"})) d.muscles.push_back(readMuscle(e));
   }
+  if (const std::optional<Element> actuators = root.optionalChild("actuators"))
+    readActuators(*actuators, d.actuators);  // io/actuator_xml.cpp
   return d;
 }
 
@@ -504,7 +517,8 @@ std::string list(const std::vector<double>& values) {
 
 class Writer {
  public:
-  Writer() : m_printer(nullptr, false) {}
+  Writer() : m_owned(nullptr, false), m_printer(m_owned) {}
+  explicit Writer(tinyxml2::XMLPrinter& printer) : m_owned(nullptr, false), m_printer(printer) {}
   void open(const char* tag) { m_printer.OpenElement(tag); }
   void close() { m_printer.CloseElement(); }
   void attribute(const char* name, const std::string& value) { m_printer.PushAttribute(name, value.c_str()); }
@@ -605,11 +619,16 @@ class Writer {
     changedFields("thelen", p.thelen, kThelenFields);
     changedFields("millard", p.millard, kMillardFields);
     changedFields("degroote", p.degroote, kDeGrooteFields);
-    open("path");
-    attribute("interpolation", std::string(wordOf(kInterpolations, m.path.interpolation)));
-    for (const PathPoint& point : m.path.points) pathPoint(point);
-    for (const PathWrap& wrap : m.path.wraps) writePathWrap(m_printer, wrap);  // io/wrap_xml.cpp
+    if (!m.applies_force) attribute("applies_force", false);
+    path(m.path);
     close();
+  }
+
+  void path(const MusclePath& path) {
+    open("path");
+    attribute("interpolation", std::string(wordOf(kInterpolations, path.interpolation)));
+    for (const PathPoint& point : path.points) pathPoint(point);
+    for (const PathWrap& wrap : path.wraps) writePathWrap(m_printer, wrap);  // io/wrap_xml.cpp
     close();
   }
 
@@ -635,10 +654,13 @@ class Writer {
   }
 
  private:
-  tinyxml2::XMLPrinter m_printer;
+  tinyxml2::XMLPrinter m_owned;
+  tinyxml2::XMLPrinter& m_printer;
 };
 
 }  // namespace
+
+void writePathElement(tinyxml2::XMLPrinter& printer, const MusclePath& path) { Writer(printer).path(path); }
 
 ModelData parseModelDataXml(const std::string& text, const std::string& file_name_for_messages) {
   const xml::Document document(text, file_name_for_messages);
@@ -723,6 +745,7 @@ std::string modelDataToXml(const ModelData& d) {
     for (const Muscle& m : d.muscles) w.muscle(m);
     w.close();
   }
+  writeActuators(w.printer(), d.actuators);  // io/actuator_xml.cpp
   w.close();
   return w.text();
 }

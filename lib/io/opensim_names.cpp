@@ -38,6 +38,14 @@ std::string calcOpenSimName(const Model& model, const std::map<std::string, std:
     if (quantity == "excitation" || quantity == "tendon_force" || quantity == "fiber_length")
       return "/forceset/" + element + "|" + quantity;
   }
+  const int actuator = model.findActuatorIndex(element);
+  if (actuator >= 0) {
+    // outputs, not states: ScalarActuator's `actuation` (PathSpring's `tension`); OpenSim
+    // has no control output (Moco names controls by the actuator's path), so `|control`
+    const bool spring = model.actuators()[static_cast<size_t>(actuator)].kind == ActuatorKind::PathSpring;
+    if (quantity == "control") return "/forceset/" + element + "|control";
+    if (quantity == "force") return "/forceset/" + element + (spring ? "|tension" : "|actuation");
+  }
   if (model.findStationIndex(element) >= 0) {
     if (quantity == "x") return "/markerset/" + element + "|location_1";
     if (quantity == "y") return "/markerset/" + element + "|location_2";

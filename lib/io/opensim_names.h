@@ -22,6 +22,8 @@ namespace myospace {
 ///   TableReporter names them);
 /// - `<station>.x`, `.y`, `.z` -> `/markerset/<station>|location_1`, `_2`, `_3` (the
 ///   marker's Vec3 output `location`, flattened as TimeSeriesTableVec3::flatten() does);
+/// - `<actuator>.control`, `.force` -> `/forceset/<actuator>|control`, `|actuation`
+///   (a path spring's force: `|tension`): outputs, not states;
 /// - anything else (controller columns such as `<task>.error`) is kept as it is.
 std::vector<std::string> openSimColumnNames(const Model& model, const std::vector<std::string>& columns);
 

@@ -35,12 +35,12 @@ Signal readSignal(const xml::Element& e, const std::string& base, bool unit_inte
   const std::string tag = e.tag();
   s.element = tag;
   if (tag == "constant") {
-    e.allowAttributes({"muscle", "value"});
+    e.allowAttributes({"muscle", "actuator", "value"});
     s.kind = Signal::Kind::Constant;
     s.value = e.requireNumber("value");
     if (unit_interval) requireUnitInterval(e, "value", s.value);
   } else if (tag == "step") {
-    e.allowAttributes({"muscle", "time", "before", "after"});
+    e.allowAttributes({"muscle", "actuator", "time", "before", "after"});
     s.kind = Signal::Kind::Step;
     s.time = e.requireNumber("time");
     s.before = e.requireNumber("before");
@@ -50,7 +50,7 @@ Signal readSignal(const xml::Element& e, const std::string& base, bool unit_inte
       requireUnitInterval(e, "after", s.after);
     }
   } else if (tag == "piecewise_linear") {
-    e.allowAttributes({"muscle", "times", "values"});
+    e.allowAttributes({"muscle", "actuator", "times", "values"});
     s.kind = Signal::Kind::PiecewiseLinear;
     s.times = e.requireNumbers("times");
     s.values = e.requireNumbers("values");
@@ -64,7 +64,7 @@ Signal readSignal(const xml::Element& e, const std::string& base, bool unit_inte
     if (unit_interval)
       for (double v : s.values) requireUnitInterval(e, "values", v);
   } else if (tag == "sine") {
-    e.allowAttributes({"muscle", "offset", "amplitude", "frequency", "phase"});
+    e.allowAttributes({"muscle", "actuator", "offset", "amplitude", "frequency", "phase"});
     s.kind = Signal::Kind::Sine;
     s.offset = e.requireNumber("offset");
     s.amplitude = e.requireNumber("amplitude");
@@ -77,10 +77,10 @@ Signal readSignal(const xml::Element& e, const std::string& base, bool unit_inte
              ", " + detail::formatNumber(s.offset + std::abs(s.amplitude)) +
              "]; an excitation must stay in [0, 1]");
   } else if (tag == "table") {
-    e.allowAttributes({"muscle", "file", "column"});
+    e.allowAttributes({"muscle", "actuator", "file", "column"});
     s.kind = Signal::Kind::Table;
     s.table_file = resolvePath(base, e.requireString("file"));
-    s.table_column = e.string("column", e.string("muscle", ""));
+    s.table_column = e.string("column", e.string("muscle", e.string("actuator", "")));
     Table table;
     try {
       table = readTable(s.table_file);
@@ -343,8 +343,9 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
     root.fail("missing <time end=\"...\"/>");
   }
 
+  int inputs_seen = 0;  // <excitations> or <controls>
   for (const xml::Element& child :
-       root.children({"model", "time", "integrator", "output", "initial_state", "excitations",
+       root.children({"model", "time", "integrator", "output", "initial_state", "excitations", "controls",
                       "forces", "prescribed_motion", "controller"})) {
     const std::string tag = child.tag();
     if (tag == "integrator") {
@@ -364,7 +365,7 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
       if (s.jacobian != "grouped" && s.jacobian != "dense")
         child.fail("jacobian = \"" + s.jacobian + "\" is not a Jacobian strategy; allowed: grouped, dense");
     } else if (tag == "output") {
-      child.allowAttributes({"file", "format", "rate", "coordinates", "muscles", "stations"});
+      child.allowAttributes({"file", "format", "rate", "coordinates", "muscles", "stations", "actuators"});
       OutputSettings& o = scenario.output;
       if (child.has("file")) o.file = resolvePath(base, child.requireString("file"));
       o.format = child.string("format", o.format);
@@ -374,9 +375,12 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
       o.coordinates = child.boolean("coordinates", o.coordinates);
       o.muscles = child.boolean("muscles", o.muscles);
       o.stations = child.boolean("stations", o.stations);
+      o.actuators = child.boolean("actuators", o.actuators);
     } else if (tag == "initial_state") {
       readInitialState(child, scenario);
-    } else if (tag == "excitations") {
+    } else if (tag == "excitations" || tag == "controls") {
+      // <controls> is <excitations> under another name: one of them, at most once
+      if (inputs_seen++) child.fail("the scenario's inputs are given twice (<excitations> and <controls> are one element)");
       child.allowAttributes({"default"});
       if (child.has("default")) {
         scenario.default_excitation = Signal::constant(child.requireNumber("default"));
@@ -385,6 +389,16 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
       }
       for (const xml::Element& signal :
            child.children({"constant", "step", "piecewise_linear", "sine", "table"})) {
+        if (signal.has("muscle") == signal.has("actuator"))
+          signal.fail("names a muscle (muscle=\"...\", an excitation in [0, 1]) or an actuator (actuator=\"...\", "
+                      "a control), exactly one of them");
+        if (signal.has("actuator")) {
+          const std::string actuator = signal.requireString("actuator");
+          if (scenario.controls.count(actuator))
+            signal.fail("actuator = \"" + actuator + "\" already has a control");
+          scenario.controls[actuator] = readSignal(signal, base, false);
+          continue;
+        }
         const std::string muscle = signal.requireString("muscle");
         if (scenario.excitations.count(muscle))
           signal.fail("muscle = \"" + muscle + "\" already has an excitation");

@@ -769,6 +769,7 @@ Model::Model(ModelData data) {
   m_joint_of_body = std::move(index.joint_of_body);
   m_joint_order = std::move(index.joint_order);
   m_data = std::make_shared<const ModelData>(std::move(data));
+  m_actuator_index = validateActuators(*this);  // model/actuator.cpp
 }
 
 const Coordinate& Model::coordinate(int index) const {
@@ -789,6 +790,7 @@ int Model::findBodyIndex(const std::string& name) const { return findIn(m_body_i
 int Model::findJointIndex(const std::string& name) const { return findIn(m_joint_index, name); }
 int Model::findMuscleIndex(const std::string& name) const { return findIn(m_muscle_index, name); }
 int Model::findStationIndex(const std::string& name) const { return findIn(m_station_index, name); }
+int Model::findActuatorIndex(const std::string& name) const { return findIn(m_actuator_index, name); }
 int Model::findJointOfBody(const std::string& body) const { return findIn(m_joint_of_body, body); }
 
 }  // namespace myospace

@@ -188,8 +188,13 @@ struct Muscle {
   std::string name;
   MuscleParameters parameters;
   MusclePath path;
+  /// false: the muscle is kept (its states evolve, its outputs are written) but applies
+  /// no force (OpenSim appliesForce = false, isDisabled = true in older files).
+  bool applies_force = true;
   SourceLocation source;
 };
+
+struct Actuator;  // model/actuator.h (included at the end of this file)
 
 enum class WrapKind { Cylinder, Sphere, Ellipsoid, Torus };
 
@@ -223,6 +228,7 @@ struct ModelData {
   std::vector<Muscle> muscles;
   SourceLocation source;  ///< the file (line of the root element)
   std::vector<WrapObject> wrap_objects;  ///< referenced by MusclePath::wraps by name
+  std::vector<Actuator> actuators;       ///< non-muscle actuators, path springs (model/actuator.h)
 };
 
 /// Where a coordinate lives: joint index and index within that joint.
@@ -245,6 +251,7 @@ class Model {
   const std::vector<Joint>& joints() const { return m_data->joints; }
   const std::vector<Muscle>& muscles() const { return m_data->muscles; }
   const std::vector<Station>& stations() const { return m_data->stations; }
+  const std::vector<Actuator>& actuators() const { return m_data->actuators; }
 
   /// All coordinates in model order (joint by joint, then within the joint).
   const std::vector<std::string>& coordinateNames() const { return m_coordinate_names; }
@@ -256,6 +263,7 @@ class Model {
   int findJointIndex(const std::string& name) const;
   int findMuscleIndex(const std::string& name) const;
   int findStationIndex(const std::string& name) const;
+  int findActuatorIndex(const std::string& name) const;  ///< -1 when absent
   /// Joint that moves `body` (its child), -1 for ground.
   int findJointOfBody(const std::string& body) const;
   /// Joints ordered parent before child (Simbody's build order).
@@ -266,8 +274,10 @@ class Model {
   std::vector<std::string> m_coordinate_names;
   std::vector<CoordinateRef> m_coordinate_refs;
   std::map<std::string, int> m_coordinate_index, m_body_index, m_joint_index, m_muscle_index,
-      m_station_index, m_joint_of_body;
+      m_station_index, m_joint_of_body, m_actuator_index;
   std::vector<int> m_joint_order;
 };
 
 }  // namespace myospace
+
+#include "model/actuator.h"

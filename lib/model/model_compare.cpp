@@ -237,16 +237,12 @@ bool sameModel(const ModelData& a, const ModelData& b, std::string* first_differ
     c.field(w + ".active", x.active, y.active);
   }
 
-  c.count("muscles", a.muscles.size(), b.muscles.size());
-  for (size_t i = 0; i < a.muscles.size() && !c.different(); ++i) {
-    const Muscle &x = a.muscles[i], &y = b.muscles[i];
-    const std::string w = item("muscles", i, x.name);
-    c.field(w + ".name", x.name, y.name);
-    compareParameters(c, w, x.parameters, y.parameters);
-    c.enumField(w + ".path.interpolation", x.path.interpolation, y.path.interpolation);
-    c.count(w + ".path.points", x.path.points.size(), y.path.points.size());
-    for (size_t k = 0; k < x.path.points.size() && !c.different(); ++k) {
-      const PathPoint &p = x.path.points[k], &q = y.path.points[k];
+  // a muscle's or actuator's path
+  auto comparePath = [&c](const std::string& w, const MusclePath& xp, const MusclePath& yp) {
+    c.enumField(w + ".path.interpolation", xp.interpolation, yp.interpolation);
+    c.count(w + ".path.points", xp.points.size(), yp.points.size());
+    for (size_t k = 0; k < xp.points.size() && !c.different(); ++k) {
+      const PathPoint &p = xp.points[k], &q = yp.points[k];
       const std::string v = w + ".path." + item("points", k, p.name);
       c.field(v + ".name", p.name, q.name);
       c.field(v + ".body", p.body, q.body);
@@ -265,15 +261,51 @@ bool sameModel(const ModelData& a, const ModelData& b, std::string* first_differ
             c.function(u + ".function", p.moving_function[axis], q.moving_function[axis]);
         }
     }
-    c.count(w + ".path.wraps", x.path.wraps.size(), y.path.wraps.size());
-    for (size_t k = 0; k < x.path.wraps.size() && !c.different(); ++k) {
-      const PathWrap &p = x.path.wraps[k], &q = y.path.wraps[k];
+    c.count(w + ".path.wraps", xp.wraps.size(), yp.wraps.size());
+    for (size_t k = 0; k < xp.wraps.size() && !c.different(); ++k) {
+      const PathWrap &p = xp.wraps[k], &q = yp.wraps[k];
       const std::string v = w + ".path.wraps[" + std::to_string(k) + "]";
       c.field(v + ".wrap_object", p.wrap_object, q.wrap_object);
       c.field(v + ".method", p.method, q.method);
       c.field(v + ".range_begin", static_cast<double>(p.range_begin), static_cast<double>(q.range_begin));
       c.field(v + ".range_end", static_cast<double>(p.range_end), static_cast<double>(q.range_end));
     }
+  };
+
+  c.count("muscles", a.muscles.size(), b.muscles.size());
+  for (size_t i = 0; i < a.muscles.size() && !c.different(); ++i) {
+    const Muscle &x = a.muscles[i], &y = b.muscles[i];
+    const std::string w = item("muscles", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    compareParameters(c, w, x.parameters, y.parameters);
+    c.field(w + ".applies_force", x.applies_force, y.applies_force);
+    comparePath(w, x.path, y.path);
+  }
+
+  c.count("actuators", a.actuators.size(), b.actuators.size());
+  for (size_t i = 0; i < a.actuators.size() && !c.different(); ++i) {
+    const Actuator &x = a.actuators[i], &y = b.actuators[i];
+    const std::string w = item("actuators", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.enumField(w + ".kind", x.kind, y.kind);
+    c.field(w + ".optimal_force", x.optimal_force, y.optimal_force);
+    c.field(w + ".min_control", x.min_control, y.min_control);
+    c.field(w + ".max_control", x.max_control, y.max_control);
+    c.field(w + ".applies_force", x.applies_force, y.applies_force);
+    c.field(w + ".coordinate", x.coordinate, y.coordinate);
+    c.field(w + ".body_a", x.body_a, y.body_a);
+    c.field(w + ".body_b", x.body_b, y.body_b);
+    c.field(w + ".axis", x.axis, y.axis);
+    c.field(w + ".torque_is_global", x.torque_is_global, y.torque_is_global);
+    c.field(w + ".body", x.body, y.body);
+    c.field(w + ".point", x.point, y.point);
+    c.field(w + ".point_is_global", x.point_is_global, y.point_is_global);
+    c.field(w + ".direction", x.direction, y.direction);
+    c.field(w + ".force_is_global", x.force_is_global, y.force_is_global);
+    c.field(w + ".resting_length", x.resting_length, y.resting_length);
+    c.field(w + ".stiffness", x.stiffness, y.stiffness);
+    c.field(w + ".dissipation", x.dissipation, y.dissipation);
+    comparePath(w, x.path, y.path);
   }
 
   if (c.different() && first_difference) *first_difference = c.difference();

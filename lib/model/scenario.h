@@ -84,6 +84,7 @@ struct OutputSettings {
   bool coordinates = true;      ///< <coord>.q and <coord>.u
   bool muscles = true;          ///< excitation, activation, fiber_length, tendon_force
   bool stations = true;         ///< <station>.x/.y/.z
+  bool actuators = true;        ///< <actuator>.control (not for path springs), <actuator>.force
 };
 
 /// One task of the operational-space controller (paper Sect. 4-5).
@@ -166,6 +167,9 @@ struct Scenario {
   /// Feed-forward excitations by muscle; muscles not listed use default_excitation.
   std::map<std::string, Signal> excitations;
   Signal default_excitation = Signal::constant(0.0);
+  /// Controls by actuator (model/actuator.h; any finite value); actuators not listed get 0
+  /// (OpenSim's control without a controller). Path springs take none.
+  std::map<std::string, Signal> controls;
   std::vector<ExternalForce> forces;
   std::vector<PrescribedMotion> prescribed_motions;
   ControllerSpec controller;

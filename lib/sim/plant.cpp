@@ -66,6 +66,14 @@ MusculoskeletalPlant::MusculoskeletalPlant(const Model& model,
       m_skeleton(std::make_unique<Skeleton>(m_model, prescriptions)),
       m_paths(std::make_unique<MusclePaths>(*m_skeleton)),
       m_muscles(std::make_unique<MuscleSet>(muscleParameters(m_model), muscleNames(m_model))) {
+  m_actuators = std::make_unique<ActuatorForces>(m_model, *m_skeleton);
+  m_applies_force = VectorX::Ones(static_cast<Eigen::Index>(m_model.muscles().size()));
+  for (size_t i = 0; i < m_model.muscles().size(); ++i)
+    if (!m_model.muscles()[i].applies_force) {
+      m_applies_force[static_cast<Eigen::Index>(i)] = 0;
+      m_all_apply_force = false;
+    }
+  m_applied_tendon_force = VectorX::Zero(m_applies_force.size());
   m_layout.nq = m_skeleton->nq();
   m_layout.nu = m_skeleton->nu();
   m_layout.num_muscles = m_muscles->size();
@@ -205,13 +213,18 @@ void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
       m_point_forces.push_back({f.body, f.point, Vec3(f.fx.calcValue(t), f.fy.calcValue(t), f.fz.calcValue(t))});
 }
 
-void MusculoskeletalPlant::computeTorques(double t) {
-  // joint torques Gamma = -L^T f_T (Eq 3) plus applied and controller torques
-  if (m_muscle_forces)
+void MusculoskeletalPlant::computeTorques(double t, bool positions_changed) {
+  // joint torques Gamma = -L^T f_T (Eq 3) plus actuators, applied and controller torques
+  if (m_muscle_forces && m_all_apply_force) {
     calcMuscleTorques(m_paths->getMuscleJacobian(), m_out.tendon_force, m_tau);
-  else
+  } else if (m_muscle_forces) {  // muscles with applies_force = false apply nothing
+    m_applied_tendon_force = m_out.tendon_force.cwiseProduct(m_applies_force);
+    calcMuscleTorques(m_paths->getMuscleJacobian(), m_applied_tendon_force, m_tau);
+  } else {
     m_tau.setZero();
+  }
   m_tau += m_applied_torque;
+  m_actuators->addGeneralizedForces(t, positions_changed, m_tau);
   if (m_torque_function) {
     m_torque_function(t, *m_skeleton, m_extra_torque);
     m_tau += m_extra_torque;
@@ -247,7 +260,7 @@ void MusculoskeletalPlant::computeColumnDerivative(double t, const ConstVectorRe
                        ? calcElasticTendonContraction(muscle, a, lengths[i], speeds[i], m_fiber_length[i])
                        : calcStiffTendonContraction(muscle, a, lengths[i], speeds[i]));
   }
-  computeTorques(t);
+  computeTorques(t, !speeds_only);
   finishDerivative(ydot);
 }
 
@@ -265,6 +278,13 @@ void MusculoskeletalPlant::finishDerivative(VectorRef ydot) {
 
 OdeStatus MusculoskeletalPlant::calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) {
   if (!y.allFinite()) {  // a Newton iterate gone non-finite: Simbody would throw on it
+    if (m_nonfinite_cause.empty())
+      for (int i = 0; i < y.size(); ++i)
+        if (!std::isfinite(y[i])) {
+          m_nonfinite_cause = "at t = " + detail::formatNumber(t) + " s the state " + getComponentName(i) + " = " +
+                              detail::formatNumber(y[i]) + " (a Newton iterate gone non-finite)";
+          break;
+        }
     ydot.setZero();
     return OdeStatus::Recoverable;
   }
@@ -272,17 +292,53 @@ OdeStatus MusculoskeletalPlant::calcDerivative(double t, const ConstVectorRef& y
   for (int i = 0; i < ydot.size(); ++i)
     if (!std::isfinite(ydot[i])) {
       // a singular mass matrix (massless bodies) gives non-finite accelerations: keep why,
-      // once, for the failure message (CVODE may still recover with a smaller step)
-      if (m_singular_mass_matrix.empty())
+      // once, for the failure message (CVODE may still recover with a smaller step);
+      // otherwise the first non-finite value on the way to ydot
+      if (m_singular_mass_matrix.empty()) {
         if (const std::optional<MassMatrixSingularity> s = m_skeleton->findMassMatrixSingularity())
           m_singular_mass_matrix = singularMassMatrixMessage(t, *s);
+        else if (m_nonfinite_cause.empty())
+          m_nonfinite_cause = describeNonFinite(t, y, ydot);
+      }
       return OdeStatus::Recoverable;
     }
   return OdeStatus::Ok;
 }
 
+std::string MusculoskeletalPlant::describeNonFinite(double t, const ConstVectorRef& y,
+                                                    const ConstVectorRef& ydot) const {
+  const std::string at = "at t = " + detail::formatNumber(t) + " s ";
+  auto value = [](double v) { return detail::formatNumber(v); };
+  const PlantLayout& L = m_layout;
+  for (int i = 0; i < L.num_muscles; ++i) {
+    const std::string& name = m_model.muscles()[i].name;
+    const std::string who = at + "muscle \"" + name + "\": ";
+    if (!std::isfinite(m_paths->getLengths()[i])) return who + "path length = " + value(m_paths->getLengths()[i]) + " m";
+    if (!std::isfinite(m_paths->getLengtheningSpeeds()[i]))
+      return who + "lengthening speed = " + value(m_paths->getLengtheningSpeeds()[i]) + " m/s";
+    if (!std::isfinite(m_excitation[i])) return who + "excitation = " + value(m_excitation[i]);
+    if (!std::isfinite(m_out.tendon_force[i]))
+      return who + "tendon force = " + value(m_out.tendon_force[i]) + " N (activation " + value(y[L.a_begin() + i]) +
+             ", path length " + value(m_paths->getLengths()[i]) + " m)";
+    if (!std::isfinite(m_out.activation_rate[i])) return who + "activation rate = " + value(m_out.activation_rate[i]) + " 1/s";
+    if (!std::isfinite(m_out.fiber_velocity[i])) return who + "fibre velocity = " + value(m_out.fiber_velocity[i]) + " m/s";
+  }
+  const std::string actuator = m_actuators->describeNonFinite();
+  if (!actuator.empty()) return at + actuator;
+  for (int k = 0; k < L.nu; ++k)
+    if (!std::isfinite(m_tau[k]))
+      return at + "the generalized force on " + getComponentName(L.u_begin() + k) + " = " + value(m_tau[k]) +
+             " (applied or controller torque)";
+  for (int i = 0; i < ydot.size(); ++i)
+    if (!std::isfinite(ydot[i]))
+      return at + "the derivative of " + getComponentName(i) + " = " + value(ydot[i]) +
+             " with finite forces (the skeleton's forward dynamics)";
+  return std::string();
+}
+
 std::string MusculoskeletalPlant::diagnoseFailure(double t, const ConstVectorRef& y) {
   if (!m_singular_mass_matrix.empty()) return m_singular_mass_matrix;
+  if (!m_nonfinite_cause.empty()) return m_nonfinite_cause;
   const PlantLayout& L = m_layout;
   m_q = y.segment(L.q_begin(), L.nq);
   m_u = y.segment(L.u_begin(), L.nu);
@@ -318,7 +374,9 @@ OdeStatus MusculoskeletalPlant::project(double t, const ConstVectorRef& y, Vecto
   m_skeleton->setState(m_q, m_u);
   try {
     m_skeleton->project(std::max(tolerance * 1e-3, 1e-12));
-  } catch (const SimulationError&) {
+  } catch (const SimulationError& error) {
+    if (m_nonfinite_cause.empty())
+      m_nonfinite_cause = "at t = " + detail::formatNumber(t) + " s projecting onto the constraints failed: " + error.what();
     return OdeStatus::Recoverable;
   }
   correction.setZero();
@@ -397,7 +455,7 @@ OdeStatus MusculoskeletalPlant::calcJacobian(double t, const ConstVectorRef& y, 
                      : calcStiffTendonContraction(muscle, activation, lengths[i], speeds[i]);
     };
     // du'/df_T,i = G (-L_i^T)  (Eq 3)
-    if (m_muscle_forces)
+    if (m_muscle_forces && m_applies_force[i] != 0)
       m_column.noalias() = -(m_accel_gain * muscle_jacobian.row(i).transpose());
     else
       m_column.setZero();
@@ -423,7 +481,17 @@ OdeStatus MusculoskeletalPlant::calcJacobian(double t, const ConstVectorRef& y, 
   }
   // a column through a singular mass matrix (massless bodies) is not finite: let CVODE
   // retry with a smaller step rather than solve with it
-  if (!jacobian.allFinite()) return OdeStatus::Recoverable;
+  if (!jacobian.allFinite()) {
+    if (m_nonfinite_cause.empty() && m_singular_mass_matrix.empty())
+      for (int j = 0; j < jacobian.cols() && m_nonfinite_cause.empty(); ++j)
+        for (int i = 0; i < jacobian.rows(); ++i)
+          if (!std::isfinite(jacobian(i, j))) {
+            m_nonfinite_cause = "at t = " + detail::formatNumber(t) + " s the Jacobian entry d(" + getComponentName(i) +
+                                ")'/d(" + getComponentName(j) + ") = " + detail::formatNumber(jacobian(i, j));
+            break;
+          }
+    return OdeStatus::Recoverable;
+  }
   return OdeStatus::Ok;
 }
 

@@ -34,6 +34,7 @@
 #include "model/model.h"
 #include "model/scenario.h"
 #include "muscle/muscle_set.h"
+#include "sim/actuator_forces.h"
 #include "sim/ode_system.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/skeleton.h"
@@ -70,6 +71,10 @@ class MusculoskeletalPlant : public OdeSystem {
   Skeleton& skeleton() { return *m_skeleton; }
   const Skeleton& skeleton() const { return *m_skeleton; }
   MusclePaths& paths() { return *m_paths; }
+  /// The actuators and path springs (model/actuator.h): their controls are inputs like
+  /// the excitations (ActuatorForces::setControlFunction, setHeldControls).
+  ActuatorForces& actuators() { return *m_actuators; }
+  const ActuatorForces& actuators() const { return *m_actuators; }
   const MuscleSet& muscles() const { return *m_muscles; }
   /// Muscle index (model order) of elastic state k.
   const std::vector<int>& elasticMuscles() const { return m_muscles->getElasticMuscleIndices(); }
@@ -108,7 +113,9 @@ class MusculoskeletalPlant : public OdeSystem {
   OdeStatus calcDerivative(double t, const ConstVectorRef& y, VectorRef ydot) override;
   std::string getComponentName(int i) const override;
   /// A singular mass matrix met at a non-finite evaluation, else checked at (t, y): the
-  /// time, the bodies and the coordinates (Skeleton::findMassMatrixSingularity()).
+  /// time, the bodies and the coordinates (Skeleton::findMassMatrixSingularity()); else
+  /// the first non-finite value met: a state, a path, a muscle's or actuator's output, a
+  /// generalized force or acceleration, with its component, time and value.
   std::string diagnoseFailure(double t, const ConstVectorRef& y) override;
   VectorX getAbsoluteTolerances() const override { return m_atol_scale; }
   bool hasProjection() const override { return m_needs_projection; }
@@ -138,13 +145,21 @@ class MusculoskeletalPlant : public OdeSystem {
   void computeColumnDerivative(double t, const ConstVectorRef& y, bool speeds_only,
                                const std::vector<int>& muscles, VectorRef ydot);
   void finishDerivative(VectorRef ydot);
-  void computeTorques(double t);  // m_tau from the muscle outputs, applied and controller torques
+  // m_tau from the muscle outputs, actuators, applied and controller torques
+  void computeTorques(double t, bool positions_changed = true);
+  // the first non-finite intermediate of the last evaluation at t (empty: none)
+  std::string describeNonFinite(double t, const ConstVectorRef& y, const ConstVectorRef& ydot) const;
 
   Model m_model;
   std::unique_ptr<Skeleton> m_skeleton;
   std::unique_ptr<MusclePaths> m_paths;
   std::unique_ptr<MuscleSet> m_muscles;
+  std::unique_ptr<ActuatorForces> m_actuators;
   PlantLayout m_layout;
+  // 1 for muscles that apply force, 0 for those with applies_force = false
+  VectorX m_applies_force;
+  bool m_all_apply_force = true;
+  VectorX m_applied_tendon_force;  // scratch: tendon forces times m_applies_force
   bool m_needs_projection = false;
   VectorX m_atol_scale;
 
@@ -171,6 +186,8 @@ class MusculoskeletalPlant : public OdeSystem {
   long m_jacobian_rhs_evaluations = 0;
   // a singular mass matrix met at a non-finite derivative (first one): for diagnoseFailure()
   std::string m_singular_mass_matrix;
+  // else the first non-finite value met at a failed evaluation (component, time, value)
+  std::string m_nonfinite_cause;
   // per q and per u index: the muscles whose path depends on it (all, for quaternions)
   std::vector<std::vector<int>> m_muscles_of_q, m_muscles_of_u;
   MuscleSetOutputs m_out_base;

@@ -209,6 +209,14 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
     throw InputError(spec.source, "<controller>",
                      muscles ? "actuation = \"muscles\" but the model has no muscles"
                              : "a muscle-effort posture potential needs muscles; the model has none");
+  if (muscles || muscle_potential)
+    for (const Muscle& m : model.muscles())
+      if (!m.applies_force)
+        throw InputError(spec.source, "<controller>",
+                         "muscle \"" + m.name + "\" has applies_force = false; the controller's " +
+                             (muscles ? "muscle actuation" : "muscle-effort posture potential") +
+                             " would count on its force (use actuation=\"torques\" with posture potential "
+                             "\"joint_centering\" or \"none\")");
   im.setState(start_time, y0);
   if (muscles || muscle_potential) im.actuation = std::make_unique<StiffTendonActuation>(skeleton);
 

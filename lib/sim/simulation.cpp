@@ -38,6 +38,13 @@ void checkScenarioAgainstModel(const Model& model, const Scenario& s) {
       throw InputError(signal.source,
                        element(signal.element.empty() ? "excitation" : signal.element.c_str(), "muscle", muscle),
                        "muscle = \"" + muscle + "\" is not a muscle of the model" + model_name);
+  for (const auto& [actuator, signal] : s.controls) {
+    const std::string tag = element(signal.element.empty() ? "control" : signal.element.c_str(), "actuator", actuator);
+    const int a = model.findActuatorIndex(actuator);
+    if (a < 0) throw InputError(signal.source, tag, "actuator = \"" + actuator + "\" is not an actuator of the model" + model_name);
+    if (!actuatorHasControl(model.actuators()[a].kind))
+      throw InputError(signal.source, tag, "actuator = \"" + actuator + "\" is a path spring, which takes no control" + model_name);
+  }
   auto sourceOf = [&](const std::string& name) {
     const auto it = s.initial_sources.find(name);
     return it == s.initial_sources.end() ? s.source : it->second;
@@ -86,6 +93,8 @@ struct Simulation::Impl {
   MusculoskeletalPlant plant;
   RunStatistics statistics;
   std::vector<const Signal*> signals;  // per muscle
+  std::vector<const Signal*> control_signals;  // per actuator
+  Signal zero_control = Signal::constant(0.0);
   std::vector<std::string> columns;
   // output column sources
   struct CoordinateColumn {
@@ -108,6 +117,13 @@ struct Simulation::Impl {
     plant.setExcitationFunction([this](double t, VectorX& e) {
       for (size_t i = 0; i < signals.size(); ++i) e[static_cast<int>(i)] = signals[i]->calcValue(t);
     });
+    // actuators: their scenario controls, 0 where none is given
+    control_signals.assign(model.actuators().size(), &zero_control);
+    for (const auto& [name, signal] : scenario.controls) control_signals[model.findActuatorIndex(name)] = &signal;
+    if (!control_signals.empty())
+      plant.actuators().setControlFunction([this](double t, VectorX& c) {
+        for (size_t i = 0; i < control_signals.size(); ++i) c[static_cast<int>(i)] = control_signals[i]->calcValue(t);
+      });
     buildColumns();
   }
 
@@ -129,6 +145,11 @@ struct Simulation::Impl {
     if (o.stations)
       for (const Station& st : model.stations())
         for (const char* axis : {"x", "y", "z"}) columns.push_back(st.name + "." + axis);
+    if (o.actuators)
+      for (const Actuator& a : model.actuators()) {
+        if (actuatorHasControl(a.kind)) columns.push_back(a.name + ".control");
+        columns.push_back(a.name + ".force");
+      }
   }
 
   // the output row at (t, y) into `row` (cleared first)
@@ -156,6 +177,13 @@ struct Simulation::Impl {
         const Vec3 p = plant.skeleton().calcStationPosition(model.findBodyIndex(st.body), st.location);
         for (int k = 0; k < 3; ++k) row.push_back(p[k]);
       }
+    if (o.actuators) {
+      const ActuatorForces& act = plant.actuators();
+      for (int i = 0; i < act.size(); ++i) {
+        if (actuatorHasControl(model.actuators()[i].kind)) row.push_back(act.controls()[i]);
+        row.push_back(act.forces()[i]);
+      }
+    }
     if (controller) controller->appendOutputs(t, y, row);
   }
 
@@ -187,6 +215,8 @@ struct Simulation::Impl {
       if (t > scenario.start_time && t < scenario.end_time) b.push_back(t);
     };
     for (const Signal* s : signals)
+      for (double t : s->breakpoints()) add(t);
+    for (const Signal* s : control_signals)
       for (double t : s->breakpoints()) add(t);
     for (const ExternalForce& f : scenario.forces) {
       add(f.start);

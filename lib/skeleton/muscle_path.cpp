@@ -189,14 +189,25 @@ double calcPolylineLength(const Vec3* points, int count, Vec3* gradient) {
 
 // ---------------------------------------------------------------------------------------
 
-MusclePaths::MusclePaths(const Skeleton& skeleton) : m_skeleton(&skeleton), m_nu(skeleton.nu()) {
+namespace {
+std::vector<const MusclePath*> musclePathsOf(const Model& model) {
+  std::vector<const MusclePath*> paths;
+  for (const Muscle& m : model.muscles()) paths.push_back(&m.path);
+  return paths;
+}
+}  // namespace
+
+MusclePaths::MusclePaths(const Skeleton& skeleton) : MusclePaths(skeleton, musclePathsOf(skeleton.model())) {}
+
+MusclePaths::MusclePaths(const Skeleton& skeleton, std::vector<const MusclePath*> paths)
+    : m_skeleton(&skeleton), m_nu(skeleton.nu()), m_path_defs(std::move(paths)) {
   const int num_bodies = static_cast<int>(skeleton.model().bodies().size()) + 1;
   buildTree();
   std::vector<char> body_used(num_bodies, 0), column_needed(m_nu, 0);
-  m_muscles.resize(skeleton.model().muscles().size());
+  m_muscles.resize(m_path_defs.size());
   int offset = 0, node_offset = 0, wrap_offset = 0;
   for (int i = 0; i < numMuscles(); ++i) {
-    const MusclePath& path = skeleton.model().muscles()[i].path;
+    const MusclePath& path = *m_path_defs[i];
     m_muscles[i].offset = offset;
     offset += static_cast<int>(path.points.size());
     buildMuscle(i, body_used, column_needed);
@@ -268,9 +279,9 @@ void MusclePaths::buildTree() {
 
 void MusclePaths::buildMuscle(int i, std::vector<char>& body_used, std::vector<char>& column_needed) {
   const Model& model = m_skeleton->model();
-  const Muscle& muscle = model.muscles()[i];
+  const MusclePath& muscle_path = *m_path_defs[i];
   MuscleDef& def = m_muscles[i];
-  def.interpolation = muscle.path.interpolation;
+  def.interpolation = muscle_path.interpolation;
   // Model validation accepts only scalar coordinates for via and moving points
   auto scalarCoordinate = [&](const std::string& name) {
     const int c = model.findCoordinateIndex(name);
@@ -281,8 +292,8 @@ void MusclePaths::buildMuscle(int i, std::vector<char>& body_used, std::vector<c
   };
 
   // point definitions and the distinct bodies they lie on
-  for (size_t k = 0; k < muscle.path.points.size(); ++k) {
-    const PathPoint& p = muscle.path.points[k];
+  for (size_t k = 0; k < muscle_path.points.size(); ++k) {
+    const PathPoint& p = muscle_path.points[k];
     PointDef pd;
     pd.model_index = static_cast<int>(k);
     pd.body = model.findBodyIndex(p.body);
@@ -309,8 +320,8 @@ void MusclePaths::buildMuscle(int i, std::vector<char>& body_used, std::vector<c
   }
 
   // wraps: each surface's body joins the path's bodies (its tangent points lie on it)
-  const int num_points = static_cast<int>(muscle.path.points.size());
-  for (const PathWrap& w : muscle.path.wraps) {
+  const int num_points = static_cast<int>(muscle_path.points.size());
+  for (const PathWrap& w : muscle_path.wraps) {
     const auto& objects = model.data().wrap_objects;
     const auto object = std::find_if(objects.begin(), objects.end(),
                                      [&](const WrapObject& o) { return o.name == w.wrap_object; });
@@ -318,7 +329,7 @@ void MusclePaths::buildMuscle(int i, std::vector<char>& body_used, std::vector<c
     WrapDef wd;
     wd.object = static_cast<int>(object - objects.begin());
     wd.surface = makeWrapSurface(*object, w);
-    wd.surface.refine_tangents = muscle.path.wraps.size() > 1;  // OpenSim's !singleWrap
+    wd.surface.refine_tangents = muscle_path.wraps.size() > 1;  // OpenSim's !singleWrap
     wd.active = object->active;
     wd.body = model.findBodyIndex(object->body);
     MYO_DEMAND(wd.body >= 0, "a validated model resolves wrap object bodies");

@@ -124,6 +124,10 @@ class MusclePaths {
   /// reference to `skeleton` (which must outlive this object). Muscles are in
   /// Model::muscles() order.
   explicit MusclePaths(const Skeleton& skeleton);
+  /// The same for other paths of the skeleton's model (path actuators' and path springs'),
+  /// in the given order; each must outlive this object and be valid for the model (as a
+  /// validated model's actuator paths are).
+  MusclePaths(const Skeleton& skeleton, std::vector<const MusclePath*> paths);
 
   const Skeleton& skeleton() const { return *m_skeleton; }
   int numMuscles() const { return static_cast<int>(m_muscles.size()); }
@@ -241,6 +245,7 @@ class MusclePaths {
 
   const Skeleton* m_skeleton;
   int m_nu = 0;
+  std::vector<const MusclePath*> m_path_defs;  // one per path, in order
   std::vector<MuscleDef> m_muscles;
   // tree: parent body of each body (-1 for ground), the u columns and model coordinates
   // of each body's own joint

@@ -66,11 +66,12 @@ void dropWrapObjects(const Attributes& a, ModelData& data) {
     const auto it = std::find_if(objects.begin(), objects.end(), [&](const WrapObject& o) { return o.name == name; });
     if (it == objects.end()) a.fail("drop_wrap_objects: \"" + name + "\" is not a wrap object of the model");
     objects.erase(it);
-    for (Muscle& m : data.muscles) {
-      auto& wraps = m.path.wraps;
+    auto drop = [&](std::vector<PathWrap>& wraps) {
       wraps.erase(std::remove_if(wraps.begin(), wraps.end(), [&](const PathWrap& w) { return w.wrap_object == name; }),
                   wraps.end());
-    }
+    };
+    for (Muscle& m : data.muscles) drop(m.path.wraps);
+    for (Actuator& act : data.actuators) drop(act.path.wraps);
   }
 }
 

@@ -62,12 +62,12 @@ const SharedModel kSharedModels[] = {
     // BushingForce, ContactHalfSpace, ContactSphere
     {"BouncingBlock/bouncing_block.osim", false, 8},
     {"BouncingBlock/bouncing_block_weak_spring.osim", false, 8},
-    {"DoublePendulum/double_pendulum.osim", false, 2},  // 2 CoordinateActuators
+    {"DoublePendulum/double_pendulum.osim", true, 0},  // 2 CoordinateActuators, kept
     {"Gait10dof18musc/gait10dof18musc.osim", true, 0},
     {"Gait10dof18musc/subject01.osim", true, 0},
     {"Gait10dof18musc/subject01_metabolics.osim", false, 1},                // Umberger2010 probe
-    {"Gait10dof18musc/subject01_metabolics_path_actuator.osim", false, 2},  // PathActuator, probe
-    {"Gait10dof18musc/subject01_metabolics_path_spring.osim", false, 2},    // PathSpring, probe
+    {"Gait10dof18musc/subject01_metabolics_path_actuator.osim", false, 1},  // probe (PathActuator kept)
+    {"Gait10dof18musc/subject01_metabolics_path_spring.osim", false, 1},    // probe (PathSpring kept)
     {"Gait10dof18musc/subject01_metabolics_spring.osim", false, 2},         // CoordinateLimitForce, probe
     {"Gait2354_Simbody/gait2354_simbody.osim", true, 0},
     {"Gait2354_Simbody/subject01_simbody.osim", true, 0},
@@ -79,7 +79,8 @@ const SharedModel kSharedModels[] = {
     // toes_r's inertia (0 0 0.00090462) is not physical; it is welded (mtp_r) to calcn_r and
     // merged into it (the composite, as Simbody simulates the pair): a note, no warning
     {"Leg6Dof9Musc/leg6dof9musc.osim", true, 0},
-    {"Pendulum/double_pendulum.osim", false, 2},  // 2 CoordinateActuators
+    {"Rajagopal2016/Rajagopal2016.osim", true, 0},  // 21 CoordinateActuators, kept
+    {"Pendulum/double_pendulum.osim", true, 0},  // 2 CoordinateActuators, kept
     {"Tug_of_War/Tug_of_War.osim", true, 0},
     {"Tug_of_War/Tug_of_War_Millard.osim", true, 0},
 };
@@ -197,7 +198,7 @@ TEST_CASE("the shared models without wrapping simulate 1 s at constant excitatio
 }
 
 // The four shared models with wrapping convert with their wraps (leniently where they hold
-// what is not wrapping: Rajagopal2016's CoordinateActuators, Arnold2010's Schutte1993
+// what is not wrapping: Arnold2010's Schutte1993
 // muscles, the shoulder's non-physical inertias) and simulate from OpenSim's default state
 // with every muscle at 0.5 without an integrator failure at contact onset or lift-off: arm26
 // 1 s, Rajagopal2016 0.2 s, the shoulder 0.2 s, Arnold2010 0.05 s (its 30 ellipsoids are
@@ -602,4 +603,116 @@ TEST_CASE("a coupler with two independent coordinates is an error, a lenient war
 }
 
 }  // namespace
+}  // namespace myospace
+
+namespace myospace {
+namespace {
+
+const Actuator& actuatorNamed(const ModelData& d, const std::string& name) {
+  for (const Actuator& a : d.actuators)
+    if (a.name == name) return a;
+  FAIL("no actuator " << name);
+  return d.actuators.front();
+}
+
+}  // namespace
+
+TEST_CASE("the shared models' actuators convert with OpenSim's parameters") {
+  MYO_REQUIRE_SHARED("models/opensim/Rajagopal2016/Rajagopal2016.osim");
+  {  // Rajagopal2016: 21 CoordinateActuators, strictly
+    const ModelData d = convertOsim(opensimModel("Rajagopal2016/Rajagopal2016.osim"));
+    CHECK(d.actuators.size() == 21);
+    for (const Actuator& a : d.actuators) CHECK(a.kind == ActuatorKind::Coordinate);
+    const Actuator& lumbar = actuatorNamed(d, "lumbar_ext");
+    CHECK(lumbar.coordinate == "lumbar_extension");
+    CHECK(lumbar.optimal_force == 10);
+    CHECK(lumbar.min_control == -std::numeric_limits<double>::infinity());
+    CHECK(lumbar.max_control == std::numeric_limits<double>::infinity());
+  }
+  {  // DoublePendulum: Torq1, Torq2 on q1, q2, optimal_force 1
+    const ModelData d = convertOsim(opensimModel("DoublePendulum/double_pendulum.osim"));
+    REQUIRE(d.actuators.size() == 2);
+    CHECK(actuatorNamed(d, "Torq2").coordinate == "q2");
+    CHECK(actuatorNamed(d, "Torq2").optimal_force == 1);
+  }
+  {  // subject01_metabolics_path_actuator: only its probe is left out (a colleague's part)
+    ConversionReport report;
+    ConvertOptions lenient;
+    lenient.lenient = true;
+    const ModelData d = convertOsim(opensimModel("Gait10dof18musc/subject01_metabolics_path_actuator.osim"), lenient, &report);
+    REQUIRE(report.warnings.size() == 1);
+    CHECK_THAT(report.warnings[0], Contains("Umberger2010MuscleMetabolicsProbe"));
+    const Actuator& a = actuatorNamed(d, "PlantarFlexAssist");
+    CHECK(a.kind == ActuatorKind::Path);
+    CHECK(a.optimal_force == 10);
+    REQUIRE(a.path.points.size() == 2);
+    CHECK(a.path.points[0].body == "tibia_r");
+    CHECK(a.path.points[1].location.isApprox(Vec3(0, 0.0318395, -0.00544352), 1e-15));
+    CHECK_NOTHROW(Model(d));
+  }
+  {  // subject01_metabolics_path_spring: the spring with its conditional point
+    ConversionReport report;
+    ConvertOptions lenient;
+    lenient.lenient = true;
+    const ModelData d = convertOsim(opensimModel("Gait10dof18musc/subject01_metabolics_path_spring.osim"), lenient, &report);
+    REQUIRE(report.warnings.size() == 1);
+    const Actuator& a = actuatorNamed(d, "BiarticularSpringDamper");
+    CHECK(a.kind == ActuatorKind::PathSpring);
+    CHECK(a.resting_length == 0.4);
+    CHECK(a.stiffness == 10000);
+    CHECK(a.dissipation == 0.01);
+    REQUIRE(a.path.points.size() == 3);
+    CHECK(a.path.points[1].kind == PathPointKind::Via);
+    CHECK(a.path.points[1].coordinate == "knee_angle_r");
+    CHECK_NOTHROW(Model(d));
+  }
+}
+
+TEST_CASE("forces under <Model><components> (OpenSim 4, Moco) are read; a disabled muscle is kept") {
+  MYO_REQUIRE_SHARED("models/opensim/Pendulum/double_pendulum.osim");
+  // what OpenSim 4.6 writes after Model::addComponent of an actuator and a muscle with
+  // appliesForce false (generate: Model.addComponent, printToXML)
+  std::string text = test::readFile(opensimModel("Pendulum/double_pendulum.osim"));
+  const size_t model = text.find('>', text.find("<Model name=")) + 1;
+  text.insert(model, R"(
+		<components>
+			<CoordinateActuator name="extra_motor">
+				<coordinate>q1</coordinate>
+				<optimal_force>4</optimal_force>
+			</CoordinateActuator>
+			<Thelen2003Muscle name="comp_muscle">
+				<appliesForce>false</appliesForce>
+				<GeometryPath name="path">
+					<PathPointSet>
+						<objects>
+							<PathPoint name="a">
+								<socket_parent_frame>/ground</socket_parent_frame>
+								<location>0.1 1 0</location>
+							</PathPoint>
+							<PathPoint name="b">
+								<socket_parent_frame>/bodyset/rod1</socket_parent_frame>
+								<location>0 0.2 0</location>
+							</PathPoint>
+						</objects>
+					</PathPointSet>
+				</GeometryPath>
+				<max_isometric_force>100</max_isometric_force>
+			</Thelen2003Muscle>
+		</components>)");
+  ConversionReport report;
+  const ModelData d = convertOsim(writeTemporary("components", text), {}, &report);  // strict
+  CHECK(d.actuators.size() == 3);
+  CHECK(actuatorNamed(d, "extra_motor").optimal_force == 4);
+  REQUIRE(d.muscles.size() == 1);
+  CHECK(d.muscles[0].name == "comp_muscle");
+  CHECK_FALSE(d.muscles[0].applies_force);
+  bool noted = false;
+  for (const std::string& n : report.notes) noted = noted || n.find("appliesForce = false") != std::string::npos;
+  CHECK(noted);
+  // isDisabled = true (files before 4.0) means the same
+  std::string old = text;
+  old.replace(old.find("<appliesForce>false</appliesForce>"), 34, "<isDisabled>true</isDisabled>");
+  CHECK_FALSE(convertOsim(writeTemporary("components_old", old)).muscles[0].applies_force);
+}
+
 }  // namespace myospace

@@ -41,6 +41,9 @@ Further runs, same settings unless said:
     gait2392_millard   the same model with Millard2012EquilibriumMuscles; coordinates only.
     gait2354           Gait2354 (23 coordinates, 54 Thelen2003Muscles), every muscle 0.5 for
                        1 s; coordinates only.
+    double_pendulum    DoublePendulum (two pins, no muscles) with its two CoordinateActuators
+                       at constant controls (Torq1 3, Torq2 -1.5; optimal_force 1, so 3 and
+                       -1.5 N m) for 1 s from the file's default pose; coordinates only.
 The wall time of each run's integration (manager.integrate calls only) is printed.
 
 After each reference, when the myospace command is built (build/tools/myospace), the run's
@@ -54,7 +57,7 @@ Usage (from the repository root, with ../shared/ present):
     python3 validation/reference/generate_osim_forward.py [MODEL ...]
 writes validation/reference/opensim46_forward_<model>.csv for every model (or the named
 ones: tug_of_war, leg6dof9musc, gait10dof18musc, arm26, arm26_flex_extend, rajagopal2016,
-rajagopal2016_exact, gait2392_thelen, gait2392_millard, gait2354).
+rajagopal2016_exact, gait2392_thelen, gait2392_millard, gait2354, double_pendulum).
 """
 import os
 import shutil
@@ -79,7 +82,10 @@ MODELS = {
     "gait2392_thelen": ("Gait2392_Simbody/gait2392_thelen2003muscle.osim", False),
     "gait2392_millard": ("Gait2392_Simbody/gait2392_millard2012muscle.osim", False),
     "gait2354": ("Gait2354_Simbody/gait2354_simbody.osim", False),
+    "double_pendulum": ("DoublePendulum/double_pendulum.osim", False),
 }
+# name: {actuator: constant control} for the actuators other than muscles
+CONTROLS = {"double_pendulum": {"Torq1": 3.0, "Torq2": -1.5}}
 # rajagopal2016_exact: the wrap objects removed (with the PathWraps that use them) and the
 # coordinates locked, so that OpenSim 4.6's run is exact (see the docstring)
 DROPPED_WRAP_OBJECTS = {"rajagopal2016_exact": ("Gastroc_at_condyles_r", "Gastroc_at_condyles_l")}
@@ -121,6 +127,9 @@ def run(name, relative, with_muscles):
         muscle = muscles.get(i)
         controller.addActuator(muscle)
         controller.prescribeControlForActuator(muscle.getName(), excitation(name, muscle.getName()))
+    for actuator, control in CONTROLS.get(name, {}).items():
+        controller.addActuator(model.getActuators().get(actuator))
+        controller.prescribeControlForActuator(actuator, osim.Constant(control))
     model.addController(controller)
     for wrap_object in DROPPED_WRAP_OBJECTS.get(name, ()):
         for i in range(muscles.getSize()):

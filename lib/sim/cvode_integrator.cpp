@@ -484,7 +484,8 @@ void CvodeIntegrator::Impl::fail(int flag, double t_fail) {
   }
 
   // the components with the largest weighted local error: the ones failing the step
-  if (CVodeGetEstLocalErrors(cvode, errors_vector) >= 0 &&
+  // (none before a first step: at CV_FIRST_RHSFUNC_ERR CVODE has no estimate to report)
+  if (flag != CV_FIRST_RHSFUNC_ERR && CVodeGetEstLocalErrors(cvode, errors_vector) >= 0 &&
       CVodeGetErrWeights(cvode, weights_vector) >= 0) {
     VectorX weighted = (local_errors.array() * weights.array()).abs();
     std::vector<int> order(static_cast<size_t>(n));

@@ -79,7 +79,7 @@ const SharedModel kSharedModels[] = {
     // toes_r's inertia (0 0 0.00090462) is not physical; it is welded (mtp_r) to calcn_r and
     // merged into it (the composite, as Simbody simulates the pair): a note, no warning
     {"Leg6Dof9Musc/leg6dof9musc.osim", true, 0},
-    {"Rajagopal2016/Rajagopal2016.osim", true, 0},  // 21 CoordinateActuators, kept
+    {"Rajagopal2016/Rajagopal2016.osim", true, 0},  // 17 CoordinateActuators, kept
     {"Pendulum/double_pendulum.osim", true, 0},  // 2 CoordinateActuators, kept
     {"Tug_of_War/Tug_of_War.osim", true, 0},
     {"Tug_of_War/Tug_of_War_Millard.osim", true, 0},
@@ -619,9 +619,9 @@ const Actuator& actuatorNamed(const ModelData& d, const std::string& name) {
 
 TEST_CASE("the shared models' actuators convert with OpenSim's parameters") {
   MYO_REQUIRE_SHARED("models/opensim/Rajagopal2016/Rajagopal2016.osim");
-  {  // Rajagopal2016: 21 CoordinateActuators, strictly
+  {  // Rajagopal2016: 17 CoordinateActuators, strictly
     const ModelData d = convertOsim(opensimModel("Rajagopal2016/Rajagopal2016.osim"));
-    CHECK(d.actuators.size() == 21);
+    CHECK(d.actuators.size() == 17);  // opensim 4.6: 97 actuators, 80 muscles
     for (const Actuator& a : d.actuators) CHECK(a.kind == ActuatorKind::Coordinate);
     const Actuator& lumbar = actuatorNamed(d, "lumbar_ext");
     CHECK(lumbar.coordinate == "lumbar_extension");

@@ -9,6 +9,7 @@ myospace_module(convert
     osim_xml.cpp
     osim_model.cpp
     osim_muscle.cpp
+    osim_actuator.cpp
     osim_wrapping.cpp
     osim_forces.cpp
   DEPS myospace_io)

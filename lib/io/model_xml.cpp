@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.h"
 #include "io/forces_xml.h"
+#include "io/actuator_xml.h"
 #include "io/wrap_xml.h"
 #include "io/xml_reader.h"
 
@@ -391,6 +392,23 @@ PathPoint readPathPoint(const Element& e) {
   return p;
 }
 
+}  // namespace
+
+MusclePath readPathElement(const xml::Element& path) {
+  MusclePath out;
+  path.allowAttributes({"interpolation"});
+  out.interpolation = path.word("interpolation", "a path interpolation", kInterpolations, PathInterpolation::Straight);
+  for (const Element& point : path.children({"fixed_point", "via_point", "moving_point", "wrap"})) {
+    if (std::strcmp(point.tag(), "wrap") == 0)
+      out.wraps.push_back(readPathWrap(point));  // io/wrap_xml.cpp
+    else
+      out.points.push_back(readPathPoint(point));
+  }
+  return out;
+}
+
+namespace {
+
 template <typename Struct>
 void readNumberFields(const Element& e, const std::vector<NumberField<Struct>>& fields, Struct& out) {
   for (const NumberField<Struct>& f : fields)
@@ -405,7 +423,7 @@ std::vector<std::string> attributeNames(const std::vector<NumberField<Struct>>& 
 }
 
 Muscle readMuscle(const Element& e) {
-  e.allowAttributes(attributeNames(kMuscleFields, {"name", "family", "activation_law", "tendon"}));
+  e.allowAttributes(attributeNames(kMuscleFields, {"name", "family", "activation_law", "tendon", "applies_force"}));
   e.children({"thelen", "millard", "degroote", "path"});
   Muscle m;
   m.source = e.where();
@@ -416,6 +434,7 @@ Muscle readMuscle(const Element& e) {
   p.tendon = e.word("tendon", "a tendon model", kTendons, p.tendon);
   for (const char* required : kRequiredMuscleFields) e.requireString(required);
   readNumberFields(e, kMuscleFields, p);
+  m.applies_force = e.boolean("applies_force", true);
   if (const std::optional<Element> thelen = e.optionalChild("thelen")) {
     thelen->allowAttributes(attributeNames(kThelenFields));
     thelen->children({});
@@ -433,15 +452,7 @@ Muscle readMuscle(const Element& e) {
   }
   const std::optional<Element> path = e.optionalChild("path");
   if (!path) e.fail("missing required element <path>");
-  path->allowAttributes({"interpolation"});
-  m.path.interpolation = path->word("interpolation", "a path interpolation", kInterpolations,
-                                    PathInterpolation::Straight);
-  for (const Element& point : path->children({"fixed_point", "via_point", "moving_point", "wrap"})) {
-    if (std::strcmp(point.tag(), "wrap") == 0)
-      m.path.wraps.push_back(readPathWrap(point));  // io/wrap_xml.cpp
-    else
-      m.path.points.push_back(readPathPoint(point));
-  }
+  m.path = readPathElement(*path);
   return m;
 }
 
@@ -455,7 +466,7 @@ ModelData readModelData(const xml::Document& document) {
   ModelData d;
   d.source = root.where();
   d.name = root.string("name", "");
-  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles", "forces"});
+  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles", "forces", "actuators"});
   if (const std::optional<Element> gravity = root.optionalChild("gravity")) {
     gravity->allowAttributes({"value"});
     gravity->children({});
@@ -493,6 +504,8 @@ ModelData readModelData(const xml::Document& document) {
   }
   if (const std::optional<Element> forces = root.optionalChild("forces"))
     readForceElements(*forces, d.forces);  // io/forces_xml.cpp
+  if (const std::optional<Element> actuators = root.optionalChild("actuators"))
+    readActuators(*actuators, d.actuators);  // io/actuator_xml.cpp
   return d;
 }
 
@@ -510,7 +523,8 @@ std::string list(const std::vector<double>& values) {
 
 class Writer {
  public:
-  Writer() : m_printer(nullptr, false) {}
+  Writer() : m_owned(nullptr, false), m_printer(m_owned) {}
+  explicit Writer(tinyxml2::XMLPrinter& printer) : m_owned(nullptr, false), m_printer(printer) {}
   void open(const char* tag) { m_printer.OpenElement(tag); }
   void close() { m_printer.CloseElement(); }
   void attribute(const char* name, const std::string& value) { m_printer.PushAttribute(name, value.c_str()); }
@@ -611,11 +625,16 @@ class Writer {
     changedFields("thelen", p.thelen, kThelenFields);
     changedFields("millard", p.millard, kMillardFields);
     changedFields("degroote", p.degroote, kDeGrooteFields);
-    open("path");
-    attribute("interpolation", std::string(wordOf(kInterpolations, m.path.interpolation)));
-    for (const PathPoint& point : m.path.points) pathPoint(point);
-    for (const PathWrap& wrap : m.path.wraps) writePathWrap(m_printer, wrap);  // io/wrap_xml.cpp
+    if (!m.applies_force) attribute("applies_force", false);
+    path(m.path);
     close();
+  }
+
+  void path(const MusclePath& path) {
+    open("path");
+    attribute("interpolation", std::string(wordOf(kInterpolations, path.interpolation)));
+    for (const PathPoint& point : path.points) pathPoint(point);
+    for (const PathWrap& wrap : path.wraps) writePathWrap(m_printer, wrap);  // io/wrap_xml.cpp
     close();
   }
 
@@ -641,10 +660,13 @@ class Writer {
   }
 
  private:
-  tinyxml2::XMLPrinter m_printer;
+  tinyxml2::XMLPrinter m_owned;
+  tinyxml2::XMLPrinter& m_printer;
 };
 
 }  // namespace
+
+void writePathElement(tinyxml2::XMLPrinter& printer, const MusclePath& path) { Writer(printer).path(path); }
 
 ModelData parseModelDataXml(const std::string& text, const std::string& file_name_for_messages) {
   const xml::Document document(text, file_name_for_messages);
@@ -732,6 +754,7 @@ std::string modelDataToXml(const ModelData& d) {
     w.close();
   }
   writeForceElements(w.printer(), d.forces);  // io/forces_xml.cpp
+  writeActuators(w.printer(), d.actuators);  // io/actuator_xml.cpp
   w.close();
   return w.text();
 }

@@ -10,4 +10,5 @@ myospace_module(convert
     osim_model.cpp
     osim_muscle.cpp
     osim_wrapping.cpp
+    osim_probes.cpp
   DEPS myospace_io)

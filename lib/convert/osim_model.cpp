@@ -322,7 +322,7 @@ void OsimReader::readModel(const OsimNode& model) {
 
   unrepresentableObjects(model, "ContactGeometrySet", "contact geometry is not represented");
   unrepresentableObjects(model, "ControllerSet", "controllers are not represented (the scenario gives excitations)");
-  unrepresentableObjects(model, "ProbeSet", "probes are not represented");
+  readProbes(model);  // convert/osim_probes.cpp
   unrepresentableObjects(model, "ComponentSet", "components of this kind are not represented");
   unrepresentableObjects(model, "AnalysisSet", "analyses are not represented");
   if (model.has("defaults"))

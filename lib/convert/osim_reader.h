@@ -65,6 +65,7 @@ class OsimReader {
   void readForces(const OsimNode& model);  // osim_muscle.cpp
   void readMuscle(const OsimNode& muscle);  // osim_muscle.cpp
   void readPath(const OsimNode& muscle, const OsimNode& path, const std::string& owner, Muscle& m);  // osim_muscle.cpp
+  void readProbes(const OsimNode& model);  // osim_probes.cpp
   void unrepresentableObjects(const OsimNode& model, const char* set_tag, const char* what);
   std::string normalisePath(const std::string& path, const std::string& owner) const;
 

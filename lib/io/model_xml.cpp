@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "common/atomic_file.h"
+#include "io/probe_xml.h"
 #include "io/wrap_xml.h"
 #include "io/xml_reader.h"
 
@@ -454,7 +455,7 @@ ModelData readModelData(const xml::Document& document) {
   ModelData d;
   d.source = root.where();
   d.name = root.string("name", "");
-  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles"});
+  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles", "probes"});
   if (const std::optional<Element> gravity = root.optionalChild("gravity")) {
     gravity->allowAttributes({"value"});
     gravity->children({});
@@ -487,6 +488,8 @@ ModelData readModelData(const xml::Document& document) {
     muscles->allowAttributes({});
     for (const Element& e : muscles->children({"muscle"})) d.muscles.push_back(readMuscle(e));
   }
+  if (const std::optional<Element> probes = root.optionalChild("probes"))
+    readProbes(*probes, d.probes);  // io/probe_xml.cpp
   return d;
 }
 
@@ -723,6 +726,7 @@ std::string modelDataToXml(const ModelData& d) {
     for (const Muscle& m : d.muscles) w.muscle(m);
     w.close();
   }
+  writeProbes(w.printer(), d.probes);  // io/probe_xml.cpp
   w.close();
   return w.text();
 }

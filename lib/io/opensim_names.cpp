@@ -43,6 +43,13 @@ std::string calcOpenSimName(const Model& model, const std::map<std::string, std:
     if (quantity == "y") return "/markerset/" + element + "|location_2";
     if (quantity == "z") return "/markerset/" + element + "|location_3";
   }
+  // metabolics probes: OpenSim's ProbeReporter labels (getProbeOutputLabels)
+  for (const MetabolicsProbe& p : model.probes()) {
+    if (column == p.name + ".total_rate") return p.name + "_TOTAL";
+    if (column == p.name + ".basal_rate") return p.name + "_BASAL";
+    for (const MetabolicMuscleParameters& m : p.muscles)
+      if (column == p.name + "." + m.muscle + ".rate") return p.name + "_" + m.muscle;
+  }
   return column;
 }
 

@@ -22,6 +22,8 @@ namespace myospace {
 ///   TableReporter names them);
 /// - `<station>.x`, `.y`, `.z` -> `/markerset/<station>|location_1`, `_2`, `_3` (the
 ///   marker's Vec3 output `location`, flattened as TimeSeriesTableVec3::flatten() does);
+/// - `<probe>.total_rate`, `.basal_rate`, `<probe>.<muscle>.rate` -> `<probe>_TOTAL`,
+///   `_BASAL`, `<probe>_<muscle>` (outputs: OpenSim's getProbeOutputLabels());
 /// - anything else (controller columns such as `<task>.error`) is kept as it is.
 std::vector<std::string> openSimColumnNames(const Model& model, const std::vector<std::string>& columns);
 

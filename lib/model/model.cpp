@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "model/model_probes.h"
 #include "muscle/musculotendon.h"
 
 namespace myospace {
@@ -759,6 +760,7 @@ int jointKindCoordinateCount(JointKind kind) {
 Model::Model(ModelData data) {
   ModelIndex index;
   Validator(data, index).run();
+  checkMetabolicsProbes(data);  // model/model_probes.cpp
   m_coordinate_names = std::move(index.coordinate_names);
   m_coordinate_refs = std::move(index.coordinate_refs);
   m_coordinate_index = std::move(index.coordinate_index);

@@ -27,6 +27,7 @@
 #include "common/error.h"
 #include "common/math.h"
 #include "model/function.h"
+#include "muscle/metabolics.h"
 #include "muscle/muscle_parameters.h"
 
 namespace myospace {
@@ -223,6 +224,7 @@ struct ModelData {
   std::vector<Muscle> muscles;
   SourceLocation source;  ///< the file (line of the root element)
   std::vector<WrapObject> wrap_objects;  ///< referenced by MusclePath::wraps by name
+  std::vector<MetabolicsProbe> probes;    ///< metabolic probes over the muscles (outputs only)
 };
 
 /// Where a coordinate lives: joint index and index within that joint.
@@ -245,6 +247,7 @@ class Model {
   const std::vector<Joint>& joints() const { return m_data->joints; }
   const std::vector<Muscle>& muscles() const { return m_data->muscles; }
   const std::vector<Station>& stations() const { return m_data->stations; }
+  const std::vector<MetabolicsProbe>& probes() const { return m_data->probes; }
 
   /// All coordinates in model order (joint by joint, then within the joint).
   const std::vector<std::string>& coordinateNames() const { return m_coordinate_names; }

@@ -2,6 +2,7 @@
 /// Field-by-field comparison of ModelData; reports the first difference.
 
 #include "model/model_compare.h"
+#include "model/model_probes.h"
 
 #include <sstream>
 
@@ -277,7 +278,8 @@ bool sameModel(const ModelData& a, const ModelData& b, std::string* first_differ
   }
 
   if (c.different() && first_difference) *first_difference = c.difference();
-  return !c.different();
+  if (c.different()) return false;
+  return sameMetabolicsProbes(a.probes, b.probes, first_difference);  // model/model_probes.cpp
 }
 
 }  // namespace myospace

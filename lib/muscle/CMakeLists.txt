@@ -11,4 +11,5 @@ myospace_module(muscle
     stiff_tendon.cpp
     equilibrium.cpp
     muscle_set.cpp
+    metabolics.cpp
   DEPS myospace_common Eigen3::Eigen)

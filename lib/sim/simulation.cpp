@@ -7,6 +7,7 @@
 #include <set>
 
 #include "sim/cvode_integrator.h"
+#include "sim/metabolics_outputs.h"
 #include "sim/plant.h"
 #include "sim/scenario_controller.h"
 
@@ -93,6 +94,7 @@ struct Simulation::Impl {
   };
   std::vector<CoordinateColumn> coordinate_columns;
   std::unique_ptr<ScenarioController> controller;
+  MetabolicsOutputs metabolics{model};  // the model's probes (sim/metabolics_outputs.h)
 
   Impl(const Model& m, const Scenario& s) : model(m), scenario(s), plant(model, prescriptionsOf(model, scenario)) {
     checkScenarioAgainstModel(model, scenario);
@@ -129,6 +131,7 @@ struct Simulation::Impl {
     if (o.stations)
       for (const Station& st : model.stations())
         for (const char* axis : {"x", "y", "z"}) columns.push_back(st.name + "." + axis);
+    for (const std::string& c : metabolics.columns()) columns.push_back(c);
   }
 
   // the output row at (t, y) into `row` (cleared first)
@@ -156,6 +159,7 @@ struct Simulation::Impl {
         const Vec3 p = plant.skeleton().calcStationPosition(model.findBodyIndex(st.body), st.location);
         for (int k = 0; k < 3; ++k) row.push_back(p[k]);
       }
+    metabolics.append(plant.muscleOutputs(), plant.excitations(), row);
     if (controller) controller->appendOutputs(t, y, row);
   }
 

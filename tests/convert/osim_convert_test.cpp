@@ -65,10 +65,10 @@ const SharedModel kSharedModels[] = {
     {"DoublePendulum/double_pendulum.osim", false, 2},  // 2 CoordinateActuators
     {"Gait10dof18musc/gait10dof18musc.osim", true, 0},
     {"Gait10dof18musc/subject01.osim", true, 0},
-    {"Gait10dof18musc/subject01_metabolics.osim", false, 1},                // Umberger2010 probe
-    {"Gait10dof18musc/subject01_metabolics_path_actuator.osim", false, 2},  // PathActuator, probe
-    {"Gait10dof18musc/subject01_metabolics_path_spring.osim", false, 2},    // PathSpring, probe
-    {"Gait10dof18musc/subject01_metabolics_spring.osim", false, 2},         // CoordinateLimitForce, probe
+    {"Gait10dof18musc/subject01_metabolics.osim", true, 0},                 // Umberger2010 probe (read)
+    {"Gait10dof18musc/subject01_metabolics_path_actuator.osim", false, 1},  // PathActuator
+    {"Gait10dof18musc/subject01_metabolics_path_spring.osim", false, 1},    // PathSpring
+    {"Gait10dof18musc/subject01_metabolics_spring.osim", false, 1},         // CoordinateLimitForce
     {"Gait2354_Simbody/gait2354_simbody.osim", true, 0},
     {"Gait2354_Simbody/subject01_simbody.osim", true, 0},
     {"Gait2392_Simbody/gait2392_millard2012muscle.osim", true, 0},

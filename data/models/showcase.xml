@@ -193,4 +193,17 @@
       </path>
     </muscle>
   </muscles>
+  <probes>
+    <umberger2010_metabolics name="metabolics" basal_rate_on="false" report_total_metabolics_only="false">
+      <muscle name="rect_fem_r" ratio_slow_twitch_fibers="0.39"/>
+      <muscle name="vasti_r"/>
+      <muscle name="gastroc_r" ratio_slow_twitch_fibers="0.54" muscle_mass="0.3"/>
+    </umberger2010_metabolics>
+    <bhargava2004_metabolics name="bhargava" use_force_dependent_shortening_prop_constant="true">
+      <normalized_fiber_length_dependence_on_maintenance_rate x="0 0.5 1 1.5 2" y="0.5 0.5 1 0 0"/>
+      <muscle name="tib_ant_r" ratio_slow_twitch_fibers="0.7" specific_tension="300000" density="1060"
+              activation_constant_slow_twitch="40" activation_constant_fast_twitch="133"
+              maintenance_constant_slow_twitch="74" maintenance_constant_fast_twitch="111"/>
+    </bhargava2004_metabolics>
+  </probes>
 </myospace_model>

@@ -336,6 +336,10 @@ TEST_CASE("metabolics: probe rates agree with OpenSim 4.6 at sampled states of G
   const Skeleton& sk = plant.skeleton();
   const MetabolicsOutputs metabolics(model);
   std::map<std::string, double> worst;  // per probe: largest |ours - OpenSim| / (|OpenSim| + 1 W)
+  std::map<std::string, double> worst_abs;  // per probe: largest |ours - OpenSim|, W
+  // the branches the samples reach (muscle-instants)
+  int shortening = 0, lengthening = 0, long_fibers = 0, short_fibers = 0, excitation_above = 0,
+      excitation_below = 0, minimum_heat = 0, negative_power = 0;
   for (const std::vector<std::string>& row : ref.rows) {
     auto value = [&](const std::string& column) {
       const int c = ref.column(column);
@@ -358,6 +362,20 @@ TEST_CASE("metabolics: probe rates agree with OpenSim 4.6 at sampled states of G
       y[L.lm_begin() + k] = value(model.muscles()[static_cast<size_t>(plant.elasticMuscles()[k])].name + ".fiber_length");
     plant.setHeldExcitations(excitation);
     plant.evaluate(0.0, y);
+    const MuscleSetOutputs& o = plant.muscleOutputs();
+    for (int i = 0; i < L.num_muscles; ++i) {
+      (o.fiber_velocity[i] <= 0 ? shortening : lengthening)++;
+      (o.norm_fiber_length[i] > 1 ? long_fibers : short_fibers)++;
+      (excitation[i] > o.activation[i] ? excitation_above : excitation_below)++;
+    }
+    const std::vector<MetabolicsProbeValues> values = metabolics.calc(o, plant.excitations());
+    for (size_t p = 0; p < values.size(); ++p)
+      for (size_t k = 0; k < values[p].muscles.size(); ++k) {
+        const MetabolicMuscleRate& r = values[p].muscles[k];
+        const double mass = metabolics.muscleMass(p, k);
+        if (r.activation_heat + r.maintenance_heat + r.shortening_heat < 1.0 * mass * (1 + 1e-12)) ++minimum_heat;
+        if (r.activation_heat + r.maintenance_heat + r.shortening_heat + r.mechanical_work < 1e-9 * mass) ++negative_power;
+      }
     std::vector<double> ours;
     metabolics.append(plant.muscleOutputs(), plant.excitations(), ours);
     const std::vector<std::string>& columns = metabolics.columns();
@@ -367,6 +385,7 @@ TEST_CASE("metabolics: probe rates agree with OpenSim 4.6 at sampled states of G
       const double error = std::abs(ours[c] - theirs) / (std::abs(theirs) + 1.0);
       const std::string probe = columns[c].substr(0, columns[c].find('.'));
       worst[probe] = std::max(worst[probe], error);
+      worst_abs[probe] = std::max(worst_abs[probe], std::abs(ours[c] - theirs));
       INFO(columns[c] << ": ours " << ours[c] << " W, OpenSim " << theirs << " W");
       // Both evaluate the same formulas on the same states; what differs is the muscle
       // state they read: our Millard fibre velocity (damped equilibrium solved to ~1e-12)
@@ -375,5 +394,17 @@ TEST_CASE("metabolics: probe rates agree with OpenSim 4.6 at sampled states of G
       CHECK(error < 1e-6);
     }
   }
-  for (const auto& [probe, error] : worst) WARN(probe << ": largest |ours - OpenSim| / (|OpenSim| + 1 W) = " << error);
+  for (const auto& [probe, error] : worst)
+    WARN(probe << ": largest |ours - OpenSim| / (|OpenSim| + 1 W) = " << error << ", largest |ours - OpenSim| = "
+               << worst_abs[probe] << " W");
+  WARN("muscle-instants: shortening " << shortening << ", lengthening " << lengthening << "; l~ > 1 " << long_fibers
+       << ", <= 1 " << short_fibers << "; u > a " << excitation_above << ", u <= a " << excitation_below
+       << "; heat below 1 W/kg " << minimum_heat << ", heat + work <= 0 " << negative_power);
+  // both sides of every branch on v, l~ and u - a
+  CHECK(shortening > 0);
+  CHECK(lengthening > 0);
+  CHECK(long_fibers > 0);
+  CHECK(short_fibers > 0);
+  CHECK(excitation_above > 0);
+  CHECK(excitation_below > 0);
 }

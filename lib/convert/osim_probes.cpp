@@ -84,7 +84,11 @@ void OsimReader::readProbes(const OsimNode& model) {
                             "normalized_fiber_length_dependence_on_maintenance_rate",
                             "use_force_dependent_shortening_prop_constant"})
         known.push_back(k);
+    known.push_back("components");
     m_diag.checkChildren(o, known);
+    if (const std::optional<OsimNode> components = o.child("components"))
+      for (const OsimNode& c : components->children())
+        m_diag.unrepresentable(c, "a component inside a probe is not represented");
     const std::string operation = o.string("probe_operation", "value");
     if (operation != "value") {
       m_diag.unrepresentable(o, "probe_operation = \"" + operation +

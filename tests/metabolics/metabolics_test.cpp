@@ -323,6 +323,58 @@ TEST_CASE("metabolics: the .osim ProbeSet's Umberger2010 probe is read strictly"
   CHECK(difference == "");
 }
 
+TEST_CASE("metabolics: the importer's rules for disabled probes, operations and other probe classes",
+          "[metabolics][shared]") {
+  MYO_REQUIRE_SHARED("models/opensim/Gait10dof18musc/subject01_metabolics.osim");
+  test::ScratchDirectory dir("metabolics_import");
+  const std::string original =
+      test::readFile(test::sharedPath("models/opensim/Gait10dof18musc/subject01_metabolics.osim"));
+  auto variant = [&](const std::string& from, const std::string& to) {
+    std::string text = original;
+    const size_t at = text.find(from, text.find("<ProbeSet"));
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+    const std::string path = dir.file("variant.osim");
+    std::ofstream(path) << text;
+    return path;
+  };
+  ConvertOptions lenient;
+  lenient.lenient = true;
+  {  // disabled: left out with a note
+    ConversionReport report;
+    const ModelData d = convertOsim(variant("<enabled>true</enabled>", "<enabled>false</enabled>"), {}, &report);
+    CHECK(d.probes.empty());
+    bool noted = false;
+    for (const std::string& n : report.notes) noted = noted || n.find("disabled") != std::string::npos;
+    CHECK(noted);
+  }
+  {  // integrate: unrepresentable (the rates are the outputs)
+    const std::string path = variant("<probe_operation>value", "<probe_operation>integrate");
+    REQUIRE_THROWS_WITH(convertOsim(path), Catch::Contains("probe_operation = \"integrate\" is not represented"));
+    ConversionReport report;
+    CHECK(convertOsim(path, lenient, &report).probes.empty());
+    CHECK(report.warnings.size() == 1);
+  }
+  {  // another probe class
+    const std::string path = variant("<Umberger2010MuscleMetabolicsProbe name=\"metabolics\">",
+                                     "<JointInternalPowerProbe name=\"power\"/><Umberger2010MuscleMetabolicsProbe "
+                                     "name=\"metabolics\">");
+    REQUIRE_THROWS_WITH(convertOsim(path), Catch::Contains("probe class JointInternalPowerProbe is not represented"));
+  }
+  {  // a muscle the model does not have: file:line of its parameter element
+    const std::string path = variant("MetabolicMuscleParameter name=\"soleus_r\"",
+                                     "MetabolicMuscleParameter name=\"soleus_x\"");
+    REQUIRE_THROWS_WITH(convertOsim(path), Catch::Contains("variant.osim:") && Catch::Contains("\"soleus_x\" is not a muscle"));
+  }
+  {  // an out-of-range ratio: the Model's check, with file:line
+    const std::string path = variant("<ratio_slow_twitch_fibers>0.48999999999999999<",
+                                     "<ratio_slow_twitch_fibers>1.2<");
+    const ModelData d = convertOsim(path);
+    REQUIRE_THROWS_WITH(Model(d), Catch::Contains("variant.osim:") &&
+                                      Catch::Contains("ratio_slow_twitch_fibers = 1.2; must be in [0, 1]"));
+  }
+}
+
 TEST_CASE("metabolics: probe rates agree with OpenSim 4.6 at sampled states of Gait10dof18musc",
           "[metabolics][shared]") {
   MYO_REQUIRE_SHARED("models/opensim/Gait10dof18musc/subject01_metabolics.osim");

@@ -12,4 +12,5 @@ myospace_module(convert
     osim_actuator.cpp
     osim_wrapping.cpp
     osim_forces.cpp
+    osim_probes.cpp
   DEPS myospace_io)

@@ -83,6 +83,7 @@ class OsimReader {
   static bool isActuatorClass(const std::string& tag);
   void readActuator(const OsimNode& actuator);
   std::vector<OsimNode> forceObjects(const OsimNode& model) const;
+  void readProbes(const OsimNode& model);  // osim_probes.cpp
   void unrepresentableObjects(const OsimNode& model, const char* set_tag, const char* what);
   // osim_forces.cpp: forces other than muscles, contact geometry, line/distance constraints
   static bool isPassiveForce(const std::string& tag);

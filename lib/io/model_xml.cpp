@@ -10,6 +10,7 @@
 #include "common/atomic_file.h"
 #include "io/forces_xml.h"
 #include "io/actuator_xml.h"
+#include "io/probe_xml.h"
 #include "io/wrap_xml.h"
 #include "io/xml_reader.h"
 
@@ -466,7 +467,7 @@ ModelData readModelData(const xml::Document& document) {
   ModelData d;
   d.source = root.where();
   d.name = root.string("name", "");
-  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles", "forces", "actuators"});
+  root.children({"gravity", "bodies", "joints", "constraints", "stations", "wrap_objects", "muscles", "forces", "actuators", "probes"});
   if (const std::optional<Element> gravity = root.optionalChild("gravity")) {
     gravity->allowAttributes({"value"});
     gravity->children({});
@@ -506,6 +507,8 @@ ModelData readModelData(const xml::Document& document) {
     readForceElements(*forces, d.forces);  // io/forces_xml.cpp
   if (const std::optional<Element> actuators = root.optionalChild("actuators"))
     readActuators(*actuators, d.actuators);  // io/actuator_xml.cpp
+  if (const std::optional<Element> probes = root.optionalChild("probes"))
+    readProbes(*probes, d.probes);  // io/probe_xml.cpp
   return d;
 }
 
@@ -755,6 +758,7 @@ std::string modelDataToXml(const ModelData& d) {
   }
   writeForceElements(w.printer(), d.forces);  // io/forces_xml.cpp
   writeActuators(w.printer(), d.actuators);  // io/actuator_xml.cpp
+  writeProbes(w.printer(), d.probes);  // io/probe_xml.cpp
   w.close();
   return w.text();
 }

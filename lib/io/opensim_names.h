@@ -24,6 +24,8 @@ namespace myospace {
 ///   marker's Vec3 output `location`, flattened as TimeSeriesTableVec3::flatten() does);
 /// - `<actuator>.control`, `.force` -> `/forceset/<actuator>|control`, `|actuation`
 ///   (a path spring's force: `|tension`): outputs, not states;
+/// - `<probe>.total_rate`, `.basal_rate`, `<probe>.<muscle>.rate` -> `<probe>_TOTAL`,
+///   `_BASAL`, `<probe>_<muscle>` (outputs: OpenSim's getProbeOutputLabels());
 /// - anything else (controller columns such as `<task>.error`) is kept as it is.
 std::vector<std::string> openSimColumnNames(const Model& model, const std::vector<std::string>& columns);
 

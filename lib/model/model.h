@@ -29,6 +29,7 @@
 #include "model/force_elements.h"
 #include "model/frame_offset.h"
 #include "model/function.h"
+#include "muscle/metabolics.h"
 #include "muscle/muscle_parameters.h"
 
 namespace myospace {
@@ -250,6 +251,7 @@ struct ModelData {
   std::vector<ConstantDistanceConstraint> constant_distances;
   ForceElements forces;  ///< passive force elements other than muscles (force_elements.h)
   std::vector<Actuator> actuators;       ///< non-muscle actuators, path springs (model/actuator.h)
+  std::vector<MetabolicsProbe> probes;    ///< metabolic probes over the muscles (outputs only)
 };
 
 /// Where a coordinate lives: joint index and index within that joint.
@@ -273,6 +275,7 @@ class Model {
   const std::vector<Muscle>& muscles() const { return m_data->muscles; }
   const std::vector<Station>& stations() const { return m_data->stations; }
   const std::vector<Actuator>& actuators() const { return m_data->actuators; }
+  const std::vector<MetabolicsProbe>& probes() const { return m_data->probes; }
 
   /// All coordinates in model order (joint by joint, then within the joint).
   const std::vector<std::string>& coordinateNames() const { return m_coordinate_names; }

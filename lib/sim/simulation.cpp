@@ -7,6 +7,7 @@
 #include <set>
 
 #include "sim/cvode_integrator.h"
+#include "sim/metabolics_outputs.h"
 #include "sim/plant.h"
 #include "sim/scenario_controller.h"
 
@@ -102,6 +103,7 @@ struct Simulation::Impl {
   };
   std::vector<CoordinateColumn> coordinate_columns;
   std::unique_ptr<ScenarioController> controller;
+  MetabolicsOutputs metabolics{model};  // the model's probes (sim/metabolics_outputs.h)
 
   Impl(const Model& m, const Scenario& s) : model(m), scenario(s), plant(model, prescriptionsOf(model, scenario)) {
     checkScenarioAgainstModel(model, scenario);
@@ -150,6 +152,7 @@ struct Simulation::Impl {
         if (actuatorHasControl(a.kind)) columns.push_back(a.name + ".control");
         columns.push_back(a.name + ".force");
       }
+    for (const std::string& c : metabolics.columns()) columns.push_back(c);
   }
 
   // the output row at (t, y) into `row` (cleared first)
@@ -184,6 +187,7 @@ struct Simulation::Impl {
         row.push_back(act.forces()[i]);
       }
     }
+    metabolics.append(plant.muscleOutputs(), plant.excitations(), row);
     if (controller) controller->appendOutputs(t, y, row);
   }
 

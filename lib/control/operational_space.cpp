@@ -58,6 +58,10 @@ void OperationalSpace::update(const Skeleton& skeleton) {
     throw SimulationError("operational space: the mass matrix is not positive definite");
   skeleton.calcCoriolis(m_b);
   skeleton.calcGravity(m_g);
+  // the skeleton's own passive elements (joint limits, springs, bushings) load it like
+  // gravity does: compensated with it (zero in a model without them)
+  skeleton.calcPassiveElementLoad(m_passive_load);
+  m_g += m_passive_load;
   solveMassMatrix(m_b, m_Ainv_b);
   solveMassMatrix(m_g, m_Ainv_g);
 

@@ -10,7 +10,10 @@
 ///   p      = J-bar^T g                        gravity (Eq 24)
 ///   N^T    = I - J^T J-bar^T                  null-space projector (Eq 27)
 /// so that Lambda xddot + mu + p = f (Eq 21) and Gamma = J^T f + N^T Gamma_o (Eq 26)
-/// gives xddot = a* for f = Lambda a* + mu + p whatever Gamma_o is.
+/// gives xddot = a* for f = Lambda a* + mu + p whatever Gamma_o is. g holds gravity and
+/// the load of the skeleton's passive force elements other than contact (joint limits,
+/// springs, bushings: Skeleton::calcPassiveElementLoad()), which act like gravity on the
+/// plant; contact is an interaction with the world and is not compensated.
 ///
 /// Priority levels k = 0, 1, ... (0 highest). With N_0 = I and, after level k,
 /// N_{k+1} = N_k - J-bar_{k|prec} J_{k|prec}, the null-space projector of all levels up
@@ -108,7 +111,7 @@ class OperationalSpace {
 
   const MatrixX& getMassMatrix() const { return m_A; }  ///< A (Eq 1).
   const VectorX& getCoriolis() const { return m_b; }    ///< b (Eq 1).
-  const VectorX& getGravity() const { return m_g; }     ///< g (Eq 1), gravity load.
+  const VectorX& getGravity() const { return m_g; }     ///< g (Eq 1): gravity and passive-element load.
   /// N^T of all levels together (nu x nu); Eq 27 for one level.
   const MatrixX& getNullspaceProjectorTranspose() const { return m_NT; }
   /// x = A^-1 v with the stored Cholesky factor.
@@ -130,7 +133,7 @@ class OperationalSpace {
   OperationalSpaceOptions m_options;
   std::vector<TaskLevel> m_levels;
   MatrixX m_A, m_N, m_NT;
-  VectorX m_b, m_g, m_Ainv_b, m_Ainv_g;
+  VectorX m_b, m_g, m_Ainv_b, m_Ainv_g, m_passive_load;
   Eigen::LLT<MatrixX> m_llt;
   mutable VectorX m_scratch_nu, m_scratch_nu2;
   std::vector<TaskKinematics> m_task_kin;  // one per task, all levels in order

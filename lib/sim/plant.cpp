@@ -373,7 +373,7 @@ OdeStatus MusculoskeletalPlant::project(double t, const ConstVectorRef& y, Vecto
   m_skeleton->setTime(t);
   m_skeleton->setState(m_q, m_u);
   try {
-    m_skeleton->project(std::max(tolerance * 1e-3, 1e-12));
+    m_skeleton->project(std::max(tolerance * m_projection_unit, 1e-14));
   } catch (const SimulationError& error) {
     if (m_nonfinite_cause.empty())
       m_nonfinite_cause = "at t = " + detail::formatNumber(t) + " s projecting onto the constraints failed: " + error.what();

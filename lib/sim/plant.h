@@ -134,6 +134,11 @@ class MusculoskeletalPlant : public OdeSystem {
   /// FmaxTendonStrain, Millard's or De Groote's strain at one normalised force).
   /// Multiply by the scalar atol.
   const VectorX& toleranceScale() const { return m_atol_scale; }
+  /// The absolute size (m, rad) of one unit of the integrator's weighted norm on q: its
+  /// absolute tolerance. project() turns CVODE's tolerance (in that norm) into Simbody's
+  /// constraint accuracy (absolute) with it, so that constraints hold to the integrator's
+  /// own accuracy. Default 1e-3 (an integrator whose tolerances are unknown).
+  void setProjectionUnit(double absolute_tolerance) { m_projection_unit = absolute_tolerance; }
   /// Right-hand sides evaluated inside calcJacobian() so far (the integrator does not see them).
   long jacobianRhsEvaluations() const { return m_jacobian_rhs_evaluations; }
 
@@ -161,6 +166,7 @@ class MusculoskeletalPlant : public OdeSystem {
   bool m_all_apply_force = true;
   VectorX m_applied_tendon_force;  // scratch: tendon forces times m_applies_force
   bool m_needs_projection = false;
+  double m_projection_unit = 1e-3;
   VectorX m_atol_scale;
 
   // inputs

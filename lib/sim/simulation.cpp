@@ -99,7 +99,8 @@ struct Simulation::Impl {
   std::vector<std::string> columns;
   // output column sources
   struct CoordinateColumn {
-    int q = -1, u = -1;
+    int q = -1, u = -1;  ///< state indices; q -1: a rotation of a ball or free joint
+    int coordinate = -1;
   };
   std::vector<CoordinateColumn> coordinate_columns;
   std::unique_ptr<ScenarioController> controller;
@@ -135,8 +136,10 @@ struct Simulation::Impl {
     if (o.coordinates)
       for (int c = 0; c < model.numCoordinates(); ++c) {
         const std::string& name = model.coordinateNames()[c];
-        CoordinateColumn cc{sk.coordinateQIndex(c), sk.coordinateUIndex(c)};
-        if (cc.q >= 0) columns.push_back(name + ".q");
+        // a ball or free joint's rotation has no q of its own (a quaternion): its .q column
+        // is that body-fixed X-Y-Z angle of the quaternion, OpenSim's coordinate value
+        CoordinateColumn cc{sk.coordinateQIndex(c), sk.coordinateUIndex(c), c};
+        columns.push_back(name + ".q");
         columns.push_back(name + ".u");
         coordinate_columns.push_back(cc);
       }
@@ -163,7 +166,7 @@ struct Simulation::Impl {
     const OutputSettings& o = scenario.output;
     if (o.coordinates)
       for (const CoordinateColumn& cc : coordinate_columns) {
-        if (cc.q >= 0) row.push_back(y[L.q_begin() + cc.q]);
+        row.push_back(cc.q >= 0 ? y[L.q_begin() + cc.q] : plant.skeleton().coordinateValue(cc.coordinate));
         row.push_back(y[L.u_begin() + cc.u]);
       }
     if (o.muscles) {
@@ -305,6 +308,7 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
     boundaries.erase(std::unique(boundaries.begin(), boundaries.end()), boundaries.end());
     on_boundary = [&im](double t, VectorX& y) { im.controller->update(t, y); };
   }
+  im.plant.setProjectionUnit(im.scenario.integrator.absolute_tolerance);
   CvodeIntegrator integrator(im.plant, im.settings());
   const std::vector<double> output_times =
       CvodeIntegrator::makeUniformTimes(s.start_time, s.end_time, s.output.rate);

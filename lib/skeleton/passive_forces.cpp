@@ -143,23 +143,23 @@ void Skeleton::Impl::addForceElements() {
   };
   for (const CoordinateLimitForce& c : f.coordinate_limits) {
     const CoordinateSlot& slot = slotOf(c.coordinate, c.source, "<coordinate_limit name=\"" + c.name + "\">");
-    SimTK::Force::Custom(forces, new CoordinateLimitImplementation(matter, slot.mobod, slot.mobilizer_q,
-                                                                    slot.mobilizer_u, c));
+    passive_elements.push_back(SimTK::Force::Custom(
+        forces, new CoordinateLimitImplementation(matter, slot.mobod, slot.mobilizer_q, slot.mobilizer_u, c)));
   }
   for (const CoordinateSpring& c : f.coordinate_springs) {
     const CoordinateSlot& slot = slotOf(c.coordinate, c.source, "<coordinate_spring name=\"" + c.name + "\">");
-    SimTK::Force::Custom(forces, new CoordinateSpringImplementation(matter, slot.mobod, slot.mobilizer_q,
-                                                                     slot.mobilizer_u, c));
+    passive_elements.push_back(SimTK::Force::Custom(
+        forces, new CoordinateSpringImplementation(matter, slot.mobod, slot.mobilizer_q, slot.mobilizer_u, c)));
   }
   for (const PointSpring& s : f.point_springs)
-    SimTK::Force::TwoPointLinearSpring(forces, mobod(s.body1), toSimTK(s.point1), mobod(s.body2),
-                                       toSimTK(s.point2), s.stiffness, s.rest_length);
+    passive_elements.push_back(SimTK::Force::TwoPointLinearSpring(
+        forces, mobod(s.body1), toSimTK(s.point1), mobod(s.body2), toSimTK(s.point2), s.stiffness, s.rest_length));
   for (const Bushing& b : f.bushings) {
     const Vec3 &ks = b.rotational_stiffness, &kt = b.translational_stiffness;
     const Vec3 &cs = b.rotational_damping, &ct = b.translational_damping;
-    SimTK::Force::LinearBushing(forces, mobod(b.body1), toTransform(b.frame1), mobod(b.body2),
-                                toTransform(b.frame2), SimTK::Vec6(ks[0], ks[1], ks[2], kt[0], kt[1], kt[2]),
-                                SimTK::Vec6(cs[0], cs[1], cs[2], ct[0], ct[1], ct[2]));
+    passive_elements.push_back(SimTK::Force::LinearBushing(
+        forces, mobod(b.body1), toTransform(b.frame1), mobod(b.body2), toTransform(b.frame2),
+        SimTK::Vec6(ks[0], ks[1], ks[2], kt[0], kt[1], kt[2]), SimTK::Vec6(cs[0], cs[1], cs[2], ct[0], ct[1], ct[2])));
   }
   if (f.contacts.empty()) return;
   // as OpenSim's Model: one GeneralContactSubsystem, a contact set and a HuntCrossleyForce

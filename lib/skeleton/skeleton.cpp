@@ -150,6 +150,30 @@ void Skeleton::calcGravity(VectorX& g) const {
   g = -g;
 }
 
+void Skeleton::calcPassiveElementLoad(VectorX& load) const {
+  const Impl& impl = *m_impl;
+  load.setZero(impl.num_u);
+  if (impl.passive_elements.empty()) return;
+  const SimTK::State& state = impl.realize(SimTK::Stage::Velocity);
+  // Force::calcForceContribution() zeroes its outputs first: one element at a time, summed
+  SimTK::Vector_<SimTK::SpatialVec>& body_total = impl.body_scratch;
+  body_total.setToZero();
+  SimTK::Vector& mobility_total = impl.mobility_scratch;
+  mobility_total.setToZero();
+  SimTK::Vector_<SimTK::SpatialVec> body_forces;
+  SimTK::Vector_<SimTK::Vec3> particle_forces;  // Simbody's particles: none in our systems
+  SimTK::Vector mobility_forces;
+  for (const SimTK::Force& force : impl.passive_elements) {
+    force.calcForceContribution(state, body_forces, particle_forces, mobility_forces);
+    body_total += body_forces;
+    mobility_total += mobility_forces;
+  }
+  impl.matter.multiplyBySystemJacobianTranspose(state, body_total, impl.u_scratch);
+  impl.u_scratch += mobility_total;
+  impl.copyU(impl.u_scratch, load);
+  load = -load;
+}
+
 void Skeleton::multiplyByMassMatrixInverse(const VectorX& v, VectorX& x) const {
   const Impl& impl = *m_impl;
   MYO_DEMAND(v.size() == impl.num_u, "multiplyByMassMatrixInverse: wrong v size");

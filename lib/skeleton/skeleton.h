@@ -165,6 +165,11 @@ class Skeleton {
   void calcCoriolis(VectorX& b) const;
   /// g(q): generalized gravity load.
   void calcGravity(VectorX& g) const;
+  /// The generalized load (minus the generalized force) of the model's passive force
+  /// elements other than contact at the current state: coordinate limits, coordinate and
+  /// point springs, bushings (model/force_elements.h). Zero without them. A controller adds
+  /// it to g to compensate what the skeleton itself pushes with.
+  void calcPassiveElementLoad(VectorX& load) const;
   /// x = A^-1 v by Simbody's O(n) operator (no explicit matrix).
   void multiplyByMassMatrixInverse(const VectorX& v, VectorX& x) const;
   /// Forward dynamics: u_dot under applied generalized forces tau (size nu) and point

@@ -635,13 +635,11 @@ TEST_CASE("the shared models' actuators convert with OpenSim's parameters") {
     CHECK(actuatorNamed(d, "Torq2").coordinate == "q2");
     CHECK(actuatorNamed(d, "Torq2").optimal_force == 1);
   }
-  {  // subject01_metabolics_path_actuator: only its probe is left out (a colleague's part)
+  {  // subject01_metabolics_path_actuator: strictly, with its probe
     ConversionReport report;
-    ConvertOptions lenient;
-    lenient.lenient = true;
-    const ModelData d = convertOsim(opensimModel("Gait10dof18musc/subject01_metabolics_path_actuator.osim"), lenient, &report);
-    REQUIRE(report.warnings.size() == 1);
-    CHECK_THAT(report.warnings[0], Contains("Umberger2010MuscleMetabolicsProbe"));
+    const ModelData d = convertOsim(opensimModel("Gait10dof18musc/subject01_metabolics_path_actuator.osim"), {}, &report);
+    CHECK(report.warnings.empty());
+    CHECK(d.probes.size() == 1);
     const Actuator& a = actuatorNamed(d, "PlantarFlexAssist");
     CHECK(a.kind == ActuatorKind::Path);
     CHECK(a.optimal_force == 10);
@@ -652,10 +650,8 @@ TEST_CASE("the shared models' actuators convert with OpenSim's parameters") {
   }
   {  // subject01_metabolics_path_spring: the spring with its conditional point
     ConversionReport report;
-    ConvertOptions lenient;
-    lenient.lenient = true;
-    const ModelData d = convertOsim(opensimModel("Gait10dof18musc/subject01_metabolics_path_spring.osim"), lenient, &report);
-    REQUIRE(report.warnings.size() == 1);
+    const ModelData d = convertOsim(opensimModel("Gait10dof18musc/subject01_metabolics_path_spring.osim"), {}, &report);
+    CHECK(report.warnings.empty());
     const Actuator& a = actuatorNamed(d, "BiarticularSpringDamper");
     CHECK(a.kind == ActuatorKind::PathSpring);
     CHECK(a.resting_length == 0.4);

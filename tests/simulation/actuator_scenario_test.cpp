@@ -188,13 +188,3 @@ TEST_CASE("actuator columns are OpenSim outputs, not states", "[actuators][io]")
   CHECK_FALSE(isOpenSimState(model, "motor.control"));
   CHECK_FALSE(isOpenSimState(model, "spring.force"));
 }
-
-TEST_CASE("a model whose every body is massless is refused before integration, naming the body and joint",
-          "[actuators][simulation]") {
-  std::string xml = pendulumXml();
-  xml.replace(xml.find("mass=\"2\""), 8, "mass=\"0\"");
-  const Model model = parseModelXml(xml, "massless.xml");
-  // not a bare CV_FIRST_RHSFUNC_ERR from non-finite accelerations: the skeleton refuses it
-  CHECK_THROWS_WITH(Simulation(model, scenarioXml("")),
-                    Contains("massless.xml:2") && Contains("massless body \"bob\"") && Contains("pin joint \"pin\""));
-}

@@ -8,8 +8,8 @@
 namespace myospace {
 
 TaskController::TaskController(Skeleton& skeleton, TaskControllerOptions options,
-                               MuscleActuation* muscles)
-    : m_skeleton(skeleton), m_options(std::move(options)), m_muscles(muscles) {
+                               MuscleActuation* muscles, ReserveActuation* reserves)
+    : m_skeleton(skeleton), m_options(std::move(options)), m_muscles(muscles), m_reserves(reserves) {
   if (m_options.mode == ActuationMode::Muscles && m_muscles == nullptr)
     throw InputError("task controller: muscle actuation needs a muscle model");
   if (!(m_options.gradient_step > 0))
@@ -27,6 +27,24 @@ TaskController::TaskController(Skeleton& skeleton, TaskControllerOptions options
       if (!(m_options.effort_weights(i) > 0) || !std::isfinite(m_options.effort_weights(i)))
         throw InputError("task controller: effort weight " + std::to_string(i) + " = " +
                          detail::formatNumber(m_options.effort_weights(i)) + "; must be > 0");
+  }
+  if (m_reserves != nullptr) {
+    if (m_options.mode != ActuationMode::Muscles)
+      throw InputError("task controller: reserve actuators go with muscle actuation");
+    const int m = m_reserves->getNumActuators();
+    const VectorX &lower = m_reserves->getMinimumControls(), &upper = m_reserves->getMaximumControls(),
+                  &weights = m_reserves->getWeights();
+    MYO_DEMAND(lower.size() == m && upper.size() == m && weights.size() == m,
+               "ReserveActuation returned bounds or weights of the wrong size");
+    for (int j = 0; j < m; ++j) {
+      if (!std::isfinite(lower[j]) || !std::isfinite(upper[j]) || !(lower[j] <= upper[j]))
+        throw InputError("task controller: reserve actuator " + std::to_string(j) + " has control bounds [" +
+                         detail::formatNumber(lower[j]) + ", " + detail::formatNumber(upper[j]) +
+                         "]; they must be finite with min <= max");
+      if (!(weights[j] > 0) || !std::isfinite(weights[j]))
+        throw InputError("task controller: reserve actuator " + std::to_string(j) + " effort weight = " +
+                         detail::formatNumber(weights[j]) + "; must be > 0");
+    }
   }
 }
 
@@ -63,12 +81,25 @@ void TaskController::finalize() {
     m_output.desired_task_accelerations[k].setZero(m_stack.getLevelDimension(k));
   m_gradient.setZero(nu);
   if (m_options.mode == ActuationMode::Muscles) {
+    // the unknowns: the r activations, then the m reserve controls
     const int r = m_muscles->getNumMuscles();
-    m_activation_solver = std::make_unique<ActivationSolver>(nu, r, m_options.activation_solver);
-    m_lower = m_muscles->getMinimumActivations();
-    m_upper = VectorX::Ones(r);
-    m_weights = m_options.effort_weights;
+    const int m = m_reserves != nullptr ? m_reserves->getNumActuators() : 0;
+    m_activation_solver = std::make_unique<ActivationSolver>(nu, r + m, m_options.activation_solver);
+    m_lower.resize(r + m);
+    m_upper.resize(r + m);
+    m_weights.resize(r + m);
+    m_lower.head(r) = m_muscles->getMinimumActivations();
+    m_upper.head(r).setOnes();
+    m_weights.head(r) = m_options.effort_weights;
+    if (m > 0) {
+      m_lower.tail(m) = m_reserves->getMinimumControls();
+      m_upper.tail(m) = m_reserves->getMaximumControls();
+      m_weights.tail(m) = m_reserves->getWeights();
+    }
+    m_K_all.setZero(nu, r + m);
+    m_solution.setZero(r + m);
     m_output.activations.setZero(r);
+    m_output.reserve_controls.setZero(m);
   }
 }
 
@@ -115,9 +146,24 @@ const ControlOutput& TaskController::compute(double t) {
                  m_K_passive.size() == m_skeleton.nu(),
              "MuscleActuation returned gains of the wrong size");
   m_target = m_output.torque - m_K_passive;
-  m_output.activation_report = m_activation_solver->solve(m_K, m_target, m_weights, m_lower,
-                                                          m_upper, m_output.activations);
-  m_output.achieved_torque = m_K_passive + m_K * m_output.activations;
+  const int r = m_muscles->getNumMuscles();
+  const int m = static_cast<int>(m_output.reserve_controls.size());
+  if (m == 0) {
+    m_output.activation_report = m_activation_solver->solve(m_K, m_target, m_weights, m_lower,
+                                                            m_upper, m_output.activations);
+    m_output.achieved_torque = m_K_passive + m_K * m_output.activations;
+  } else {
+    // Gamma = Gamma_P + [K_Gamma G] [a; c]
+    m_reserves->calcControlGains(m_skeleton, m_G);
+    MYO_DEMAND(m_G.rows() == m_skeleton.nu() && m_G.cols() == m, "ReserveActuation returned gains of the wrong size");
+    m_K_all.leftCols(r) = m_K;
+    m_K_all.rightCols(m) = m_G;
+    m_output.activation_report =
+        m_activation_solver->solve(m_K_all, m_target, m_weights, m_lower, m_upper, m_solution);
+    m_output.activations = m_solution.head(r);
+    m_output.reserve_controls = m_solution.tail(m);
+    m_output.achieved_torque = m_K_passive + m_K_all * m_solution;
+  }
   m_output.torque_shortfall = m_output.activation_report.shortfall;
   return m_output;
 }

@@ -10,7 +10,9 @@
 /// and then, in muscle mode, the activations that realise Gamma with the stiff-tendon
 /// model Gamma = Gamma_P + K_Gamma a (Eq 16), by the lexicographic bounded least-squares /
 /// minimum-effort solve of activation_solver.h; the torque the muscles fall short by is
-/// reported. In ideal-torque mode Gamma is the output.
+/// reported. Reserve actuators (ReserveActuation), when given, join the muscles in that
+/// solve: Gamma = Gamma_P + K_Gamma a + G c, with the effort sum w_i a_i^2 + sum w_j c_j^2.
+/// In ideal-torque mode Gamma is the output.
 ///
 /// The optional posture gravity compensation adds g to Gamma_p, so that the projected
 /// sum J^T p + N^T g is the whole of g (the paper's Eq 39 has no such term: without it
@@ -57,7 +59,8 @@ struct ControlOutput {
   std::vector<VectorX> desired_task_accelerations;  ///< f* per level.
   std::vector<VectorX> task_forces;                 ///< f per level (Eq 37).
   VectorX activations;      ///< desired activations (r; muscle mode).
-  VectorX achieved_torque;  ///< Gamma_P + K_Gamma a (muscle mode), else = torque.
+  VectorX reserve_controls; ///< controls of the reserve actuators (m; muscle mode).
+  VectorX achieved_torque;  ///< Gamma_P + K_Gamma a + G c (muscle mode), else = torque.
   double torque_shortfall = 0;  ///< |achieved_torque - torque|, N m.
   bool task_singular = false;   ///< some level is rank deficient (operational_space.h).
   ActivationSolverReport activation_report;  ///< muscle mode.
@@ -70,9 +73,12 @@ class TaskController {
  public:
   /// @param skeleton kept by reference (must outlive the controller).
   /// @param muscles required in muscle mode (kept by reference), else may be null.
-  /// @throws InputError if muscle mode has no muscles or bad effort weights.
+  /// @param reserves optional reserve actuators used beside the muscles in muscle mode
+  ///   (kept by reference).
+  /// @throws InputError if muscle mode has no muscles, bad effort weights or bad reserve
+  ///   bounds or weights.
   TaskController(Skeleton& skeleton, TaskControllerOptions options,
-                 MuscleActuation* muscles = nullptr);
+                 MuscleActuation* muscles = nullptr, ReserveActuation* reserves = nullptr);
 
   /// Adds a task with its servo at a priority level (0 highest). Before the first
   /// compute() only. @throws InputError for mismatched gains or trajectory.
@@ -97,6 +103,7 @@ class TaskController {
   Skeleton& m_skeleton;
   TaskControllerOptions m_options;
   MuscleActuation* m_muscles;
+  ReserveActuation* m_reserves;
   TaskStack m_stack;
   std::vector<TaskServo> m_servos;
   std::vector<std::pair<int, int>> m_servo_slot;  // per servo: level index, row offset
@@ -105,8 +112,8 @@ class TaskController {
   std::unique_ptr<OperationalSpace> m_operational_space;
   std::unique_ptr<ActivationSolver> m_activation_solver;
   ControlOutput m_output;
-  VectorX m_q, m_u, m_gradient, m_posture, m_K_passive, m_target, m_lower, m_upper, m_weights;
-  MatrixX m_K;
+  VectorX m_q, m_u, m_gradient, m_posture, m_K_passive, m_target, m_lower, m_upper, m_weights, m_solution;
+  MatrixX m_K, m_G, m_K_all;
 };
 
 }  // namespace myospace

@@ -35,6 +35,24 @@ class MuscleActuation {
                                    VectorX& passive_torques) = 0;
 };
 
+/// Actuators other than muscles that the controller may use beside them (reserve
+/// actuators, as in OpenSim's CMC): each adds G_j c_j to the generalized forces, linear in
+/// its control c_j within [c_min, c_max], at an effort w_j c_j^2 in the same minimum-effort
+/// solve as the muscles' w_i a_i^2 (activation_solver.h). An interface, so the controller
+/// does not depend on how the plant computes the actuators' forces.
+class ReserveActuation {
+ public:
+  virtual ~ReserveActuation() = default;
+  /// m, the number of reserve actuators.
+  virtual int getNumActuators() const = 0;
+  /// c_min and c_max per actuator (finite, c_min <= c_max), and the effort weights w > 0.
+  virtual const VectorX& getMinimumControls() const = 0;
+  virtual const VectorX& getMaximumControls() const = 0;
+  virtual const VectorX& getWeights() const = 0;
+  /// G (nu x m, N m or N per unit control) at the skeleton's working state.
+  virtual void calcControlGains(const Skeleton& skeleton, MatrixX& control_gain) = 0;
+};
+
 /// The model's muscles with the stiff-tendon model (Eq 11-17): paths from lib/skeleton
 /// (l, l_dot, L), forces from lib/muscle (K_f = f_S cos alpha, f_P), for every muscle
 /// whatever its own tendon model (the controller's internal model, as in the paper).

@@ -267,7 +267,7 @@ void readController(const xml::Element& e, Scenario& scenario) {
   if (c.rate == 0 && c.actuation == ControllerSpec::Actuation::Muscles)
     e.fail("rate = 0 (continuous control) needs actuation=\"torques\"; muscles are driven at a control rate");
   bool have_posture = false;
-  for (const xml::Element& child : e.children({"task", "posture", "effort_weight"})) {
+  for (const xml::Element& child : e.children({"task", "posture", "effort_weight", "reserve"})) {
     const std::string tag = child.tag();
     if (tag == "task") {
       readTask(child, c);
@@ -301,6 +301,18 @@ void readController(const xml::Element& e, Scenario& scenario) {
           w.fail("coordinate = \"" + coordinate + "\" already has a weight");
         c.posture.weight_sources[coordinate] = w.where();
       }
+    } else if (tag == "reserve") {
+      child.allowAttributes({"actuator", "weight"});
+      if (c.actuation != ControllerSpec::Actuation::Muscles)
+        child.fail("reserve actuators go with actuation=\"muscles\" (in torque mode the joint torques are applied directly)");
+      ReserveSpec reserve;
+      reserve.actuator = child.requireString("actuator");
+      reserve.weight = child.number("weight", reserve.weight);
+      reserve.source = child.where();
+      if (!(reserve.weight > 0)) child.fail("weight = " + detail::formatNumber(reserve.weight) + "; must be > 0");
+      for (const ReserveSpec& other : c.reserves)
+        if (other.actuator == reserve.actuator) child.fail("actuator = \"" + reserve.actuator + "\" is already a reserve");
+      c.reserves.push_back(reserve);
     } else {
       child.allowAttributes({"muscle", "value"});
       const double value = child.requireNumber("value");

@@ -135,6 +135,16 @@ struct PostureSpec {
 };
 
 /// The task-level controller (paper Fig 6). Empty `tasks` and enabled == false: feed-forward.
+/// An actuator of the model (model/actuator.h) the controller uses beside the muscles: a
+/// reserve actuator, as in OpenSim's CMC. Its control is an unknown of the activation solve
+/// with effort weight w (w c^2 beside the muscles' w_i a_i^2) within its min_control,
+/// max_control (finite).
+struct ReserveSpec {
+  std::string actuator;
+  double weight = 1;
+  SourceLocation source;
+};
+
 struct ControllerSpec {
   bool enabled = false;
   enum class Actuation { Muscles, Torques } actuation = Actuation::Muscles;
@@ -145,6 +155,7 @@ struct ControllerSpec {
   PostureSpec posture;
   /// Effort weights w_i of the activation solve (sum w_i a_i^2), by muscle; default 1.
   std::map<std::string, double> effort_weights;
+  std::vector<ReserveSpec> reserves;  ///< muscle actuation only
   SourceLocation source;
 };
 

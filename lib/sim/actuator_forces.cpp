@@ -65,6 +65,7 @@ void ActuatorForces::addGeneralizedForces(double t, bool positions_changed, Vect
     m_control_function(t, m_controls);
   else
     m_controls = m_held;
+  for (size_t k = 0; k < m_override_index.size(); ++k) m_controls[m_override_index[k]] = m_override_value[k];
   if (m_paths) {
     if (positions_changed)
       m_paths->update();
@@ -85,42 +86,73 @@ void ActuatorForces::addGeneralizedForces(double t, bool positions_changed, Vect
     if (!a.applies_force) force = 0;
     m_forces[i] = force;
     if (m_path_row[i] >= 0) m_tension[m_path_row[i]] = force;
-    if (force == 0) continue;
-    switch (a.kind) {
-      case ActuatorKind::Coordinate:
-        tau[m_u_index[i]] += force;
-        break;
-      case ActuatorKind::Torque: {
-        Vec3 torque = force * a.axis.normalized();
-        if (!a.torque_is_global && m_body_a[i] > 0) torque = m_skeleton.bodyPose(m_body_a[i]).R_GB * torque;
-        for (int side = 0; side < 2; ++side) {
-          const int body = side == 0 ? m_body_a[i] : m_body_b[i];
-          if (body <= 0) continue;  // ground, or no body_b
-          m_skeleton.calcBodyAngularJacobian(body, m_jacobian);
-          tau.noalias() += (side == 0 ? 1.0 : -1.0) * (m_jacobian.transpose() * torque);
-        }
-        break;
-      }
-      case ActuatorKind::Point: {
-        const int body = m_body_a[i];
-        if (body <= 0) break;  // on ground: no effect on the system
-        const BodyPose pose = m_skeleton.bodyPose(body);
-        Vec3 direction = a.direction.normalized();
-        if (!a.force_is_global) direction = pose.R_GB * direction;
-        // a ground point: the body point that is there now (OpenSim's point_is_global)
-        const Vec3 point = a.point_is_global ? Vec3(pose.R_GB.transpose() * (a.point - pose.p_GB)) : a.point;
-        m_skeleton.calcStationJacobian(body, point, m_jacobian);
-        tau.noalias() += m_jacobian.transpose() * (force * direction);
-        break;
-      }
-      case ActuatorKind::Path:
-      case ActuatorKind::PathSpring:
-        break;  // all paths at once below
-    }
+    if (force != 0) addNonPathForce(i, force, tau);
   }
   if (m_paths) {
     // -L^T tension, as a muscle's tendon force (Eq 3)
     tau.noalias() -= m_paths->getMuscleJacobian().transpose() * m_tension;
+  }
+}
+
+void ActuatorForces::addNonPathForce(int i, double force, VectorX& tau) {
+  const Actuator& a = m_model.actuators()[i];
+  switch (a.kind) {
+    case ActuatorKind::Coordinate:
+      tau[m_u_index[i]] += force;
+      break;
+    case ActuatorKind::Torque: {
+      Vec3 torque = force * a.axis.normalized();
+      if (!a.torque_is_global && m_body_a[i] > 0) torque = m_skeleton.bodyPose(m_body_a[i]).R_GB * torque;
+      for (int side = 0; side < 2; ++side) {
+        const int body = side == 0 ? m_body_a[i] : m_body_b[i];
+        if (body <= 0) continue;  // ground, or no body_b
+        m_skeleton.calcBodyAngularJacobian(body, m_jacobian);
+        tau.noalias() += (side == 0 ? 1.0 : -1.0) * (m_jacobian.transpose() * torque);
+      }
+      break;
+    }
+    case ActuatorKind::Point: {
+      const int body = m_body_a[i];
+      if (body <= 0) break;  // on ground: no effect on the system
+      const BodyPose pose = m_skeleton.bodyPose(body);
+      Vec3 direction = a.direction.normalized();
+      if (!a.force_is_global) direction = pose.R_GB * direction;
+      // a ground point: the body point that is there now (OpenSim's point_is_global)
+      const Vec3 point = a.point_is_global ? Vec3(pose.R_GB.transpose() * (a.point - pose.p_GB)) : a.point;
+      m_skeleton.calcStationJacobian(body, point, m_jacobian);
+      tau.noalias() += m_jacobian.transpose() * (force * direction);
+      break;
+    }
+    case ActuatorKind::Path:
+    case ActuatorKind::PathSpring:
+      break;  // paths: -L^T tension, by the caller
+  }
+}
+
+void ActuatorForces::setControlOverrides(const std::vector<int>& actuators, const VectorX& controls) {
+  MYO_DEMAND(static_cast<int>(actuators.size()) == controls.size(), "one control per overridden actuator");
+  m_override_index = actuators;
+  m_override_value.assign(controls.data(), controls.data() + controls.size());
+}
+
+void ActuatorForces::calcControlGains(const std::vector<int>& actuators, MatrixX& gains) {
+  const int nu = m_skeleton.nu();
+  gains.setZero(nu, static_cast<Eigen::Index>(actuators.size()));
+  if (m_paths) m_paths->update();
+  for (size_t k = 0; k < actuators.size(); ++k) {
+    const int i = actuators[k];
+    const Actuator& a = m_model.actuators()[i];
+    MYO_DEMAND(actuatorHasControl(a.kind), "calcControlGains: a path spring takes no control");
+    if (!a.applies_force) continue;
+    auto column = gains.col(static_cast<Eigen::Index>(k));
+    if (a.kind == ActuatorKind::Path) {
+      // -L^T per unit tension, times optimal_force per unit control
+      column = -a.optimal_force * m_paths->getMuscleJacobian().row(m_path_row[i]).transpose();
+    } else {
+      m_scratch_tau.setZero(nu);
+      addNonPathForce(i, a.optimal_force, m_scratch_tau);
+      column = m_scratch_tau;
+    }
   }
 }
 

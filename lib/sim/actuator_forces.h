@@ -44,6 +44,16 @@ class ActuatorForces {
   /// Holds these controls (size size()) until changed (replaces any function).
   void setHeldControls(const VectorX& controls);
 
+  /// Controls that replace, for these actuators (indices into Model::actuators()), what the
+  /// control function or the held controls give: the controller's reserve actuators.
+  void setControlOverrides(const std::vector<int>& actuators, const VectorX& controls);
+  /// The generalized force per unit control (N m or N) of each listed actuator at the
+  /// Skeleton's working state, one column each (nu x actuators.size()): coordinate e_u
+  /// optimal_force, torque and point J^T of the unit torque or force times optimal_force,
+  /// path -L^T optimal_force (the paths are updated). 0 for applies_force = false. Path
+  /// springs take no control (MYO_DEMAND).
+  void calcControlGains(const std::vector<int>& actuators, MatrixX& gains);
+
   /// The actuators' forces at time t and the Skeleton's working state, their generalized
   /// forces added into `tau` (size nu). `positions_changed` false: only u changed since the
   /// last call (path geometry is kept, speeds recomputed). Allocates nothing.
@@ -68,7 +78,11 @@ class ActuatorForces {
   std::vector<int> m_path_row;            // per actuator: row in m_paths, or -1
   std::vector<int> m_u_index;             // coordinate actuators: their u
   std::vector<int> m_body_a, m_body_b;    // torque / point actuators' bodies (-1: none)
+  void addNonPathForce(int actuator, double force, VectorX& tau);
+
   ControlFunction m_control_function;
+  std::vector<int> m_override_index;
+  std::vector<double> m_override_value;
   VectorX m_held, m_controls, m_forces, m_tension, m_path_tau, m_scratch_tau;
   MatrixX m_jacobian;
   std::vector<PointForce> m_point_force;

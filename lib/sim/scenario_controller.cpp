@@ -133,6 +133,52 @@ class IncrementalActuation : public MuscleActuation {
   StiffTendonActuation& m_stiff;
 };
 
+// The scenario's reserve actuators (<reserve>): the plant's actuators, their gains at the
+// skeleton's working state (ActuatorForces::calcControlGains), their bounds and weights.
+class PlantReserves : public ReserveActuation {
+ public:
+  PlantReserves(MusculoskeletalPlant& plant, const std::vector<ReserveSpec>& reserves) : m_plant(plant) {
+    const Model& model = plant.model();
+    const int m = static_cast<int>(reserves.size());
+    m_lower.resize(m);
+    m_upper.resize(m);
+    m_weights.resize(m);
+    for (int j = 0; j < m; ++j) {
+      const ReserveSpec& r = reserves[j];
+      const std::string element = "<reserve actuator=\"" + r.actuator + "\">";
+      int index = -1;
+      for (size_t i = 0; i < model.actuators().size(); ++i)
+        if (model.actuators()[i].name == r.actuator) index = static_cast<int>(i);
+      if (index < 0) throw InputError(r.source, element, "actuator = \"" + r.actuator + "\" is not an actuator of the model");
+      const Actuator& a = model.actuators()[index];
+      if (!actuatorHasControl(a.kind))
+        throw InputError(r.source, element, "actuator \"" + r.actuator + "\" is a path spring: it takes no control");
+      if (!a.applies_force)
+        throw InputError(r.source, element, "actuator \"" + r.actuator + "\" has applies_force = false: it produces no force");
+      if (!std::isfinite(a.min_control) || !std::isfinite(a.max_control))
+        throw InputError(r.source, element,
+                         "actuator \"" + r.actuator + "\" has control bounds [" + detail::formatNumber(a.min_control) + ", " +
+                             detail::formatNumber(a.max_control) +
+                             "]; a reserve needs finite min_control and max_control in the model (its largest effort)");
+      m_index.push_back(index);
+      m_lower[j] = a.min_control;
+      m_upper[j] = a.max_control;
+      m_weights[j] = r.weight;
+    }
+  }
+  int getNumActuators() const override { return static_cast<int>(m_index.size()); }
+  const VectorX& getMinimumControls() const override { return m_lower; }
+  const VectorX& getMaximumControls() const override { return m_upper; }
+  const VectorX& getWeights() const override { return m_weights; }
+  void calcControlGains(const Skeleton&, MatrixX& gains) override { m_plant.actuators().calcControlGains(m_index, gains); }
+  const std::vector<int>& indices() const { return m_index; }
+
+ private:
+  MusculoskeletalPlant& m_plant;
+  std::vector<int> m_index;
+  VectorX m_lower, m_upper, m_weights;
+};
+
 }  // namespace
 
 struct ScenarioController::Impl {
@@ -140,6 +186,7 @@ struct ScenarioController::Impl {
   ControllerSpec spec;
   std::unique_ptr<StiffTendonActuation> actuation;  // posture potentials (the paper's model)
   std::unique_ptr<IncrementalActuation> realisation; // torques to activations
+  std::unique_ptr<PlantReserves> reserves;           // actuators beside the muscles (may be null)
   std::unique_ptr<TaskController> controller;
   std::vector<std::shared_ptr<const Task>> tasks;
   std::vector<std::shared_ptr<const TaskTrajectory>> trajectories;
@@ -234,7 +281,9 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
     }
   }
   if (muscles) im.realisation = std::make_unique<IncrementalActuation>(plant, *im.actuation);
-  im.controller = std::make_unique<TaskController>(skeleton, options, muscles ? im.realisation.get() : nullptr);
+  if (muscles && !spec.reserves.empty()) im.reserves = std::make_unique<PlantReserves>(plant, spec.reserves);
+  im.controller = std::make_unique<TaskController>(skeleton, options, muscles ? im.realisation.get() : nullptr,
+                                                   im.reserves.get());
 
   for (const TaskSpec& t : spec.tasks) {
     const std::shared_ptr<const Task> task = im.makeTask(t);
@@ -283,6 +332,7 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
   m_columns.push_back("control.torque_shortfall");
   if (muscles)
     for (const Muscle& mu : model.muscles()) m_columns.push_back(mu.name + ".desired_activation");
+  for (const ReserveSpec& r : spec.reserves) m_columns.push_back(r.actuator + ".desired_control");
   for (const Muscle& mu : model.muscles()) im.activation_models.push_back(ActivationModel::of(mu.parameters));
   im.excitation = VectorX::Zero(static_cast<Eigen::Index>(model.muscles().size()));
   im.period = spec.rate > 0 ? 1.0 / spec.rate : 0.0;
@@ -324,6 +374,8 @@ void ScenarioController::update(double t, const VectorX& y) {
   VectorX current = im.activation.cwiseMax(0.0).cwiseMin(1.0);
   calcExcitations(im.activation_models, current, desired, im.period, im.excitation);
   im.plant.setHeldExcitations(im.excitation);
+  // reserve actuators act at once (no activation dynamics), held until the next update
+  if (im.reserves) im.plant.actuators().setControlOverrides(im.reserves->indices(), out.reserve_controls);
 }
 
 void ScenarioController::appendOutputs(double t, const VectorX& y, std::vector<double>& out) {
@@ -345,6 +397,7 @@ void ScenarioController::appendOutputs(double t, const VectorX& y, std::vector<d
   out.push_back(control.torque_shortfall);
   if (im.spec.actuation == ControllerSpec::Actuation::Muscles)
     for (int i = 0; i < control.activations.size(); ++i) out.push_back(control.activations[i]);
+  for (int j = 0; j < control.reserve_controls.size(); ++j) out.push_back(control.reserve_controls[j]);
 }
 
 }  // namespace myospace

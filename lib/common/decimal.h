@@ -13,6 +13,13 @@
 
 namespace myospace {
 
+/// The largest magnitude any number of the input formats may have (SI units): 1e12. No
+/// physical quantity of a musculoskeletal model or scenario comes near it (a contact
+/// stiffness is ~1e8 N/m^2, a tendon's ~1e9 Pa), and below it products of a few inputs
+/// stay far from overflow (1e12^3 = 1e36), so an absurd value such as 1e308 is refused
+/// where it is read instead of turning into inf or NaN in a run.
+constexpr double kMaxInputMagnitude = 1e12;
+
 /// Whether [begin, end) is one decimal number in the syntax above.
 inline bool isDecimalNumberText(const char* begin, const char* end) {
   const char* p = begin;

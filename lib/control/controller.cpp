@@ -146,6 +146,14 @@ const ControlOutput& TaskController::compute(double t) {
                  m_K_passive.size() == m_skeleton.nu(),
              "MuscleActuation returned gains of the wrong size");
   m_target = m_output.torque - m_K_passive;
+  // a non-finite torque (the state or the gains out of every range) is a numerical
+  // failure of the run, not of the activation solver's preconditions
+  for (int i = 0; i < m_target.size(); ++i)
+    if (!std::isfinite(m_target[i]) || !m_K.row(i).allFinite())
+      throw SimulationError("controller at t = " + detail::formatNumber(t) + " s: the torque to realise on dof " +
+                            std::to_string(i) + " is " + detail::formatNumber(m_output.torque[i]) +
+                            " with muscle torque " + detail::formatNumber(m_K_passive[i]) +
+                            (m_K.row(i).allFinite() ? std::string() : " and non-finite muscle gains"));
   const int r = m_muscles->getNumMuscles();
   const int m = static_cast<int>(m_output.reserve_controls.size());
   if (m == 0) {

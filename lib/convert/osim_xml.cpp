@@ -105,6 +105,8 @@ std::vector<double> OsimNode::ownNumbers(int count) const {
     const bool separated = end != p && (*end == '\0' || *end == ' ' || *end == '\t' || *end == '\r' || *end == '\n');
     if (!separated || !isDecimalNumberText(p, end)) fail("\"" + s + "\" is not a list of decimal numbers");
     if (!std::isfinite(v)) fail("\"" + s + "\" holds a non-finite number");
+    if (std::fabs(v) > kMaxInputMagnitude)
+      fail("\"" + s + "\" holds " + std::string(p, static_cast<const char*>(end)) + ": implausible (|value| > 1e12; no quantity of a model is that large in SI units)");
     values.push_back(v);
     p = end;
   }

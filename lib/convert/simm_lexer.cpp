@@ -3,6 +3,8 @@
 
 #include "convert/simm_lexer.h"
 
+#include "common/decimal.h"
+
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -117,6 +119,8 @@ double parseSimmNumber(const std::string& text, const SourceLocation& where, con
     }
     throw InputError(where, element, what + " = \"" + text + "\" is not a number");
   }
+  if (std::fabs(value) > kMaxInputMagnitude)
+    throw InputError(where, element, what + " = " + text + ": implausible (|value| > 1e12; no quantity of a model is that large)");
   return value;
 }
 

@@ -81,6 +81,9 @@ Table readTable(const std::string& path) {
       if (!parseDecimal(cells[c], v))
         throw InputError(where + "column \"" + table.columns[c] + "\" = \"" + cells[c] +
                          "\" is not a finite number");
+      if (std::fabs(v) > kMaxInputMagnitude)
+        throw InputError(where + "column \"" + table.columns[c] + "\" = " + cells[c] +
+                         ": implausible (|value| > 1e12; no quantity of a table is that large in SI units)");
       table.data[c].push_back(v);
     }
   }

@@ -104,6 +104,9 @@ std::vector<double> Element::requireNumbers(const char* attribute, int count) co
       fail(std::string(attribute) + shown + " = \"" + tokens[i] + "\" is not a number");
     if (!std::isfinite(values[i]))
       fail(std::string(attribute) + shown + " = " + tokens[i] + ": must be finite");
+    if (std::fabs(values[i]) > kMaxInputMagnitude)
+      fail(std::string(attribute) + shown + " = " + tokens[i] + ": implausible (|value| > 1e12; no quantity of "
+           "the format is that large in SI units)");
   }
   return values;
 }

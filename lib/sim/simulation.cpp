@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <set>
 
 #include "sim/cvode_integrator.h"
@@ -32,7 +33,72 @@ std::string element(const char* tag, const char* attribute, const std::string& v
 }
 
 // every name the scenario uses must exist in the model
+// A run never writes a non-finite value: the first one ends it, named.
+// `diagnose` names the cause (the plant's first non-finite value).
+void requireFiniteRow(const std::vector<std::string>& columns, double t, const std::vector<double>& row,
+                      const std::function<std::string()>& diagnose) {
+  for (size_t i = 0; i < row.size(); ++i)
+    if (!std::isfinite(row[i])) {
+      const std::string cause = diagnose();
+      throw SimulationError("at t = " + detail::formatNumber(t) + " s the output " +
+                            (i < columns.size() ? "\"" + columns[i] + "\"" : "column " + std::to_string(i)) + " = " +
+                            detail::formatNumber(row[i]) + " is not finite (the run stops before writing it)" +
+                            (cause.empty() ? std::string() : ": " + cause));
+    }
+}
+
+// Plausibility ranges of the scenario's numbers (docs/scenario-format.md): what no
+// simulation of a body needs and what would exhaust memory or time before a row is written.
+constexpr double kMaxDuration = 1e6;           // s (11.6 days of simulated time)
+constexpr double kMaxOutputRows = 1e7;         // rows of one run (rate x duration + 1)
+constexpr double kMaxControlUpdates = 1e8;     // controller updates of one run
+constexpr double kMinControlRate = 1;          // Hz: activation time constants are 10-40 ms
+constexpr double kMaxControlRate = 1e6;        // Hz
+constexpr double kMinRelativeTolerance = 1e-14;  // below it: under double rounding
+constexpr double kMaxTaskStiffness = 1e8;      // K_x, 1/s^2 (a 1.6 kHz servo)
+constexpr double kMaxTaskDamping = 1e5;        // K_v, 1/s
+constexpr double kMaxPostureGain = 1e6;        // K_p, K_d
+
+void checkScenarioRanges(const Scenario& s) {
+  auto fail = [&](const SourceLocation& where, const std::string& element, const std::string& what) {
+    throw InputError(where, element, what);
+  };
+  const double duration = s.end_time - s.start_time;
+  if (!(duration > 0) || duration > kMaxDuration)
+    fail(s.source, "<time>", "end - start = " + detail::formatNumber(duration) + " s; must be in (0, 1e6] s");
+  const IntegratorSettings& in = s.integrator;
+  if (!(in.relative_tolerance >= kMinRelativeTolerance) || !(in.relative_tolerance <= 1))
+    fail(s.source, "<integrator>", "relative_tolerance = " + detail::formatNumber(in.relative_tolerance) +
+                                       "; must be in [1e-14, 1] (below 1e-14 is under double rounding)");
+  if (!(in.absolute_tolerance > 0))
+    fail(s.source, "<integrator>", "absolute_tolerance = " + detail::formatNumber(in.absolute_tolerance) + "; must be > 0");
+  if (!(s.output.rate > 0) || duration * s.output.rate + 1 > kMaxOutputRows)
+    fail(s.source, "<output>", "rate = " + detail::formatNumber(s.output.rate) + " Hz over " + detail::formatNumber(duration) +
+                                   " s is " + detail::formatNumber(duration * s.output.rate + 1) +
+                                   " rows; a run writes at most 1e7 (lower the rate or split the run)");
+  const ControllerSpec& c = s.controller;
+  if (!c.enabled) return;
+  if (c.rate != 0 && (!(c.rate >= kMinControlRate) || !(c.rate <= kMaxControlRate)))
+    fail(c.source, "<controller>", "rate = " + detail::formatNumber(c.rate) + " Hz; must be 0 (continuous) or in [1, 1e6] Hz");
+  if (duration * c.rate > kMaxControlUpdates)
+    fail(c.source, "<controller>", "rate = " + detail::formatNumber(c.rate) + " Hz over " + detail::formatNumber(duration) +
+                                       " s is " + detail::formatNumber(duration * c.rate) + " updates; at most 1e8");
+  for (const TaskSpec& t : c.tasks) {
+    const std::string element = "<task name=\"" + t.name + "\">";
+    for (double k : t.kx)
+      if (!(k >= 0) || k > kMaxTaskStiffness)
+        fail(t.source, element, "kx = " + detail::formatNumber(k) + " 1/s^2; must be in [0, 1e8]");
+    for (double k : t.kv)
+      if (!(k >= 0) || k > kMaxTaskDamping)
+        fail(t.source, element, "kv = " + detail::formatNumber(k) + " 1/s; must be in [0, 1e5]");
+  }
+  if (c.posture.kp > kMaxPostureGain || c.posture.kd > kMaxPostureGain)
+    fail(c.posture.source, "<posture>", "kp = " + detail::formatNumber(c.posture.kp) + ", kd = " +
+                                            detail::formatNumber(c.posture.kd) + "; each must be at most 1e6");
+}
+
 void checkScenarioAgainstModel(const Model& model, const Scenario& s) {
+  checkScenarioRanges(s);
   const std::string model_name = " (model " + model.data().source.file + ")";
   for (const auto& [muscle, signal] : s.excitations)
     if (model.findMuscleIndex(muscle) < 0)
@@ -301,7 +367,6 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
     im.controller = std::make_unique<ScenarioController>(s.controller, im.plant, s.start_time, y0);
     for (const std::string& c : im.controller->columns()) outcome.columns.push_back(c);
     requireUniqueColumns(outcome.columns, s);
-    im.controller->update(s.start_time, y0);
     const std::vector<double> updates = im.controller->updateTimes(s.start_time, s.end_time);
     boundaries.insert(boundaries.end(), updates.begin(), updates.end());
     std::sort(boundaries.begin(), boundaries.end());
@@ -309,31 +374,41 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
     on_boundary = [&im](double t, VectorX& y) { im.controller->update(t, y); };
   }
   im.plant.setProjectionUnit(im.scenario.integrator.absolute_tolerance);
-  CvodeIntegrator integrator(im.plant, im.settings());
   const std::vector<double> output_times =
       CvodeIntegrator::makeUniformTimes(s.start_time, s.end_time, s.output.rate);
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
+  // from here on a failure, at t = start included, leaves the rows so far (perhaps only
+  // the header) marked incomplete
   sink.begin(outcome.columns);
   std::vector<double> row;  // reused: one row's values at a time
   double last_time = s.start_time;
+  std::unique_ptr<CvodeIntegrator> integrator;
   try {
-    integrator.integrate(s.start_time, y0, s.end_time, output_times, boundaries,
-                         [&](double t, const VectorX& y) {
-                           im.calcRow(t, y, row);
-                           sink.addRow(t, row);
-                           ++outcome.rows;
-                           last_time = t;
-                           if (progress) progress(t, s.end_time, wall());
-                         },
-                         on_boundary);
+    if (im.controller) im.controller->update(s.start_time, y0);
+    integrator = std::make_unique<CvodeIntegrator>(im.plant, im.settings());
+    integrator->integrate(s.start_time, y0, s.end_time, output_times, boundaries,
+                          [&](double t, const VectorX& y) {
+                            im.calcRow(t, y, row);
+                            requireFiniteRow(outcome.columns, t, row, [&] {
+                              // one right-hand side names the first non-finite value
+                              VectorX ydot(y.size());
+                              im.plant.calcDerivative(t, y, ydot);
+                              return im.plant.diagnoseFailure(t, y);
+                            });
+                            sink.addRow(t, row);
+                            ++outcome.rows;
+                            last_time = t;
+                            if (progress) progress(t, s.end_time, wall());
+                          },
+                          on_boundary);
   } catch (const SimulationError& e) {
     outcome.complete = false;
     outcome.failure = e.what();
   }
-  const CvodeStatistics c = integrator.getStatistics();
+  const CvodeStatistics c = integrator ? integrator->getStatistics() : CvodeStatistics{};
   RunStatistics& r = im.statistics;
   r.steps = c.steps;
   r.rhs_evaluations = c.rhs_evaluations;

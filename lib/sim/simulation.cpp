@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <set>
 
 #include "sim/cvode_integrator.h"
@@ -99,6 +100,13 @@ void checkScenarioRanges(const Scenario& s) {
 
 void checkScenarioAgainstModel(const Model& model, const Scenario& s) {
   checkScenarioRanges(s);
+  int unlocked = 0;
+  for (int c = 0; c < model.numCoordinates(); ++c) unlocked += model.coordinate(c).locked ? 0 : 1;
+  if (unlocked == 0 && model.muscles().empty())
+    throw InputError(model.data().source, "<myospace_model name=\"" + model.data().name + "\">",
+                     "nothing to simulate: the model has no unlocked coordinate and no muscle (" +
+                         std::to_string(model.bodies().size()) + " bodies, " + std::to_string(model.numCoordinates()) +
+                         " coordinates)");
   const std::string model_name = " (model " + model.data().source.file + ")";
   for (const auto& [muscle, signal] : s.excitations)
     if (model.findMuscleIndex(muscle) < 0)
@@ -279,7 +287,45 @@ struct Simulation::Impl {
       const auto it = scenario.initial_activations.find(model.muscles()[i].name);
       a[i] = it != scenario.initial_activations.end() ? it->second : signals[i]->calcValue(scenario.start_time);
     }
-    return plant.makeInitialState(scenario.start_time, q, u, a);
+    VectorX y0 = plant.makeInitialState(scenario.start_time, q, u, a);
+    requireRegularInitialPose(y0);
+    return y0;
+  }
+
+  // A singular pose (Euler angles at gimbal lock, a massless chain) at the start fails in
+  // Simbody or grinds in Jacobians: refused here, naming the coordinates and their values.
+  void requireRegularInitialPose(const VectorX& y0) {
+    Skeleton& sk = plant.skeleton();
+    const PlantLayout& L = plant.layout();
+    sk.setTime(scenario.start_time);
+    sk.setState(y0.segment(L.q_begin(), L.nq), y0.segment(L.u_begin(), L.nu));
+    const std::optional<MassMatrixSingularity> singular = sk.findMassMatrixSingularity();
+    if (!singular) return;
+    // the values of every coordinate of the joints involved (at gimbal lock the middle
+    // angle, often the one the scenario set, is not among the dependent ones)
+    std::set<std::string> involved;
+    for (int c : singular->coordinates) involved.insert(model.coordinateNames()[c]);
+    std::string values;
+    SourceLocation where = model.data().source;
+    std::string element = "<myospace_model>";
+    for (const Joint& joint : model.joints()) {
+      bool in_joint = false;
+      for (const Coordinate& c : joint.coordinates) in_joint = in_joint || involved.count(c.name) > 0;
+      if (!in_joint) continue;
+      for (const Coordinate& c : joint.coordinates) {
+        values += (values.empty() ? "joint \"" + joint.name + "\": " : ", ") + c.name + " = " +
+                  detail::formatNumber(sk.coordinateValue(model.findCoordinateIndex(c.name)));
+        if (scenario.initial_sources.count(c.name)) {
+          where = scenario.initial_sources.at(c.name);
+          element = "<coordinate name=\"" + c.name + "\">";
+        }
+      }
+    }
+    throw InputError(where, element,
+                     "the initial pose is singular (" + (values.empty() ? std::string("no coordinate named") : values) +
+                         "): " + singular->description +
+                         "; start the coordinates away from it (for Euler angles, the middle rotation away from "
+                         "+-90 deg), or lock one of them");
   }
 
   std::vector<double> boundaries() const {

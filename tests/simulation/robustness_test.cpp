@@ -106,3 +106,40 @@ TEST_CASE("a failure at the first time leaves the header, marked incomplete, and
   // the header and the failure line, no row (a row would hold the nan)
   CHECK(std::count(text.begin(), text.end(), '\n') == 2);
 }
+
+TEST_CASE("a model with nothing to simulate is refused before the integrator", "[robustness][input]") {
+  // it reached CVODE, which reported "system size = 0"
+  const Model welded = parseModelXml(R"(<myospace_model version="1" name="still">
+  <bodies><body name="b" mass="1" inertia="1 1 1"/></bodies>
+  <joints><joint name="w" kind="weld" parent="ground" child="b"/></joints>
+</myospace_model>)",
+                                     "still.xml");
+  CHECK_THROWS_WITH(Simulation(welded, scenario(R"(<time end="1"/>)", R"(<output rate="10"/>)")),
+                    Contains("still.xml:1") && Contains("nothing to simulate") && Contains("1 bodies, 0 coordinates"));
+}
+
+TEST_CASE("a run starting at gimbal lock is refused naming the joint, its coordinates and the value set", "[robustness][input]") {
+  // Euler angles z-x-y: at x = 90 deg the first and third axes align (gait2392's
+  // pelvis_list = pi/2 used to fail in Simbody at t = 1e-9 s)
+  const Model model = parseModelXml(R"(<myospace_model version="1" name="gimbal">
+  <bodies><body name="b" mass="1" mass_center="0 -0.2 0" inertia="0.01 0.02 0.03"/></bodies>
+  <joints>
+    <joint name="euler" kind="custom" parent="ground" child="b">
+      <coordinate name="yaw"/><coordinate name="tilt"/><coordinate name="roll"/>
+      <rotation1 axis="0 0 1" coordinate="yaw"/>
+      <rotation2 axis="1 0 0" coordinate="tilt"/>
+      <rotation3 axis="0 1 0" coordinate="roll"/>
+    </joint>
+  </joints>
+</myospace_model>)",
+                                    "gimbal.xml");
+  auto at = [&](const std::string& tilt) {
+    return scenario(R"(<time end="0.1"/>)", R"(<output rate="10"/>)",
+                    "<initial_state><coordinate name=\"tilt\" value=\"" + tilt + "\"/></initial_state>");
+  };
+  CHECK_THROWS_WITH(Simulation(model, at("1.5707963267948966")).run(),
+                    Contains("s.xml:5") && Contains("<coordinate name=\"tilt\">") && Contains("the initial pose is singular") &&
+                        Contains("joint \"euler\"") && Contains("tilt = 1.5707963267948966") && Contains("+-90 deg"));
+  Simulation fine(model, at("0.3"));
+  CHECK(fine.run().complete);
+}

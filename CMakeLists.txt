@@ -22,6 +22,23 @@ find_package(Eigen3 3.4 CONFIG REQUIRED)
 find_package(tinyxml2 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
+# MYOSPACE_FUZZ: libFuzzer targets under fuzz/ (clang). Everything is then compiled with
+# coverage instrumentation for libFuzzer and AddressSanitizer + UndefinedBehaviorSanitizer
+# (UB is fatal); tools/fuzz.sh configures such a build in build-fuzz/.
+# MYOSPACE_SANITIZE: the whole build (tests included) with ASan + UBSan, UB fatal.
+option(MYOSPACE_FUZZ "Build the libFuzzer targets (clang; implies ASan + UBSan)" OFF)
+option(MYOSPACE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MYOSPACE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MYOSPACE_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+elseif(MYOSPACE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # warnings for our own code only
 add_library(myospace_warnings INTERFACE)
 target_compile_options(myospace_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -38,6 +55,10 @@ function(myospace_module name)
 endfunction()
 
 add_subdirectory(lib)
+if(MYOSPACE_FUZZ)
+  add_subdirectory(fuzz)
+  return()  # a fuzzing build is the libraries and the fuzz targets only
+endif()
 add_subdirectory(tools)
 
 option(MYOSPACE_BUILD_BENCH "Build the benchmark programs under bench/" ON)

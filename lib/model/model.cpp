@@ -74,6 +74,27 @@ void requireGreater(const SourceLocation& w, const std::string& e, const char* f
     fail(w, e, std::string(field) + " = " + num(v) + "; must be > " + bound_text + " = " + num(bound));
 }
 
+// Plausibility ranges (docs/model-format.md): beyond them a value is a typing or unit
+// error, and left in it would overflow or stall a run rather than be refused here.
+constexpr double kMaxExtent = 1e3;         // m: positions, mass centres, path points
+constexpr double kMaxBodyMass = 1e6;       // kg
+constexpr double kMaxInertia = 1e6;        // kg m^2
+constexpr double kMaxMuscleForce = 1e6;    // N (human muscles reach ~1e4)
+constexpr double kMaxMuscleLength = 10;    // m: optimal fibre and tendon slack lengths
+constexpr double kMaxContractionVelocity = 1e3;  // optimal fibre lengths/s
+constexpr double kMinTimeConstant = 1e-4, kMaxTimeConstant = 10;  // s: activation dynamics
+
+void requireExtent(const SourceLocation& w, const std::string& e, const char* field, const Vec3& v) {
+  requireFinite(w, e, field, v);
+  if (v.cwiseAbs().maxCoeff() > kMaxExtent)
+    fail(w, e, std::string(field) + " = " + quote(vec(v)) + " m: implausible (beyond 1000 m)");
+}
+
+void requireAtMost(const SourceLocation& w, const std::string& e, const char* field, double v, double bound,
+                   const char* unit) {
+  if (v > bound) fail(w, e, std::string(field) + " = " + num(v) + unit + ": implausible (more than " + num(bound) + unit + ")");
+}
+
 void checkFunction(const SourceLocation& w, const std::string& e, const std::string& role,
                    const Function& f) {
   for (double c : f.coefficients())
@@ -89,6 +110,8 @@ void checkFrame(const SourceLocation& w, const std::string& e, const std::string
                 const FrameOffset& frame) {
   if (!frame.position.allFinite())
     fail(w, e, which + " position = " + quote(vec(frame.position)) + ": must be finite");
+  if (frame.position.cwiseAbs().maxCoeff() > kMaxExtent)
+    fail(w, e, which + " position = " + quote(vec(frame.position)) + " m: implausible (beyond 1000 m)");
   if (!frame.orientation.allFinite())
     fail(w, e, which + " orientation = " + quote(vec(frame.orientation)) + ": must be finite");
 }
@@ -98,8 +121,10 @@ void checkBody(const Body& b) {
   // mass 0 is a massless body (a frame with no inertia, as OpenSim allows); whether the
   // assembled mass matrix stays positive definite is checked by the Skeleton
   requireNonNegative(b.source, e, "mass", b.mass, " kg");
-  requireFinite(b.source, e, "mass_center", b.mass_center);
+  requireAtMost(b.source, e, "mass", b.mass, kMaxBodyMass, " kg");
+  requireExtent(b.source, e, "mass_center", b.mass_center);
   requireFinite(b.source, e, "inertia moments", b.inertia_moments);
+  requireAtMost(b.source, e, "largest inertia moment", b.inertia_moments.maxCoeff(), kMaxInertia, " kg m^2");
   requireFinite(b.source, e, "inertia products", b.inertia_products);
   const Vec3& m = b.inertia_moments;
   const Vec3& p = b.inertia_products;
@@ -297,7 +322,16 @@ std::string dampingRemedy(const MuscleParameters& p) {
 
 void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, const std::string& e) {
   requirePositive(w, e, "max_isometric_force", p.max_isometric_force, " N");
+  requireAtMost(w, e, "max_isometric_force", p.max_isometric_force, kMaxMuscleForce, " N");
   requirePositive(w, e, "optimal_fiber_length", p.optimal_fiber_length, " m");
+  requireAtMost(w, e, "optimal_fiber_length", p.optimal_fiber_length, kMaxMuscleLength, " m");
+  requireAtMost(w, e, "tendon_slack_length", p.tendon_slack_length, kMaxMuscleLength, " m");
+  requireAtMost(w, e, "max_contraction_velocity", p.max_contraction_velocity, kMaxContractionVelocity,
+                " optimal fiber lengths/s");
+  for (const auto& [name, tau] : {std::pair<const char*, double>{"activation_time_constant", p.activation_time_constant},
+                                  {"deactivation_time_constant", p.deactivation_time_constant}})
+    if (std::isfinite(tau) && tau > 0 && (tau < kMinTimeConstant || tau > kMaxTimeConstant))
+      fail(w, e, std::string(name) + " = " + num(tau) + " s: implausible (outside [1e-4, 10] s)");
   // a stiff tendon may have zero length (no tendon: OpenSim accepts it with
   // ignore_tendon_compliance); an elastic one needs a slack length to strain
   if (p.tendon == TendonModel::Stiff)
@@ -652,7 +686,7 @@ class Validator {
       if (!m_index.station_index.emplace(s.name, static_cast<int>(i)).second)
         fail(s.source, e, "a station with this name is already defined");
       if (!bodyExists(s.body)) fail(s.source, e, "body = " + quote(s.body) + " is not a body");
-      requireFinite(s.source, e, "location", s.location);
+      requireExtent(s.source, e, "location", s.location);
     }
 
   }
@@ -726,7 +760,7 @@ class Validator {
         const std::string pe = p.name.empty() ? std::string("<") + tag + ">" : element(tag, p.name);
         const SourceLocation& w = p.source.line > 0 || !p.source.file.empty() ? p.source : m.source;
         if (!bodyExists(p.body)) fail(w, pe, "body = " + quote(p.body) + " is not a body");
-        requireFinite(w, pe, "location", p.location);
+        requireExtent(w, pe, "location", p.location);
         if (p.kind == PathPointKind::Via) {
           if (pi == 0 || pi + 1 == points.size())
             fail(w, pe, std::string("a via point cannot be the ") + (pi == 0 ? "origin" : "insertion") +

@@ -47,7 +47,10 @@ TEST_CASE("absurd finite numbers are refused where they are read, naming file, l
   // a mass centre of 1e308 m made Simbody fail with "Inertia matrix contains a NaN"
   CHECK_THROWS_WITH(parseModelXml(pendulum("1e308 0 0"), "p.xml"),
                     Contains("p.xml:2") && Contains("mass_center[0] = 1e308") && Contains("implausible"));
-  CHECK_NOTHROW(parseModelXml(pendulum("1e11 0 0"), "p.xml"));  // large, below the 1e12 bound
+  // below the format's 1e12 the model's plausibility ranges (docs/model-format.md) apply
+  CHECK_THROWS_WITH(parseModelXml(pendulum("1e11 0 0"), "p.xml"),
+                    Contains("p.xml:2") && Contains("mass_center = \"1e+11 0 0\" m: implausible (beyond 1000 m)"));
+  CHECK_NOTHROW(parseModelXml(pendulum("0 -999 0"), "p.xml"));
   CHECK_THROWS_WITH(scenario(R"(<time end="1e30"/>)", R"(<output rate="100"/>)"),
                     Contains("s.xml:3") && Contains("end = 1e30") && Contains("implausible"));
 }

@@ -72,6 +72,7 @@ constexpr int kMaxExpressionNesting = 256;
 // an included or top-level SIMM file: the largest shared one is ~1 MB
 constexpr std::uintmax_t kMaxSimmFileBytes = 64u << 20;
 
+
 // an expression quoted in a message: its first 60 characters
 std::string shortened(const std::string& text) {
   return text.size() <= 60 ? text : text.substr(0, 60) + "... (" + std::to_string(text.size()) + " characters)";
@@ -722,7 +723,12 @@ class Preprocessor {
       if (depth + 1 > m_options.max_include_depth)
         fail(where, "#include \"" + file + "\": nested deeper than " + std::to_string(m_options.max_include_depth) +
                         " files (an include loop?)");
-      processText(readFile(resolved, where), resolved, depth + 1);
+      const std::string included = readFile(resolved, where);
+      m_total_bytes += included.size();
+      if (m_total_bytes > m_options.max_included_bytes)
+        fail(where, "#include \"" + file + "\": the included files, each inclusion counted, exceed " +
+                        std::to_string(m_options.max_included_bytes) + " bytes");
+      processText(included, resolved, depth + 1);
       return;
     }
     if (name == "error") fail(where, "#error " + argument);
@@ -756,6 +762,7 @@ class Preprocessor {
 
   SimmPreprocessorOptions m_options;
   std::map<std::string, Macro> m_macros;
+  std::uintmax_t m_total_bytes = 0;  // bytes of the included files so far
   std::vector<Conditional> m_stack;
   SimmPreprocessed m_out;
 };

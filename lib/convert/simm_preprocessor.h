@@ -27,6 +27,7 @@
 /// opening line), malformed #if expressions, unknown directives, missing include files,
 /// include loops, `#error`, and unevaluable `{}` expressions.
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ struct SimmPreprocessorOptions {
   std::map<std::string, std::string> defines;
   /// Deepest #include nesting accepted.
   int max_include_depth = 32;
+  /// Most bytes of included files per top-level file, each inclusion counted (a file that
+  /// includes a large one many times would otherwise multiply it without bound).
+  std::size_t max_included_bytes = std::size_t{256} << 20;
 };
 
 /// The output of preprocessing one top-level file (with its includes spliced in).

@@ -209,3 +209,17 @@ TEST_CASE("#include of a directory, a device or a FIFO is refused before reading
                       Catch::Contains("main.jnt:1") && Catch::Contains("is not a regular file"));
   }
 }
+
+TEST_CASE("#include repeated beyond the total size limit is refused, naming the include") {
+  // a file that includes a large one many times would multiply it without bound; with the
+  // limit at 10 kB a 4 kB file may be included twice, not three times
+  const std::string dir = tempDir();
+  writeFile(dir + "/big.jnt", "/* " + std::string(4000, 'x') + " */\nname big\n");
+  writeFile(dir + "/main.jnt", "#include \"big.jnt\"\n#include \"big.jnt\"\n#include \"big.jnt\"\n");
+  SimmPreprocessorOptions options;
+  options.max_included_bytes = 10000;
+  CHECK_THROWS_WITH(preprocessSimmFile(dir + "/main.jnt", options),
+                    Catch::Contains("main.jnt:3") && Catch::Contains("exceed 10000 bytes"));
+  options.max_included_bytes = 20000;
+  CHECK_NOTHROW(preprocessSimmFile(dir + "/main.jnt", options));
+}

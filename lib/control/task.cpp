@@ -144,7 +144,7 @@ CoordinateTask::CoordinateTask(std::string name, const Skeleton& skeleton, int c
   if (skeleton.coordinateQIndex(coordinate) < 0)
     throw InputError("task \"" + getName() + "\": coordinate \"" +
                      skeleton.model().coordinateNames()[coordinate] +
-                     "\" is a rotation of a ball or free joint (no scalar q); use an "
+                     "\" is a rotation of a ball, ellipsoid or free joint (no scalar q); use an "
                      "orientation task");
   m_u_index = skeleton.coordinateUIndex(coordinate);
 }

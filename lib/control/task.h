@@ -119,7 +119,7 @@ class CenterOfMassTask : public Task {
 class CoordinateTask : public Task {
  public:
   /// @param coordinate model coordinate index. @throws InputError if out of range or a
-  /// rotation of a ball or free joint (no scalar q).
+  /// rotation of a ball, ellipsoid or free joint (no scalar q).
   CoordinateTask(std::string name, const Skeleton& skeleton, int coordinate);
   int getDimension() const override { return 1; }
   void calcKinematics(const Skeleton& skeleton, TaskKinematics& kin) const override;

@@ -205,7 +205,8 @@ const JointKindInfo kJointKinds[] = {
     {"SliderJoint", JointKind::Slider, 1},   {"UniversalJoint", JointKind::Universal, 2},
     {"BallJoint", JointKind::Ball, 3},       {"PlanarJoint", JointKind::Planar, 3},
     {"FreeJoint", JointKind::Free, 6},       {"CustomJoint", JointKind::Custom, -1},
-    {"GimbalJoint", JointKind::Custom, 3},   {"ScapulothoracicJoint", JointKind::Scapulothoracic, 4}};
+    {"GimbalJoint", JointKind::Custom, 3},   {"ScapulothoracicJoint", JointKind::Scapulothoracic, 4},
+    {"EllipsoidJoint", JointKind::Ellipsoid, 3}};
 
 const char* const kAxisNames[6] = {"rotation1", "rotation2", "rotation3",
                                    "translation1", "translation2", "translation3"};
@@ -525,7 +526,7 @@ void OsimReader::readJoint(const OsimNode& node, const std::string& nested_child
   if (info == nullptr)
     node.fail(std::string("unsupported joint type ") + node.tag() +
               "; supported: WeldJoint, PinJoint, SliderJoint, UniversalJoint, BallJoint, PlanarJoint, "
-              "FreeJoint, CustomJoint, GimbalJoint, ScapulothoracicJoint");
+              "FreeJoint, CustomJoint, GimbalJoint, ScapulothoracicJoint, EllipsoidJoint");
   Joint j;
   j.name = node.name();
   j.kind = info->kind;
@@ -534,7 +535,7 @@ void OsimReader::readJoint(const OsimNode& node, const std::string& nested_child
   std::vector<OsimNode> coordinates;
   if (nested_child_body.empty()) {
     m_diag.checkChildren(node, {"socket_parent_frame", "socket_child_frame", "coordinates", "frames",
-                                "SpatialTransform", "components", "thoracic_ellipsoid_radii_x_y_z",
+                                "SpatialTransform", "components", "thoracic_ellipsoid_radii_x_y_z", "radii_x_y_z",
                                 "scapula_winging_axis_origin", "scapula_winging_axis_direction"});
     const std::optional<OsimNode> parent = node.child("socket_parent_frame");
     const std::optional<OsimNode> child = node.child("socket_child_frame");
@@ -551,7 +552,7 @@ void OsimReader::readJoint(const OsimNode& node, const std::string& nested_child
     m_diag.checkChildren(node, {"parent_body", "location_in_parent", "orientation_in_parent", "location",
                                 "orientation", "CoordinateSet", "reverse", "SpatialTransform",
                                 "thoracic_ellipsoid_radii_x_y_z", "scapula_winging_axis_origin",
-                                "scapula_winging_axis_direction"});
+                                "scapula_winging_axis_direction", "radii_x_y_z"});
     const std::optional<OsimNode> parent = node.child("parent_body");
     if (!parent) node.fail("missing property <parent_body>");
     j.parent_body = resolveFrame(parent->text(), "/", *parent).body;
@@ -582,6 +583,16 @@ void OsimReader::readJoint(const OsimNode& node, const std::string& nested_child
     readSpatialTransform(node, *transform, j);
   } else if (j.kind == JointKind::Scapulothoracic) {
     readScapulothoracic(node, coordinates, j);
+  } else if (j.kind == JointKind::Ellipsoid) {
+    // OpenSim's EllipsoidJoint: MobilizedBody::Ellipsoid with radii_x_y_z (m; default NaN,
+    // so required); its coordinates rx, ry, rz are the body-fixed X-Y-Z angles of R_FM
+    // (OpenSim's Euler-angle q) and their speeds the mobilizer's u, w_FM in F (rad/s), the
+    // same as a ball joint's: the native ellipsoid joint holds R_FM as a quaternion
+    const std::optional<OsimNode> radii = node.child("radii_x_y_z");
+    if (!radii) node.fail("missing property <radii_x_y_z> (OpenSim's default is NaN)");
+    j.ellipsoid_radii = node.vec3("radii_x_y_z", Vec3::Zero());
+    if (!(j.ellipsoid_radii.minCoeff() > 0))
+      radii->fail("radii_x_y_z = " + vecText(j.ellipsoid_radii) + "; each radius must be > 0");
   }
   // motion types: fixed by the kind, or (custom) from the axes that use the coordinate
   for (size_t i = 0; i < j.coordinates.size(); ++i) {
@@ -599,10 +610,10 @@ void OsimReader::readJoint(const OsimNode& node, const std::string& nested_child
     } else {
       c.motion = MotionType::Rotational;
     }
-    const bool quaternion = (j.kind == JointKind::Ball) || (j.kind == JointKind::Free && i < 3);
+    const bool quaternion = isQuaternionCoordinate(j.kind, static_cast<int>(i));
     if (quaternion && c.clamped) {
       c.clamped = false;
-      m_diag.note(OsimNode(coordinates[i]), "clamped = true dropped: a ball or free rotation is a quaternion "
+      m_diag.note(OsimNode(coordinates[i]), "clamped = true dropped: a ball, ellipsoid or free rotation is a quaternion "
                                             "(clamping has no effect on dynamics in OpenSim either)");
     }
   }

@@ -26,7 +26,7 @@ const std::vector<std::pair<const char*, JointKind>> kJointKinds = {
     {"weld", JointKind::Weld},   {"pin", JointKind::Pin},       {"slider", JointKind::Slider},
     {"universal", JointKind::Universal}, {"ball", JointKind::Ball}, {"planar", JointKind::Planar},
     {"free", JointKind::Free},   {"custom", JointKind::Custom},
-    {"scapulothoracic", JointKind::Scapulothoracic}};
+    {"scapulothoracic", JointKind::Scapulothoracic}, {"ellipsoid", JointKind::Ellipsoid}};
 const std::vector<std::pair<const char*, MotionType>> kMotions = {
     {"rotational", MotionType::Rotational}, {"translational", MotionType::Translational},
     {"coupled", MotionType::Coupled}};
@@ -254,11 +254,20 @@ ScapulothoracicParameters readScapulothoracic(const Element& e) {
 }
 
 Joint readJoint(const Element& e) {
-  e.allowAttributes({"name", "kind", "parent", "child"});
   Joint j;
   j.source = e.where();
-  j.name = e.requireString("name");
   j.kind = e.requireWord("kind", "a joint kind", kJointKinds);
+  if (j.kind == JointKind::Ellipsoid)
+    e.allowAttributes({"name", "kind", "parent", "child", "radii"});
+  else
+    e.allowAttributes({"name", "kind", "parent", "child"});
+  j.name = e.requireString("name");
+  if (j.kind == JointKind::Ellipsoid) {
+    // m, the ellipsoid's semi-axes along F's x, y, z (finite and > 0: checked by Model)
+    j.ellipsoid_radii = e.requireVec3("radii");
+    if (!(j.ellipsoid_radii.minCoeff() > 0))
+      e.fail("radii = \"" + e.requireString("radii") + "\" m; each must be > 0");
+  }
   j.parent_body = e.requireString("parent");
   j.child_body = e.requireString("child");
   const bool custom = j.kind == JointKind::Custom;
@@ -572,6 +581,7 @@ class Writer {
     attribute("kind", std::string(jointKindName(j.kind)));
     attribute("parent", j.parent_body);
     attribute("child", j.child_body);
+    if (j.kind == JointKind::Ellipsoid) attribute("radii", j.ellipsoid_radii);
     frame("frame_in_parent", j.frame_in_parent);
     frame("frame_in_child", j.frame_in_child);
     for (const Coordinate& c : j.coordinates) {

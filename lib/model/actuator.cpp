@@ -58,7 +58,7 @@ class ActuatorValidator {
     for (const Joint& j : m_model.joints())
       for (size_t k = 0; k < j.coordinates.size(); ++k)
         if (j.coordinates[k].name == name &&
-            (j.kind == JointKind::Ball || (j.kind == JointKind::Free && k < 3)))
+            isQuaternionCoordinate(j.kind, static_cast<int>(k)))
           throw InputError(w, e, field + " = " + quote(name) + " is a rotational coordinate of " +
                                      jointKindName(j.kind) + " joint " + quote(j.name) +
                                      " (a quaternion), which has no scalar value to depend on");

@@ -30,7 +30,7 @@ class ForceValidator {
     for (const Body& b : data.bodies) m_bodies.insert(b.name);
     for (const Joint& j : data.joints)
       for (size_t i = 0; i < j.coordinates.size(); ++i) {
-        const bool quaternion = (j.kind == JointKind::Ball || j.kind == JointKind::Free) && i < 3;
+        const bool quaternion = isQuaternionCoordinate(j.kind, static_cast<int>(i));
         m_coordinates[j.coordinates[i].name] = quaternion ? &j : nullptr;
         m_motion[j.coordinates[i].name] = j.coordinates[i].motion;
       }

@@ -149,6 +149,7 @@ std::vector<MotionType> expectedMotions(JointKind kind) {
     case JointKind::Custom: return {};
     case JointKind::Scapulothoracic:
       return {M::Rotational, M::Rotational, M::Rotational, M::Rotational};
+    case JointKind::Ellipsoid: return {M::Rotational, M::Rotational, M::Rotational};
   }
   return {};
 }
@@ -162,10 +163,8 @@ const char* motionName(MotionType m) {
   return "unknown";
 }
 
-// a ball/free joint's rotational coordinates are a quaternion in Simbody, not scalars
-bool isQuaternionCoordinate(const Joint& joint, int index) {
-  return (joint.kind == JointKind::Ball || joint.kind == JointKind::Free) && index < 3;
-}
+// a ball/ellipsoid/free joint's rotational coordinates are a quaternion in Simbody, not scalars
+bool isQuaternionCoordinate(const Joint& joint, int index) { return myospace::isQuaternionCoordinate(joint.kind, index); }
 
 void checkCoordinate(const Joint& joint, int index) {
   const Coordinate& c = joint.coordinates[index];
@@ -479,7 +478,7 @@ class Validator {
         m_index.coordinate_names.push_back(c.name);
         m_index.coordinate_refs.push_back({static_cast<int>(ji), ci});
       }
-      if (j.kind == JointKind::Ball || j.kind == JointKind::Free) {
+      if (myospace::isQuaternionCoordinate(j.kind, 0)) {
         const bool first = j.coordinates[0].locked;
         for (int ci = 1; ci < 3; ++ci)
           if (j.coordinates[ci].locked != first)
@@ -491,6 +490,11 @@ class Validator {
       }
       if (j.kind == JointKind::Custom) checkCustomAxes(j, e);
       if (j.kind == JointKind::Scapulothoracic) checkScapulothoracic(j, e);
+      if (j.kind == JointKind::Ellipsoid) {
+        requireFinite(j.source, e, "ellipsoid_radii", j.ellipsoid_radii);
+        if (!(j.ellipsoid_radii.minCoeff() > 0))
+          fail(j.source, e, "ellipsoid_radii = " + quote(vec(j.ellipsoid_radii)) + " m; each must be > 0");
+      }
     }
 
   }
@@ -696,7 +700,7 @@ class Validator {
     }
   }
 
-  // a coordinate that exists and has a scalar value (not a ball or free rotation)
+  // a coordinate that exists and has a scalar value (not a ball, ellipsoid or free rotation)
   void requireScalarCoordinate(const SourceLocation& w, const std::string& e, const std::string& field,
                                const std::string& name) const {
     if (!m_coordinate_by_name.count(name)) fail(w, e, field + " = " + quote(name) + " is not a coordinate");
@@ -771,6 +775,7 @@ const char* jointKindName(JointKind kind) {
     case JointKind::Free: return "free";
     case JointKind::Custom: return "custom";
     case JointKind::Scapulothoracic: return "scapulothoracic";
+    case JointKind::Ellipsoid: return "ellipsoid";
   }
   return "unknown";
 }
@@ -786,8 +791,14 @@ int jointKindCoordinateCount(JointKind kind) {
     case JointKind::Free: return 6;
     case JointKind::Custom: return -1;
     case JointKind::Scapulothoracic: return 4;
+    case JointKind::Ellipsoid: return 3;
   }
   return -1;
+}
+
+bool isQuaternionCoordinate(JointKind kind, int index) {
+  const bool rotation3 = kind == JointKind::Ball || kind == JointKind::Ellipsoid || kind == JointKind::Free;
+  return rotation3 && index >= 0 && index < 3;
 }
 
 Model::Model(ModelData data) {

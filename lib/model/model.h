@@ -62,10 +62,15 @@ struct Coordinate {
   SourceLocation source;
 };
 
-enum class JointKind { Weld, Pin, Slider, Universal, Ball, Planar, Free, Custom, Scapulothoracic };
+enum class JointKind { Weld, Pin, Slider, Universal, Ball, Planar, Free, Custom, Scapulothoracic, Ellipsoid };
 const char* jointKindName(JointKind kind);
 /// Number of coordinates a joint kind has (custom: -1, depends on its axes).
 int jointKindCoordinateCount(JointKind kind);
+/// Whether coordinate `index` of a joint of this kind is one of three rotations that
+/// Simbody holds as one quaternion (ball and ellipsoid: 0..2; free: 0..2), so that it has
+/// no scalar q of its own: its value is that body-fixed X-Y-Z angle of the quaternion and
+/// its speed a component of the angular velocity of M in F, expressed in F.
+bool isQuaternionCoordinate(JointKind kind, int index);
 
 /// One axis of a custom joint's spatial transform: a rotation about or translation along
 /// `axis` (unit vector in the parent joint frame F; rotation axes of later rotations turn
@@ -104,6 +109,11 @@ struct Joint {
   std::array<SpatialAxis, 6> spatial;
   /// Scapulothoracic joints only.
   ScapulothoracicParameters scapulothoracic;
+  /// Ellipsoid joints only: m, semi-axes D = diag(r) of the ellipsoid fixed in F (centred
+  /// at F's origin, along F's x, y, z), each > 0. M's origin is at p_FM = D n with n = R_FM z
+  /// (M's z axis in F), a point on the surface (Simbody MobilizedBody::Ellipsoid; OpenSim
+  /// EllipsoidJoint radii_x_y_z).
+  Vec3 ellipsoid_radii = Vec3::Zero();
   SourceLocation source;
 };
 

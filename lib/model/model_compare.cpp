@@ -283,6 +283,8 @@ bool sameModel(const ModelData& a, const ModelData& b, std::string* first_differ
       c.field(v + ".winging_axis_origin[1]", p.winging_axis_origin[1], q.winging_axis_origin[1]);
       c.field(v + ".winging_axis_direction", p.winging_axis_direction, q.winging_axis_direction);
     }
+    if (x.kind == JointKind::Ellipsoid && y.kind == JointKind::Ellipsoid && !c.different())
+      c.field(w + ".ellipsoid_radii", x.ellipsoid_radii, y.ellipsoid_radii);
   }
 
   c.count("couplers", a.couplers.size(), b.couplers.size());

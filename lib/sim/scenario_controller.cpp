@@ -85,7 +85,7 @@ std::vector<double> centeringWeights(const PostureSpec& posture, const Skeleton&
     const int c = weightedCoordinate(skeleton.model(), posture, name);
     if (!JointCenteringPotential::centers(skeleton, c))
       throw InputError(weightSource(posture, name), "<weight coordinate=\"" + name + "\">",
-                       "coordinate \"" + name + "\" has no centering term (it is locked, a ball or free rotation, " +
+                       "coordinate \"" + name + "\" has no centering term (it is locked, a ball, ellipsoid or free rotation, " +
                            "or has no finite range)");
     w[static_cast<size_t>(c)] = value;
   }

@@ -99,7 +99,7 @@ struct Simulation::Impl {
   std::vector<std::string> columns;
   // output column sources
   struct CoordinateColumn {
-    int q = -1, u = -1;  ///< state indices; q -1: a rotation of a ball or free joint
+    int q = -1, u = -1;  ///< state indices; q -1: a rotation of a ball, ellipsoid or free joint
     int coordinate = -1;
   };
   std::vector<CoordinateColumn> coordinate_columns;
@@ -136,7 +136,7 @@ struct Simulation::Impl {
     if (o.coordinates)
       for (int c = 0; c < model.numCoordinates(); ++c) {
         const std::string& name = model.coordinateNames()[c];
-        // a ball or free joint's rotation has no q of its own (a quaternion): its .q column
+        // a ball, ellipsoid or free joint's rotation has no q of its own (a quaternion): its .q column
         // is that body-fixed X-Y-Z angle of the quaternion, OpenSim's coordinate value
         CoordinateColumn cc{sk.coordinateQIndex(c), sk.coordinateUIndex(c), c};
         columns.push_back(name + ".q");
@@ -202,7 +202,7 @@ struct Simulation::Impl {
       const int qi = sk.coordinateQIndex(c);
       if (qi < 0)
         throw InputError(scenario.initial_sources.at(name), element("coordinate", "name", name),
-                         "\"" + name + "\" is a rotation of a ball or free joint; its value cannot be set");
+                         "\"" + name + "\" is a rotation of a ball, ellipsoid or free joint; its value cannot be set");
       q[qi] = value;
     }
     for (const auto& [name, value] : scenario.initial_speeds)

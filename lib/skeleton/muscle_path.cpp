@@ -783,7 +783,7 @@ MomentArmSweep calcMomentArmSweep(Skeleton& skeleton, MusclePaths& paths, int co
   if (qi < 0)
     throw InputError(model.coordinate(coordinate).source,
                      "<coordinate name=\"" + model.coordinateNames()[coordinate] + "\">",
-                     "is a ball or free joint rotation; moment arms need a scalar coordinate");
+                     "is a ball, ellipsoid or free joint rotation; moment arms need a scalar coordinate");
 
   MomentArmSweep sweep;
   sweep.coordinate = coordinate;

@@ -295,7 +295,7 @@ struct MomentArmSweep {
 /// (size nq), sets the Skeleton's working state to each (u = 0; constraints are not
 /// projected) and records the lengths and moment arms of the muscles crossing it.
 /// Restores the Skeleton's working state at the end. `paths` must be bound to `skeleton`.
-/// @throws InputError if the coordinate is not scalar (ball or free rotation).
+/// @throws InputError if the coordinate is not scalar (ball, ellipsoid or free rotation).
 MomentArmSweep calcMomentArmSweep(Skeleton& skeleton, MusclePaths& paths, int coordinate,
                                   const VectorX& base_q, const std::vector<double>& values);
 

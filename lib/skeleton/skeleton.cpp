@@ -96,7 +96,7 @@ double Skeleton::coordinateValue(int coordinate) const {
              "coordinate index out of range");
   const CoordinateSlot& slot = impl.coordinates[coordinate];
   if (slot.q_index >= 0) return impl.q[slot.q_index];
-  // a rotation of a ball or free joint: the body-fixed X-Y-Z angle of its quaternion
+  // a rotation of a ball, ellipsoid or free joint: the body-fixed X-Y-Z angle of its quaternion
   const int first = slot.quaternion_q_index;
   const SimTK::Quaternion quaternion(SimTK::Vec4(impl.q[first], impl.q[first + 1],
                                                  impl.q[first + 2], impl.q[first + 3]));

@@ -6,7 +6,8 @@
 ///
 /// Generalized coordinates. Simbody's q (positions) and u (speeds) can differ in size:
 /// a ball joint has 4 q (a unit quaternion, scalar first, of the child joint frame M in
-/// the parent joint frame F) and 3 u (angular velocity of M in F, expressed in F); a free
+/// the parent joint frame F) and 3 u (angular velocity of M in F, expressed in F), and so
+/// has an ellipsoid joint (its translation follows from the rotation); a free
 /// joint has 7 q (quaternion, then the translation of M's origin in F) and 6 u (angular
 /// velocity as for ball, then the linear velocity of M's origin in F, expressed in F).
 /// Every other joint's coordinates are scalar and have q_dot = u. Everything here that is
@@ -26,7 +27,7 @@
 ///
 /// Constraints: coordinate couplers (dependent - f(independent) = 0), welds (6 equations),
 /// points (3), points on lines (2), constant distances (1) and locks: a locked scalar coordinate is held at its default value (1
-/// equation, Simbody PrescribedMotion, as OpenSim locks); a locked ball or free rotation,
+/// equation, Simbody PrescribedMotion, as OpenSim locks); a locked ball, ellipsoid or free rotation,
 /// all three coordinates together, keeps its default orientation (3 equations). A
 /// coordinate's `clamped` range is not enforced by the dynamics (as in OpenSim, where it
 /// limits what a user or an assembly sets): it is information for the caller.
@@ -145,11 +146,11 @@ class Skeleton {
   void setSpeeds(const VectorX& u);
   const VectorX& q() const;
   const VectorX& u() const;
-  /// Value of a model coordinate at the working state (rad or m). For a ball or free
+  /// Value of a model coordinate at the working state (rad or m). For a ball, ellipsoid or free
   /// rotation: that component of the body-fixed X-Y-Z angles of the quaternion.
   double coordinateValue(int coordinate) const;
   /// Speed of a model coordinate (rad/s or m/s): u[coordinateUIndex(coordinate)]; for a
-  /// ball or free rotation the angular velocity component (not an angle rate).
+  /// ball, ellipsoid or free rotation the angular velocity component (not an angle rate).
   double coordinateSpeed(int coordinate) const;
 
   // ---- dynamics at the working state (all in u space) ----

@@ -4,7 +4,8 @@
 /// Joints map to Simbody mobilizers with the joint frames F (on the parent) and M (on the
 /// child) as the mobilizer's inboard and outboard frames: weld -> Weld, pin -> Pin (about
 /// z), slider -> Slider (along x), universal -> Universal, ball -> Ball (quaternion),
-/// planar -> Planar, free -> Free, custom -> SpatialTransformMobilizer, a
+/// planar -> Planar, free -> Free, ellipsoid -> Ellipsoid (quaternion, as ball; M's
+/// origin at D R_FM z on the ellipsoid D = diag(radii) in F), custom -> SpatialTransformMobilizer, a
 /// MobilizedBody::Custom (OpenSim CustomJoint: the six spatial axes rotation1..3,
 /// translation1..3; the joint's coordinates are its mobilities in Joint::coordinates
 /// order; see spatial_transform_mobilizer.h for why not Simbody's FunctionBased),
@@ -73,7 +74,7 @@ SimTK::MassProperties toMassProperties(const Body& body) {
 /// The q and u index of coordinate k within its mobilizer (-1 q: quaternion rotation).
 void mobilizerSlot(JointKind kind, int k, int& mobilizer_q, int& mobilizer_u) {
   mobilizer_u = k;
-  if (kind == JointKind::Ball) {
+  if (kind == JointKind::Ball || kind == JointKind::Ellipsoid) {
     mobilizer_q = -1;
   } else if (kind == JointKind::Free) {
     mobilizer_q = k < 3 ? -1 : k + 1;  // quaternion (4 q), then x, y, z
@@ -205,6 +206,13 @@ SimTK::MobilizedBodyIndex Skeleton::Impl::addMobilizer(const Joint& joint,
     case JointKind::Scapulothoracic:
       index = addScapulothoracicMobilizer(matter, joint, parent_mobod, X_PF, body_info, X_BM);
       break;
+    case JointKind::Ellipsoid:
+      // as OpenSim's EllipsoidJoint: R_FM from the quaternion; p_FM = D R_FM z (m),
+      // D = diag(ellipsoid_radii), a point of the ellipsoid centred at F's origin
+      index = SimTK::MobilizedBody::Ellipsoid(parent_mobod, X_PF, body_info, X_BM,
+                                              toSimTK(joint.ellipsoid_radii))
+                  .getMobilizedBodyIndex();
+      break;
   }
   return index;
 }
@@ -267,7 +275,7 @@ void Skeleton::Impl::addConstraints() {
     if (coordinates[c].mobilizer_q < 0)
       throw InputError(where, element,
                        "coordinate \"" + name +
-                           "\" is a rotation of a ball or free joint (a quaternion); only "
+                           "\" is a rotation of a ball, ellipsoid or free joint (a quaternion); only "
                            "scalar coordinates can be coupled or locked");
     return coordinates[c];
   };
@@ -311,7 +319,7 @@ void Skeleton::Impl::addConstraints() {
     const Coordinate& coordinate = model.coordinate(c);
     if (!coordinate.locked) continue;
     if (coordinates[c].mobilizer_q < 0) {
-      // a ball or free rotation is locked as a whole (the model checks all three agree):
+      // a ball, ellipsoid or free rotation is locked as a whole (the model checks all three agree):
       // F rotated by the default R_FM keeps the orientation of M
       if (coordinates[c].rotation_axis != 0) continue;
       const Joint& joint = data.joints[coordinates[c].joint];
@@ -379,7 +387,7 @@ void Skeleton::Impl::addPrescriptions(const std::vector<CoordinatePrescription>&
     const CoordinateSlot& slot = coordinates[p.coordinate];
     if (slot.mobilizer_q < 0)
       throw InputError(p.source, element,
-                       "coordinate \"" + coordinate.name + "\" is a rotation of a ball or free joint; only "
+                       "coordinate \"" + coordinate.name + "\" is a rotation of a ball, ellipsoid or free joint; only "
                        "scalar coordinates can be prescribed");
     constraints.push_back(SimTK::Constraint::PrescribedMotion(
         matter, new OffsetSinusoid(p.offset, p.amplitude, 2 * kPi * p.frequency, p.phase), slot.mobod,
@@ -410,7 +418,7 @@ void Skeleton::Impl::realizeAndIndex() {
     } else {
       slot.quaternion_q_index = first_q;
       MYO_DEMAND(mobod.getNumQ(state) == 4 || mobod.getNumQ(state) == 7,
-                 "ball/free joint is not using quaternions");
+                 "ball/ellipsoid/free joint is not using quaternions");
     }
   }
   for (const SimTK::Constraint& constraint : constraints) {

@@ -15,3 +15,6 @@ myospace_test(test_convert_massless SOURCES osim_massless_test.cpp DEPS myospace
 # Forces other than muscles and point-on-line / constant-distance constraints in .osim files
 # (BouncingBlock against OpenSim 4.6's forward run).
 myospace_test(test_convert_osim_forces SOURCES osim_forces_test.cpp DEPS myospace_sim myospace_convert)
+
+# OpenSim's EllipsoidJoint and the native ellipsoid joint kind (against OpenSim 4.6).
+myospace_test(test_convert_ellipsoid_joint SOURCES osim_ellipsoid_joint_test.cpp DEPS myospace_sim myospace_convert)

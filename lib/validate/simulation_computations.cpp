@@ -75,6 +75,18 @@ void dropWrapObjects(const Attributes& a, ModelData& data) {
   }
 }
 
+// Removes the named muscles (attribute drop_muscles: a reference made on a model without
+// them) and their initial activations.
+void dropMuscles(const Attributes& a, ModelData& data, std::map<std::string, double>* activations) {
+  for (const std::string& name : a.words("drop_muscles", {})) {
+    auto& muscles = data.muscles;
+    const auto it = std::find_if(muscles.begin(), muscles.end(), [&](const Muscle& m) { return m.name == name; });
+    if (it == muscles.end()) a.fail("drop_muscles: \"" + name + "\" is not a muscle of the model");
+    muscles.erase(it);
+    if (activations) activations->erase(name);
+  }
+}
+
 LoadedScenario loadScenario(const Attributes& a, const std::string& root) {
   const std::string path = resolveCasePath(a.requireString("scenario"), root);
   Scenario scenario = readScenarioXml(path);
@@ -83,12 +95,13 @@ LoadedScenario loadScenario(const Attributes& a, const std::string& root) {
                             (a.has("ignore_wrapping") && a.requireWord("ignore_wrapping", {"true", "false"}) == "true");
   options.lenient = scenario.model_lenient;
   if (!endsWith(scenario.model_file, ".osim")) {
-    if (!a.has("drop_wrap_objects")) {
+    if (!a.has("drop_wrap_objects") && !a.has("drop_muscles")) {
       Model model = loadModelFiles({scenario.model_file}, options);
       return {std::move(scenario), std::move(model), 0};
     }
     ModelData data = loadModelFiles({scenario.model_file}, options).data();
     dropWrapObjects(a, data);
+    dropMuscles(a, data, nullptr);
     Model model(std::move(data));
     return {std::move(scenario), std::move(model), 0};
   }
@@ -96,6 +109,7 @@ LoadedScenario loadScenario(const Attributes& a, const std::string& root) {
   OsimInitialState initial;
   ModelData data = convertOsim(scenario.model_file, options, &report, &initial);
   dropWrapObjects(a, data);
+  dropMuscles(a, data, &initial.activations);
   int taken = 0;
   for (const auto& [muscle, activation] : initial.activations)
     if (scenario.initial_activations.emplace(muscle, activation).second) ++taken;
@@ -119,7 +133,8 @@ Trajectory runToCompletion(const Model& model, const Scenario& scenario, RunStat
 
 ComputationResult computeForwardSimulation(const ValidationCase& c, const std::string& root) {
   const Attributes& a = c.computation;
-  a.allow({"kind", "scenario", "ignore_wrapping", "drop_wrap_objects", "columns", "reference_columns", "output_rate"});
+  a.allow({"kind", "scenario", "ignore_wrapping", "drop_wrap_objects", "drop_muscles", "columns", "reference_columns",
+           "output_rate"});
   LoadedScenario loaded = loadScenario(a, root);
   const Table reference = readTable(requireReferenceFile(c));
   const int time_col = reference.findColumn("time");

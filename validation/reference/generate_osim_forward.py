@@ -44,6 +44,40 @@ Further runs, same settings unless said:
     double_pendulum    DoublePendulum (two pins, no muscles) with its two CoordinateActuators
                        at constant controls (Torq1 3, Torq2 -1.5; optimal_force 1, so 3 and
                        -1.5 N m) for 1 s from the file's default pose; coordinates only.
+    thoracoscapular_exact  ThoracoscapularShoulderModel (thorax rotations free, its
+                       translations, the elbow and pro_sup locked as in the file; the
+                       ScapulothoracicJoint, a PointConstraint, 33 Millard2012 muscles) for
+                       0.3 s with every muscle at 0.3, where OpenSim 4.6 is exact and runs
+                       the model the importer builds: the clavicle, scapula and radius
+                       inertias, which are not physical (principal moments fail the triangle
+                       inequality; the radius's smallest is -4.5e-6 kg m^2) but pass Simbody's
+                       check, set to the spheres of OpenSim's own rule for an inertia Simbody
+                       rejects, as the importer sets them (with the file's inertias OpenSim
+                       differs from ours by 3.2e-3 rad in axial_rot at 0.02 s and integrates
+                       in 150 s instead of 12 s; see SPHERE_INERTIAS); the second
+                       wrap of each two-wrap path removed (wrap objects Tmajscapula,
+                       hheadInfra, hhead, hheadsupraTminor: TeresMajor, Infraspinatus_I/S,
+                       Subscapularis_S/M/I, Supraspinatus_A keep one wrap, so no path has two
+                       wraps in contact at once) and the three latissimus dorsi removed (their
+                       consecutive moving points on the thorax, whose share of the force
+                       OpenSim 4.6's GeometryPath::produceForces drops; docs/model-format.md).
+    arnold2010_exact   Arnold2010_pelvisFixed (pelvis fixed, 23 coordinates, 96 muscles, 34
+                       wrap objects) for 0.3 s with every muscle at 0.3, with both knees
+                       locked at their defaults (the walker knee is the FunctionBased
+                       mobilizer with wrong velocity-dependent accelerations, as in
+                       rajagopal2016_exact; the patellae follow the knees through their
+                       couplers), the gastrocnemii's condyle ellipsoids removed
+                       (Gastroc_at_condyles_r/l: no two wraps at once), the femoral-shaft
+                       ellipsoids of addmagMid removed (AMmid_at_femshaft_r/l: at the default
+                       pose OpenSim 4.6's WrapEllipsoid gives addmagMid_r/l a finite length,
+                       0.151233 m and 0.153872 m, but NaN force directions, so every leg
+                       acceleration is NaN from the first step), and each of the 90
+                       Schutte1993Muscle(_Deprecated) replaced by a Thelen2003Muscle with the
+                       file's forces, lengths, pennation and max_contraction_velocity and
+                       Thelen2003Muscle's defaults for the rest (its Schutte-only properties
+                       removed from the file text): the muscles the importer builds from
+                       them with --lenient, so that both runs are of one model. Coordinates
+                       only.
 The wall time of each run's integration (manager.integrate calls only) is printed.
 
 After each reference, when the myospace command is built (build/tools/myospace), the run's
@@ -57,9 +91,14 @@ Usage (from the repository root, with ../shared/ present):
     python3 validation/reference/generate_osim_forward.py [MODEL ...]
 writes validation/reference/opensim46_forward_<model>.csv for every model (or the named
 ones: tug_of_war, leg6dof9musc, gait10dof18musc, arm26, arm26_flex_extend, rajagopal2016,
-rajagopal2016_exact, gait2392_thelen, gait2392_millard, gait2354, double_pendulum).
+rajagopal2016_exact, gait2392_thelen, gait2392_millard, gait2354, double_pendulum,
+thoracoscapular_exact, arnold2010_exact). MYOSPACE_KEEP_MODIFIED=<file> keeps a copy of
+arnold2010_exact's modified .osim (to check that the importer reads it strictly as the
+same model it builds from the original with --lenient).
 """
+import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -83,17 +122,34 @@ MODELS = {
     "gait2392_millard": ("Gait2392_Simbody/gait2392_millard2012muscle.osim", False),
     "gait2354": ("Gait2354_Simbody/gait2354_simbody.osim", False),
     "double_pendulum": ("DoublePendulum/double_pendulum.osim", False),
+    "thoracoscapular_exact": ("ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim", True),
+    "arnold2010_exact": ("Arnold2010/Arnold2010_pelvisFixed.osim", False),
 }
 # name: {actuator: constant control} for the actuators other than muscles
 CONTROLS = {"double_pendulum": {"Torq1": 3.0, "Torq2": -1.5}}
 # rajagopal2016_exact: the wrap objects removed (with the PathWraps that use them) and the
 # coordinates locked, so that OpenSim 4.6's run is exact (see the docstring)
-DROPPED_WRAP_OBJECTS = {"rajagopal2016_exact": ("Gastroc_at_condyles_r", "Gastroc_at_condyles_l")}
-LOCKED = {"rajagopal2016_exact": ("knee_angle_r", "knee_angle_l")}
+DROPPED_WRAP_OBJECTS = {"rajagopal2016_exact": ("Gastroc_at_condyles_r", "Gastroc_at_condyles_l"),
+                        "thoracoscapular_exact": ("Tmajscapula", "hheadInfra", "hhead", "hheadsupraTminor"),
+                        "arnold2010_exact": ("Gastroc_at_condyles_r", "Gastroc_at_condyles_l",
+                                             "AMmid_at_femshaft_r", "AMmid_at_femshaft_l")}
+LOCKED = {"rajagopal2016_exact": ("knee_angle_r", "knee_angle_l"),
+          "arnold2010_exact": ("knee_angle_r", "knee_angle_l")}
+# muscles removed from the model (with their paths)
+DROPPED_MUSCLES = {"thoracoscapular_exact": ("LatissimusDorsi_S", "LatissimusDorsi_M", "LatissimusDorsi_I")}
+# bodies whose inertia (not physical: its principal moments fail the triangle inequality,
+# which Simbody's own check, on the diagonal and products only, lets pass) becomes the
+# sphere OpenSim's Body::getInertia substitutes for an inertia Simbody rejects, diag =
+# |(Ixx, Iyy, Izz)| / sqrt(3), products 0: the inertia the importer gives them (--lenient)
+SPHERE_INERTIAS = {"thoracoscapular_exact": ("clavicle", "scapula", "radius")}
+# runs whose Schutte1993Muscles become Thelen2003Muscles (see the docstring)
+SCHUTTE_AS_THELEN = ("arnold2010_exact",)
 EXCITATION = 0.5
+# name: excitation, where it is not EXCITATION
+EXCITATIONS = {"thoracoscapular_exact": 0.3, "arnold2010_exact": 0.3}
 END_TIME = 1.0
 # name: end time (s), where it is not END_TIME
-END_TIMES = {"rajagopal2016": 0.5, "rajagopal2016_exact": 0.5}
+END_TIMES = {"rajagopal2016": 0.5, "rajagopal2016_exact": 0.5, "thoracoscapular_exact": 0.3, "arnold2010_exact": 0.3}
 # arm26_flex_extend: (first-phase level, second-phase level) per muscle; switch and ramp (s)
 FLEX_EXTEND = {
     "BIClong": (0.3, 0.05), "BICshort": (0.3, 0.05), "BRA": (0.3, 0.05),
@@ -108,7 +164,7 @@ ACCURACY = 1e-8
 def excitation(name, muscle_name):
     """The excitation function of one muscle in run `name`."""
     if name != "arm26_flex_extend":
-        return osim.Constant(EXCITATION)
+        return osim.Constant(EXCITATIONS.get(name, EXCITATION))
     first, second = FLEX_EXTEND[muscle_name]
     f = osim.PiecewiseLinearFunction()
     f.addPoint(0.0, first)
@@ -118,8 +174,52 @@ def excitation(name, muscle_name):
     return f
 
 
+# Schutte1993Muscle properties that Thelen2003Muscle does not have
+SCHUTTE_ONLY = ("time_scale", "activation1", "activation2", "damping", "tendon_force_length_curve",
+                "active_force_length_curve", "passive_force_length_curve", "force_velocity_curve")
+
+
+def schutte_as_thelen(text):
+    """The .osim text with every Schutte1993Muscle(_Deprecated) element a Thelen2003Muscle
+    that keeps the common muscle properties (forces, lengths, pennation, velocity, path);
+    returns the text and the number of muscles changed."""
+    def thelen(match):
+        body = match.group(2)
+        for tag in SCHUTTE_ONLY:
+            body = re.sub(r"<%s>.*?</%s>|<%s\s*/>" % (tag, tag, tag), "", body, flags=re.S)
+        return "<Thelen2003Muscle" + body + "</Thelen2003Muscle>"
+    return re.subn(r"<(Schutte1993Muscle(?:_Deprecated)?)(\b.*?)</\1>", thelen, text, flags=re.S)
+
+
+def load_model(name, relative):
+    path = os.path.join(SHARED, relative)
+    if name not in SCHUTTE_AS_THELEN:
+        return osim.Model(path)
+    with open(path) as f:
+        text, count = schutte_as_thelen(f.read())
+    print("%s: %d Schutte1993Muscles written as Thelen2003Muscles" % (name, count))
+    scratch = tempfile.mkdtemp(prefix="myospace-osim-")
+    try:
+        modified = os.path.join(scratch, os.path.basename(path))
+        with open(modified, "w") as f:
+            f.write(text)
+        if os.environ.get("MYOSPACE_KEEP_MODIFIED"):
+            shutil.copy(modified, os.environ["MYOSPACE_KEEP_MODIFIED"])
+        return osim.Model(modified)
+    finally:
+        shutil.rmtree(scratch)
+
+
 def run(name, relative, with_muscles):
-    model = osim.Model(os.path.join(SHARED, relative))
+    model = load_model(name, relative)
+    for body_name in SPHERE_INERTIAS.get(name, ()):
+        body = model.updBodySet().get(body_name)
+        moments = body.get_inertia()
+        diag = math.sqrt(sum(moments.get(i) ** 2 for i in range(3))) / math.sqrt(3.0)
+        body.set_inertia(osim.Vec6(diag, diag, diag, 0.0, 0.0, 0.0))
+    for muscle_name in DROPPED_MUSCLES.get(name, ()):
+        forces = model.updForceSet()
+        forces.remove(forces.getIndex(muscle_name))
     controller = osim.PrescribedController()
     controller.setName("constant_excitation" if name != "arm26_flex_extend" else "flex_extend")
     muscles = model.getMuscles()
@@ -214,7 +314,8 @@ def main():
             sys.exit("unknown model %s; known: %s" % (name, ", ".join(MODELS)))
         relative, with_muscles = MODELS[name]
         run(name, relative, with_muscles)
-        if name not in DROPPED_WRAP_OBJECTS and name not in LOCKED and not check_sto(name):
+        modified = name in DROPPED_WRAP_OBJECTS or name in LOCKED or name in DROPPED_MUSCLES
+        if not modified and not check_sto(name):
             failed.append(name)
     if failed:
         sys.exit("OpenSim refuses the .sto of: " + ", ".join(failed))

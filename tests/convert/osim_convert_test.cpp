@@ -6,6 +6,7 @@
 // input fails with file and line.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -225,6 +226,102 @@ TEST_CASE("the shared models with wrapping convert with their wraps and simulate
     INFO(trajectory.failure);
     CHECK(trajectory.complete);
     CHECK(trajectory.times.back() == Approx(end_time).margin(1e-12));
+    for (double v : trajectory.values) REQUIRE(std::isfinite(v));
+  }
+}
+
+// Every .osim under ../shared/models/opensim/ and ../shared/models/simm/bothlegs/, found by
+// walking the directories (a model added there is covered without editing this list):
+// each converts strictly unless kLenientModels names it with its reason, and each
+// simulates at constant excitation 0.1 from OpenSim's default state without an integrator
+// failure, 1 s, or kShortRuns' time where a model costs more than 20 s for 1 s.
+struct LenientModel {
+  const char* file;  // under ../shared/models/
+  const char* reason;
+};
+const LenientModel kLenientModels[] = {
+    {"opensim/Arnold2010/Arnold2010_pelvisFixed.osim",
+     "90 Schutte1993Muscles approximated by Thelen2003, 6 Thelen2003Muscles' Vmax0 and damping left out, "
+     "the toes' non-physical inertias replaced by spheres"},
+    {"opensim/ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim",
+     "the clavicle, scapula and radius inertias are not physical (replaced by spheres, OpenSim's rule)"},
+    {"simm/bothlegs/BothLegs.osim", "93 Schutte1993Muscles approximated by Thelen2003"},
+    {"simm/bothlegs/BothLegs_v20302_2011.osim", "93 Schutte1993Muscles approximated by Thelen2003"},
+};
+// models that cannot be simulated, with the reason
+const LenientModel kNotSimulated[] = {
+    {"simm/bothlegs/BothLegs.osim", "every body is massless in the file: the mass matrix is singular"},
+    {"simm/bothlegs/BothLegs_v20302_2011.osim", "every body is massless in the file: the mass matrix is singular"},
+};
+// models simulated for less than 1 s, with the time (s) and why
+struct ShortRun {
+  const char* file;
+  double end_time;
+  const char* reason;
+};
+const ShortRun kShortRuns[] = {
+    // measured: 0.2 s in 6 s wall (13 s with the machine loaded), so 1 s would take 30 s
+    // or more: its 30 wrap ellipsoids are OpenSim's costly hybrid construction. Every other
+    // model takes < 3 s for 1 s (Rajagopal2016 2.7 s, the shoulder 0.7 s; all 28 files 13 s)
+    {"opensim/Arnold2010/Arnold2010_pelvisFixed.osim", 0.2, "30 wrap ellipsoids, > 20 s for 1 s"},
+};
+
+template <typename Entry>
+const Entry* findEntry(const Entry* begin, const Entry* end, const std::string& file) {
+  const Entry* it = std::find_if(begin, end, [&](const Entry& e) { return file == e.file; });
+  return it == end ? nullptr : it;
+}
+
+std::vector<std::string> sharedOsimFiles() {
+  std::vector<std::string> files;
+  const std::filesystem::path root = test::sharedPath("models");
+  for (const char* directory : {"opensim", "simm/bothlegs"})
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(root / directory))
+      if (entry.is_regular_file() && entry.path().extension() == ".osim")
+        files.push_back(std::filesystem::relative(entry.path(), root).generic_string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST_CASE("every shared .osim converts strictly (or is listed lenient) and simulates at excitation 0.1",
+          "[convert][shared_models]") {
+  MYO_REQUIRE_SHARED("models/opensim/Arm26/arm26.osim");
+  const std::vector<std::string> files = sharedOsimFiles();
+  CHECK(files.size() >= 28);
+  for (const LenientModel& m : kLenientModels)
+    CHECK(std::find(files.begin(), files.end(), m.file) != files.end());
+  for (const std::string& file : files) {
+    INFO(file);
+    const LenientModel* lenient_entry = findEntry(std::begin(kLenientModels), std::end(kLenientModels), file);
+    const std::string path = test::sharedPath("models/" + file);
+    if (lenient_entry == nullptr) {
+      CHECK_NOTHROW(convertOsim(path));  // strict
+    } else {
+      INFO("lenient: " << lenient_entry->reason);
+      CHECK_THROWS_AS(convertOsim(path), InputError);
+    }
+    OsimInitialState initial;
+    ModelData data = convertOsim(path, lenient(), nullptr, &initial);
+    if (const LenientModel* skip = findEntry(std::begin(kNotSimulated), std::end(kNotSimulated), file)) {
+      const Model model(std::move(data));
+      CHECK_THROWS_AS(Skeleton(model), InputError);
+      WARN(file << ": not simulated: " << skip->reason);
+      continue;
+    }
+    const Model model(std::move(data));
+    Scenario scenario;
+    const ShortRun* short_run = findEntry(std::begin(kShortRuns), std::end(kShortRuns), file);
+    scenario.end_time = short_run ? short_run->end_time : 1.0;
+    scenario.default_excitation = Signal::constant(0.1);
+    scenario.initial_activations = initial.activations;
+    const auto start = std::chrono::steady_clock::now();
+    Simulation simulation(model, scenario);
+    const Trajectory trajectory = simulation.run();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    WARN(file << ": " << scenario.end_time << " s simulated in " << wall << " s wall");
+    INFO(trajectory.failure);
+    CHECK(trajectory.complete);
+    CHECK(trajectory.times.back() == Approx(scenario.end_time).margin(1e-12));
     for (double v : trajectory.values) REQUIRE(std::isfinite(v));
   }
 }

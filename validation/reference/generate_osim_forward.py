@@ -50,9 +50,9 @@ Further runs, same settings unless said:
                        0.3 s with every muscle at 0.3, where OpenSim 4.6 is exact and runs
                        the model the importer builds: the clavicle, scapula and radius
                        inertias, which are not physical (principal moments fail the triangle
-                       inequality; the radius's smallest is -4.5e-6 kg m^2) but pass Simbody's
-                       check, set to the spheres of OpenSim's own rule for an inertia Simbody
-                       rejects, as the importer sets them (with the file's inertias OpenSim
+                       inequality; the radius's smallest is -4.5e-6 kg m^2) and which OpenSim
+                       4.6 uses as they are, set to the spheres of OpenSim's own fallback
+                       rule, as the importer sets them (with the file's inertias OpenSim
                        differs from ours by 3.2e-3 rad in axial_rot at 0.02 s and integrates
                        in 150 s instead of 12 s; see SPHERE_INERTIAS); the second
                        wrap of each two-wrap path removed (wrap objects Tmajscapula,
@@ -62,7 +62,12 @@ Further runs, same settings unless said:
                        consecutive moving points on the thorax, whose share of the force
                        OpenSim 4.6's GeometryPath::produceForces drops; docs/model-format.md).
     arnold2010_exact   Arnold2010_pelvisFixed (pelvis fixed, 23 coordinates, 96 muscles, 34
-                       wrap objects) for 0.3 s with every muscle at 0.3, with both knees
+                       wrap objects) for 0.25 s with every muscle at 0.3 (OpenSim's run turns
+                       NaN between 0.2718 and 0.2720 s, every coordinate at once, as gem_l's
+                       unpennated Thelen fibre reaches zero length: normalised 0.028 at
+                       0.2718 s, shortening; gem_r is at zero already, piri_r/l at their
+                       minimum length; the muscles' lengths, moment arms and accelerations
+                       are finite at 0.2718 s; ours continues), with both knees
                        locked at their defaults (the walker knee is the FunctionBased
                        mobilizer with wrong velocity-dependent accelerations, as in
                        rajagopal2016_exact; the patellae follow the knees through their
@@ -76,8 +81,10 @@ Further runs, same settings unless said:
                        file's forces, lengths, pennation and max_contraction_velocity and
                        Thelen2003Muscle's defaults for the rest (its Schutte-only properties
                        removed from the file text): the muscles the importer builds from
-                       them with --lenient, so that both runs are of one model. Coordinates
-                       only.
+                       them with --lenient, and the toes' inertias (not physical; OpenSim uses
+                       them as they are) the importer's spheres, so that both runs are of one
+                       model (the importer reads the rewritten file, --lenient, as the same
+                       native model as the original). Coordinates only.
 The wall time of each run's integration (manager.integrate calls only) is printed.
 
 After each reference, when the myospace command is built (build/tools/myospace), the run's
@@ -137,11 +144,15 @@ LOCKED = {"rajagopal2016_exact": ("knee_angle_r", "knee_angle_l"),
           "arnold2010_exact": ("knee_angle_r", "knee_angle_l")}
 # muscles removed from the model (with their paths)
 DROPPED_MUSCLES = {"thoracoscapular_exact": ("LatissimusDorsi_S", "LatissimusDorsi_M", "LatissimusDorsi_I")}
-# bodies whose inertia (not physical: its principal moments fail the triangle inequality,
-# which Simbody's own check, on the diagonal and products only, lets pass) becomes the
-# sphere OpenSim's Body::getInertia substitutes for an inertia Simbody rejects, diag =
-# |(Ixx, Iyy, Izz)| / sqrt(3), products 0: the inertia the importer gives them (--lenient)
-SPHERE_INERTIAS = {"thoracoscapular_exact": ("clavicle", "scapula", "radius")}
+# bodies whose inertia in the file is not physical (principal moments that fail the
+# triangle inequality, or negative). OpenSim 4.6 (the PyPI build) simulates them as they
+# are: Body::getInertia returns the file's values (measured: toes_r (8.849e-5, 1.7698e-4,
+# 8.8488e-4) kg m^2, whose diagonal alone fails the inequality), so its fallback for an
+# inertia SimTK::Inertia rejects, a sphere with diag = |(Ixx, Iyy, Izz)| / sqrt(3) and no
+# products, does not happen. The importer (--lenient) uses that sphere; these runs give
+# OpenSim the same sphere, so that both simulate one model.
+SPHERE_INERTIAS = {"thoracoscapular_exact": ("clavicle", "scapula", "radius"),
+                   "arnold2010_exact": ("toes_r", "toes_l")}
 # runs whose Schutte1993Muscles become Thelen2003Muscles (see the docstring)
 SCHUTTE_AS_THELEN = ("arnold2010_exact",)
 EXCITATION = 0.5
@@ -149,7 +160,8 @@ EXCITATION = 0.5
 EXCITATIONS = {"thoracoscapular_exact": 0.3, "arnold2010_exact": 0.3}
 END_TIME = 1.0
 # name: end time (s), where it is not END_TIME
-END_TIMES = {"rajagopal2016": 0.5, "rajagopal2016_exact": 0.5, "thoracoscapular_exact": 0.3, "arnold2010_exact": 0.3}
+# (OpenSim's arnold2010_exact run turns NaN between 0.2718 and 0.2720 s: see the docstring)
+END_TIMES = {"rajagopal2016": 0.5, "rajagopal2016_exact": 0.5, "thoracoscapular_exact": 0.3, "arnold2010_exact": 0.25}
 # arm26_flex_extend: (first-phase level, second-phase level) per muscle; switch and ramp (s)
 FLEX_EXTEND = {
     "BIClong": (0.3, 0.05), "BICshort": (0.3, 0.05), "BRA": (0.3, 0.05),

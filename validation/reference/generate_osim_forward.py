@@ -63,11 +63,11 @@ Further runs, same settings unless said:
                        OpenSim 4.6's GeometryPath::produceForces drops; docs/model-format.md).
     arnold2010_exact   Arnold2010_pelvisFixed (pelvis fixed, 23 coordinates, 96 muscles, 34
                        wrap objects) for 0.25 s with every muscle at 0.3 (OpenSim's run turns
-                       NaN between 0.2718 and 0.2720 s, every coordinate at once, as gem_l's
-                       unpennated Thelen fibre reaches zero length: normalised 0.028 at
-                       0.2718 s, shortening; gem_r is at zero already, piri_r/l at their
-                       minimum length; the muscles' lengths, moment arms and accelerations
-                       are finite at 0.2718 s; ours continues), with both knees
+                       NaN between 0.2718 and 0.2720 s, every coordinate at once: its
+                       WrapEllipsoid Gmax_at_pelvis_r gives glmax1_r NaN force directions,
+                       with a finite length, 0.168384 m, at the state 1e-5 s on from 0.2718 s
+                       along the state derivative, where every other muscle is finite; ours
+                       continues), with both knees
                        locked at their defaults (the walker knee is the FunctionBased
                        mobilizer with wrong velocity-dependent accelerations, as in
                        rajagopal2016_exact; the patellae follow the knees through their

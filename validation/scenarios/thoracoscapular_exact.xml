@@ -3,7 +3,7 @@
      elbow and pro_sup locked, as in the file) with every muscle excited at 0.3 for 0.3 s
      from OpenSim's default state. Lenient: the file's clavicle, scapula and radius
      inertias are not physical and become spheres (the reference run gives OpenSim the
-     same spheres: Simbody's weaker check lets the file's pass). The validation case
+     same spheres: OpenSim 4.6 would simulate the file's as they are). The validation case
      also removes the second wrap of each two-wrap path and the three latissimus dorsi, as
      validation/reference/generate_osim_forward.py thoracoscapular_exact does: there OpenSim
      4.6 is not exact (see that script). -->

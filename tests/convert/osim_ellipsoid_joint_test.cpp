@@ -12,6 +12,7 @@
 #include "convert/convert.h"
 #include "io/model_xml.h"
 #include "model/model_compare.h"
+#include "sim/simulation.h"
 #include "skeleton/skeleton.h"
 #include "support/csv_table.h"
 #include "support/scratch_directory.h"
@@ -114,6 +115,57 @@ TEST_CASE("an ellipsoid joint's accelerations and poses match OpenSim 4.6", "[co
   }
   WARN("ellipsoid joint vs OpenSim 4.6: max |du_dot| = " << worst_udot << " rad/s^2, max |dp| = "
                                                          << worst_position << " m, max |dR| = " << worst_rotation);
+}
+
+TEST_CASE("an ellipsoid joint simulates, conserving energy, and a locked one holds its pose",
+          "[convert][ellipsoid_joint]") {
+  ModelData data = convertOsim(test::repoPath(kModel));
+  const std::vector<double> angles{0.3, -0.4, 0.5};  // rad
+  for (int k = 0; k < 3; ++k) data.joints[0].coordinates[k].default_value = angles[k];
+  SECTION("free: the link swings under gravity alone, its energy kept") {
+    const Model model(data);
+    Scenario scenario;
+    scenario.end_time = 0.5;
+    scenario.integrator.relative_tolerance = 1e-10;
+    scenario.integrator.absolute_tolerance = 1e-10;
+    Simulation simulation(model, scenario);
+    const Trajectory trajectory = simulation.run();
+    INFO(trajectory.failure);
+    REQUIRE(trajectory.complete);
+    // E = T + V (J) at the start and the end: rebuild the state from the .q angles and .u
+    // (the angles are the quaternion's X-Y-Z angles; the speeds the u themselves)
+    auto energyAt = [&](size_t row) {
+      ModelData at = data;
+      for (int k = 0; k < 3; ++k) {
+        const std::string name = at.joints[0].coordinates[k].name;
+        at.joints[0].coordinates[k].default_value = trajectory.column(name + ".q")[row];
+        at.joints[0].coordinates[k].default_speed = trajectory.column(name + ".u")[row];
+      }
+      const Model m(at);
+      Skeleton skeleton(m);
+      skeleton.setState(skeleton.defaultQ(), skeleton.defaultU());
+      return skeleton.calcEnergy();
+    };
+    const double e0 = energyAt(0), e1 = energyAt(trajectory.numRows() - 1);
+    CHECK(trajectory.column("rx.q").back() != Approx(angles[0]));  // it moved
+    // rtol 1e-10 on ~6 J (measured drift -6.3e-9 J): 1e-6 J catches a wrong mass matrix or
+    // bias term, which would not conserve it
+    CHECK(std::fabs(e1 - e0) < 1e-6);
+    WARN("ellipsoid joint, 0.5 s at rtol 1e-10: energy " << e0 << " J, drift " << e1 - e0 << " J");
+  }
+  SECTION("locked: the three rotations held together (the joint is then rigid)") {
+    for (Coordinate& c : data.joints[0].coordinates) c.locked = true;
+    const Model model(data);
+    Scenario scenario;
+    scenario.end_time = 0.2;
+    Simulation simulation(model, scenario);
+    const Trajectory trajectory = simulation.run();
+    INFO(trajectory.failure);
+    REQUIRE(trajectory.complete);
+    for (int k = 0; k < 3; ++k)
+      for (double v : trajectory.column(data.joints[0].coordinates[k].name + ".q"))
+        CHECK(std::fabs(v - angles[k]) < 1e-8);  // rad, the integrator's tolerance
+  }
 }
 
 TEST_CASE("EllipsoidJoint radii are required and positive; clamping a rotation is dropped",

@@ -168,7 +168,7 @@ TEST_CASE("an ellipsoid joint simulates, conserving energy, and a locked one hol
   }
 }
 
-TEST_CASE("EllipsoidJoint radii are required and positive; clamping a rotation is dropped",
+TEST_CASE("EllipsoidJoint radii are required and positive, and clamping a rotation is dropped",
           "[convert][ellipsoid_joint]") {
   SECTION("radii read, clamped dropped with a note") {
     ConversionReport report;

@@ -23,6 +23,8 @@
     <body name="tool"      mass="0.5"  mass_center="0 -0.1 0"    inertia="0.0038 0.0002 0.0038"/>
     <body name="puck"      mass="0.3"  mass_center="0 0 0"       inertia="0.0002 0.0002 0.000375"/>
     <body name="bead"      mass="0.05" mass_center="0 0 0"       inertia="1e-05 1e-05 1e-05"/>
+    <body name="scapula_r" mass="0.7"  mass_center="0 0 0"       inertia="0.001 0.001 0.001"/>
+    <body name="sled"      mass="0.1"  mass_center="0 0 0.01"    inertia="2e-05 2e-05 3e-05"/>
   </bodies>
 
   <joints>
@@ -108,6 +110,27 @@
       <coordinate name="bead_tx" default_value="1"/>
       <coordinate name="bead_ty" default_value="1"/>
       <coordinate name="bead_tz"/>
+    </joint>
+
+    <!-- a scapula gliding on the back of the thorax (an ellipsoid centred in the trunk,
+         turned so that its z axis points backwards), winging about its own axis -->
+    <joint name="scapulothoracic_r" kind="scapulothoracic" parent="torso" child="scapula_r">
+      <frame_in_parent position="0 0.1 0.05" orientation="0 -1.5707963267948966 0"/>
+      <coordinate name="scapula_abduction_r" default_value="0.1"/>
+      <coordinate name="scapula_elevation_r" default_value="-0.05"/>
+      <coordinate name="scapula_upward_rot_r"/>
+      <coordinate name="scapula_winging_r" range="-1 1"/>
+      <scapulothoracic ellipsoid_radii="0.08 0.18 0.09" winging_axis_origin="-0.05 -0.03"
+                       winging_axis_direction="0.2"/>
+    </joint>
+
+    <!-- a sled riding on an ellipsoidal shell in front of the trunk: any rotation of the
+         sled, its origin at D n on the shell (n the sled's z, D = diag(radii)) -->
+    <joint name="shell" kind="ellipsoid" parent="torso" child="sled" radii="0.12 0.2 0.1">
+      <frame_in_parent position="0.1 0 0"/>
+      <coordinate name="sled_rx" default_value="0.2"/>
+      <coordinate name="sled_ry" default_value="-0.3" default_speed="0.5"/>
+      <coordinate name="sled_rz"/>
     </joint>
   </joints>
 

@@ -76,7 +76,7 @@ TEST_CASE("the showcase model uses every joint kind, constraint kind, force elem
   const Model model = readModelXml(test::repoPath("data/models/showcase.xml"));
   std::set<JointKind> kinds;
   for (const Joint& j : model.joints()) kinds.insert(j.kind);
-  CHECK(kinds.size() == 8);
+  CHECK(kinds.size() == 10);  // weld ... scapulothoracic, ellipsoid
   std::set<FunctionKind> functions;
   for (const Joint& j : model.joints())
     if (j.kind == JointKind::Custom)

@@ -2,16 +2,20 @@
 /// OpenSim forces other than muscles and the point-on-line and constant-distance
 /// constraints, read into the native model (docs/convert-osim.md):
 /// CoordinateLimitForce, SpringGeneralizedForce, PointToPointSpring, BushingForce,
-/// HuntCrossleyForce with the ContactSphere and ContactHalfSpace of the ContactGeometrySet,
-/// PointOnLineConstraint, ConstantDistanceConstraint. Properties an object omits take
+/// HuntCrossleyForce and SmoothSphereHalfSpaceForce with the ContactSphere and
+/// ContactHalfSpace of the ContactGeometrySet, ExpressionBasedCoordinateForce,
+/// ExpressionBasedPointToPointForce, PointOnLineConstraint, ConstantDistanceConstraint. Properties an object omits take
 /// OpenSim 4's defaults (constructProperties of each class, opensim-core); OpenSim's
 /// degrees (CoordinateLimitForce on rotational coordinates) become radians.
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <sstream>
 
 #include "convert/osim_reader.h"
+#include "model/expression.h"
 
 namespace myospace {
 namespace osim {
@@ -51,6 +55,20 @@ FrameOffset compose(const FrameOffset& parent, const FrameOffset& local) {
 
 bool isIdentity(const FrameOffset& f) { return f.position.isZero(0) && f.orientation.isZero(0); }
 
+// OpenSim's Lepton expression property: OpenSim removes every whitespace character before
+// parsing ("1 0" is 10); checked here so that the error names the property's line
+std::string readExpression(const OsimNode& force, const std::vector<std::string>& variables) {
+  std::string text = force.string("expression", "0.0");  // OpenSim's default
+  text.erase(std::remove_if(text.begin(), text.end(), [](unsigned char c) { return std::isspace(c) != 0; }),
+             text.end());
+  try {
+    Expression::parse(text, variables);
+  } catch (const ExpressionError& e) {
+    (force.has("expression") ? *force.child("expression") : force).fail(std::string("expression ") + e.what());
+  }
+  return text;
+}
+
 bool applies(const OsimNode& node) {
   return node.has("appliesForce") ? node.flag("appliesForce", true) : !node.flag("isDisabled", false);
 }
@@ -59,7 +77,8 @@ bool applies(const OsimNode& node) {
 
 bool OsimReader::isPassiveForce(const std::string& tag) {
   return tag == "CoordinateLimitForce" || tag == "SpringGeneralizedForce" || tag == "PointToPointSpring" ||
-         tag == "BushingForce" || tag == "HuntCrossleyForce";
+         tag == "BushingForce" || tag == "HuntCrossleyForce" || tag == "ExpressionBasedCoordinateForce" ||
+         tag == "ExpressionBasedPointToPointForce" || tag == "SmoothSphereHalfSpaceForce";
 }
 
 // the body a socket (4.x) or body property (older) names; OpenSim applies these elements'
@@ -197,6 +216,68 @@ void OsimReader::readPassiveForce(const OsimNode& force, const OsimNode& model) 
       }
     }
     out.contacts.push_back(std::move(c));
+  } else if (tag == "ExpressionBasedCoordinateForce") {
+    m_diag.checkChildren(force, {"appliesForce", "isDisabled", "coordinate", "expression"});
+    CoordinateExpression c;
+    c.name = force.name();
+    c.source = force.where();
+    if (!force.has("coordinate")) force.fail("missing property <coordinate>");
+    c.coordinate = resolveCoordinate(force.string("coordinate", ""), owner, *force.child("coordinate"));
+    c.expression = readExpression(force, {"q", "qdot"});  // q in rad or m, as Coordinate::getValue
+    out.coordinate_expressions.push_back(std::move(c));
+  } else if (tag == "ExpressionBasedPointToPointForce") {
+    m_diag.checkChildren(force, {"appliesForce", "isDisabled", "body1", "body2", "point1", "point2", "expression"});
+    PointExpression p;
+    p.name = force.name();
+    p.source = force.where();
+    // body1, body2: a frame's path from the model or a body's name; OpenSim takes the points
+    // in the frame's base body, as for the sockets of the other point forces
+    p.body1 = socketBody(force, "body1", "body1", "/");
+    p.body2 = socketBody(force, "body2", "body2", "/");
+    p.point1 = force.vec3("point1", Vec3::Zero());
+    p.point2 = force.vec3("point2", Vec3::Zero());
+    p.expression = readExpression(force, {"d", "ddot"});
+    out.point_expressions.push_back(std::move(p));
+  } else if (tag == "SmoothSphereHalfSpaceForce") {
+    m_diag.checkChildren(force, {"appliesForce", "isDisabled", "socket_sphere", "socket_half_space", "stiffness",
+                                 "dissipation", "static_friction", "dynamic_friction", "viscous_friction",
+                                 "transition_velocity", "constant_contact_force", "hertz_smoothing",
+                                 "hunt_crossley_smoothing", "force_visualization_radius",
+                                 "force_visualization_scale_factor"});
+    SmoothContact c;
+    c.name = force.name();
+    c.source = force.where();
+    // the sockets' ContactSphere and ContactHalfSpace (sphere: its centre X_BF location;
+    // half space: X_BF X_FP, as OpenSim's extendAddToSystem)
+    auto surface = [&](const char* socket, ContactShape shape) {
+      if (!force.has(socket)) force.fail(std::string("missing property <") + socket + ">");
+      const OsimNode property = *force.child(socket);
+      const ContactSurface g = readContactGeometry(model, property.text(), property);
+      if (g.shape != shape)
+        property.fail(std::string(socket) + " = \"" + property.text() + "\" is a " +
+                      (g.shape == ContactShape::Sphere ? "ContactSphere" : "ContactHalfSpace") + "; expected a " +
+                      (shape == ContactShape::Sphere ? "ContactSphere" : "ContactHalfSpace"));
+      SmoothContactSurface s;
+      s.name = g.name;
+      s.body = g.body;
+      s.frame = g.frame;
+      s.radius = g.radius;
+      s.source = g.source;
+      return s;
+    };
+    c.sphere = surface("socket_sphere", ContactShape::Sphere);
+    c.half_space = surface("socket_half_space", ContactShape::HalfSpace);
+    // OpenSim 4.6's constructProperties
+    c.stiffness = force.number("stiffness", 1.0);
+    c.dissipation = force.number("dissipation", 0.0);
+    c.static_friction = force.number("static_friction", 0.0);
+    c.dynamic_friction = force.number("dynamic_friction", 0.0);
+    c.viscous_friction = force.number("viscous_friction", 0.0);
+    c.transition_velocity = force.number("transition_velocity", 0.01);
+    c.constant_contact_force = force.number("constant_contact_force", 1e-5);
+    c.hertz_smoothing = force.number("hertz_smoothing", 300.0);
+    c.hunt_crossley_smoothing = force.number("hunt_crossley_smoothing", 50.0);
+    out.smooth_contacts.push_back(std::move(c));
   }
 }
 
@@ -245,7 +326,8 @@ void OsimReader::checkContactGeometry(const OsimNode& model) {
       continue;
     }
     if (!m_used_contact_geometry.count(g.name()))
-      m_diag.note(g, "no HuntCrossleyForce uses this contact geometry: left out (it applies no force)");
+      m_diag.note(g, "no HuntCrossleyForce or SmoothSphereHalfSpaceForce uses this contact geometry: left out (it "
+                     "applies no force)");
   }
 }
 

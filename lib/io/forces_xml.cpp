@@ -123,6 +123,72 @@ ContactForce readContact(const Element& e) {
   return c;
 }
 
+CoordinateExpression readCoordinateExpression(const Element& e) {
+  e.allowAttributes({"name", "coordinate", "expression"});
+  e.children({});
+  CoordinateExpression c;
+  c.source = e.where();
+  c.name = e.string("name", "");
+  c.coordinate = e.requireString("coordinate");
+  c.expression = e.requireString("expression");
+  return c;
+}
+
+PointExpression readPointExpression(const Element& e) {
+  e.allowAttributes({"name", "body1", "body2", "point1", "point2", "expression"});
+  e.children({});
+  PointExpression p;
+  p.source = e.where();
+  p.name = e.string("name", "");
+  p.body1 = e.requireString("body1");
+  p.body2 = e.requireString("body2");
+  p.point1 = e.vec3("point1", Vec3::Zero());
+  p.point2 = e.vec3("point2", Vec3::Zero());
+  p.expression = e.requireString("expression");
+  return p;
+}
+
+SmoothContactSurface readSmoothSurface(const Element& e, bool sphere) {
+  if (sphere) e.allowAttributes({"name", "body", "radius"});
+  else e.allowAttributes({"name", "body"});
+  e.children({"frame"});
+  SmoothContactSurface s;
+  s.source = e.where();
+  s.name = e.string("name", "");
+  s.body = e.requireString("body");
+  s.frame = readFrameChild(e, "frame");
+  if (sphere) s.radius = e.requireNumber("radius");
+  return s;
+}
+
+SmoothContact readSmoothContact(const Element& e) {
+  e.allowAttributes({"name", "stiffness", "dissipation", "static_friction", "dynamic_friction", "viscous_friction",
+                     "transition_velocity", "constant_contact_force", "hertz_smoothing",
+                     "hunt_crossley_smoothing"});
+  SmoothContact c;
+  c.source = e.where();
+  c.name = e.string("name", "");
+  bool sphere = false, half_space = false;
+  for (const Element& s : e.children({"sphere", "half_space"})) {
+    const bool is_sphere = std::strcmp(s.tag(), "sphere") == 0;
+    bool& seen = is_sphere ? sphere : half_space;
+    if (seen) s.fail(std::string("a second <") + s.tag() + ">: a smooth contact has one sphere and one half space");
+    seen = true;
+    (is_sphere ? c.sphere : c.half_space) = readSmoothSurface(s, is_sphere);
+  }
+  if (!sphere || !half_space) e.fail(std::string("missing <") + (sphere ? "half_space" : "sphere") + ">");
+  c.stiffness = e.requireNumber("stiffness");
+  c.dissipation = e.number("dissipation", 0.0);
+  c.static_friction = e.number("static_friction", 0.0);
+  c.dynamic_friction = e.number("dynamic_friction", 0.0);
+  c.viscous_friction = e.number("viscous_friction", 0.0);
+  c.transition_velocity = e.number("transition_velocity", 0.01);
+  c.constant_contact_force = e.number("constant_contact_force", 1e-5);
+  c.hertz_smoothing = e.number("hertz_smoothing", 300.0);
+  c.hunt_crossley_smoothing = e.number("hunt_crossley_smoothing", 50.0);
+  return c;
+}
+
 class Printer {
  public:
   explicit Printer(tinyxml2::XMLPrinter& p) : m_p(p) {}
@@ -151,13 +217,17 @@ class Printer {
 void readForceElements(const Element& forces, ForceElements& out) {
   forces.allowAttributes({});
   for (const Element& e :
-       forces.children({"coordinate_limit", "coordinate_spring", "point_spring", "bushing", "contact"})) {
+       forces.children({"coordinate_limit", "coordinate_spring", "point_spring", "bushing", "contact",
+                        "coordinate_expression", "point_expression", "smooth_contact"})) {
     const std::string tag = e.tag();
     if (tag == "coordinate_limit") out.coordinate_limits.push_back(readLimit(e));
     else if (tag == "coordinate_spring") out.coordinate_springs.push_back(readSpring(e));
     else if (tag == "point_spring") out.point_springs.push_back(readPointSpring(e));
     else if (tag == "bushing") out.bushings.push_back(readBushing(e));
-    else out.contacts.push_back(readContact(e));
+    else if (tag == "contact") out.contacts.push_back(readContact(e));
+    else if (tag == "coordinate_expression") out.coordinate_expressions.push_back(readCoordinateExpression(e));
+    else if (tag == "point_expression") out.point_expressions.push_back(readPointExpression(e));
+    else out.smooth_contacts.push_back(readSmoothContact(e));
   }
 }
 
@@ -255,6 +325,48 @@ void writeForceElements(tinyxml2::XMLPrinter& printer, const ForceElements& f) {
       w.frame("frame", s.frame);
       w.close();
     }
+    w.close();
+  }
+  for (const CoordinateExpression& c : f.coordinate_expressions) {
+    w.open("coordinate_expression");
+    w.name(c.name);
+    w.attr("coordinate", c.coordinate);
+    w.attr("expression", c.expression);
+    w.close();
+  }
+  for (const PointExpression& p : f.point_expressions) {
+    w.open("point_expression");
+    w.name(p.name);
+    w.attr("body1", p.body1);
+    w.attr("body2", p.body2);
+    w.attr("point1", p.point1);
+    w.attr("point2", p.point2);
+    w.attr("expression", p.expression);
+    w.close();
+  }
+  for (const SmoothContact& c : f.smooth_contacts) {
+    w.open("smooth_contact");
+    w.name(c.name);
+    w.attr("stiffness", c.stiffness);
+    w.attr("dissipation", c.dissipation);
+    w.attr("static_friction", c.static_friction);
+    w.attr("dynamic_friction", c.dynamic_friction);
+    w.attr("viscous_friction", c.viscous_friction);
+    w.attr("transition_velocity", c.transition_velocity);
+    w.attr("constant_contact_force", c.constant_contact_force);
+    w.attr("hertz_smoothing", c.hertz_smoothing);
+    w.attr("hunt_crossley_smoothing", c.hunt_crossley_smoothing);
+    w.open("sphere");
+    w.name(c.sphere.name);
+    w.attr("body", c.sphere.body);
+    w.attr("radius", c.sphere.radius);
+    w.frame("frame", c.sphere.frame);
+    w.close();
+    w.open("half_space");
+    w.name(c.half_space.name);
+    w.attr("body", c.half_space.body);
+    w.frame("frame", c.half_space.frame);
+    w.close();
     w.close();
   }
   w.close();

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "model/expression.h"
 #include "model/model.h"
 
 namespace myospace {
@@ -43,6 +44,9 @@ class ForceValidator {
     for (const PointSpring& s : f.point_springs) checkPointSpring(s);
     for (const Bushing& b : f.bushings) checkBushing(b);
     for (const ContactForce& c : f.contacts) checkContact(c);
+    for (const CoordinateExpression& c : f.coordinate_expressions) checkCoordinateExpression(c);
+    for (const PointExpression& p : f.point_expressions) checkPointExpression(p);
+    for (const SmoothContact& c : f.smooth_contacts) checkSmoothContact(c);
   }
 
  private:
@@ -179,6 +183,60 @@ class ForceValidator {
       fail(c.source, e, "no two of its surfaces can touch (a sphere and another surface on different bodies)");
   }
 
+  void expression(const SourceLocation& w, const std::string& e, const std::string& text,
+                  const std::vector<std::string>& variables) const {
+    try {
+      Expression::parse(text, variables);
+    } catch (const ExpressionError& error) {
+      fail(w, e, std::string("expression ") + error.what());
+    }
+  }
+
+  void checkCoordinateExpression(const CoordinateExpression& c) {
+    const std::string e = element("coordinate_expression", c.name);
+    name(c.source, e, c.name);
+    coordinate(c.source, e, c.coordinate);
+    expression(c.source, e, c.expression, {"q", "qdot"});
+  }
+
+  void checkPointExpression(const PointExpression& p) {
+    const std::string e = element("point_expression", p.name);
+    name(p.source, e, p.name);
+    body(p.source, e, "body1", p.body1);
+    body(p.source, e, "body2", p.body2);
+    if (p.body1 == p.body2)
+      fail(p.source, e, "body1 = body2 = " + quote(p.body1) + ": a point-to-point force needs two different bodies");
+    finite(p.source, e, "point1", p.point1);
+    finite(p.source, e, "point2", p.point2);
+    expression(p.source, e, p.expression, {"d", "ddot"});
+  }
+
+  void checkSmoothContact(const SmoothContact& c) {
+    const std::string e = element("smooth_contact", c.name);
+    name(c.source, e, c.name);
+    const SmoothContactSurface* surfaces[] = {&c.sphere, &c.half_space};
+    for (const SmoothContactSurface* s : surfaces) {
+      const SourceLocation& w = s->source.line > 0 || !s->source.file.empty() ? s->source : c.source;
+      const std::string se = element(s == &c.sphere ? "sphere" : "half_space", s->name);
+      body(w, se, "body", s->body);
+      frame(w, se, "frame", s->frame);
+    }
+    positive(c.sphere.source.line > 0 ? c.sphere.source : c.source, element("sphere", c.sphere.name), "radius",
+             c.sphere.radius, " m");
+    if (c.sphere.body == c.half_space.body)
+      fail(c.source, e, "the sphere and the half space are both on body " + quote(c.sphere.body) +
+                            "; they cannot touch");
+    nonNegative(c.source, e, "stiffness", c.stiffness, " N/m^2");
+    nonNegative(c.source, e, "dissipation", c.dissipation, " s/m");
+    nonNegative(c.source, e, "static_friction", c.static_friction, "");
+    nonNegative(c.source, e, "dynamic_friction", c.dynamic_friction, "");
+    nonNegative(c.source, e, "viscous_friction", c.viscous_friction, " s/m");
+    positive(c.source, e, "transition_velocity", c.transition_velocity, " m/s");
+    nonNegative(c.source, e, "constant_contact_force", c.constant_contact_force, "");
+    positive(c.source, e, "hertz_smoothing", c.hertz_smoothing, " 1/m");
+    positive(c.source, e, "hunt_crossley_smoothing", c.hunt_crossley_smoothing, " s/m");
+  }
+
   const ModelData& m_data;
   std::set<std::string> m_bodies, m_names;
   std::map<std::string, const Joint*> m_coordinates;  // null: scalar
@@ -221,6 +279,13 @@ void moveForceElementsToBody(ForceElements& forces, const std::string& from, con
   for (ContactForce& c : forces.contacts)
     for (ContactSurface& s : c.surfaces)
       if (s.body == from) s.body = to, moveFrame(s.frame, R, t);
+  for (PointExpression& p : forces.point_expressions) {
+    if (p.body1 == from) p.body1 = to, p.point1 = R * p.point1 + t;
+    if (p.body2 == from) p.body2 = to, p.point2 = R * p.point2 + t;
+  }
+  for (SmoothContact& c : forces.smooth_contacts)
+    for (SmoothContactSurface* s : {&c.sphere, &c.half_space})
+      if (s->body == from) s->body = to, moveFrame(s->frame, R, t);
 }
 
 }  // namespace myospace

@@ -27,6 +27,15 @@
 ///   GeneralContactSubsystem): every pair of the element's surfaces, spheres and half
 ///   spaces, in contact generates Hunt-Crossley normal force and Stribeck friction with
 ///   the surfaces' combined materials.
+/// - CoordinateExpression: OpenSim ExpressionBasedCoordinateForce, f = expression(q, qdot)
+///   a generalized force on the coordinate (q in rad or m, qdot in rad/s or m/s).
+/// - PointExpression: OpenSim ExpressionBasedPointToPointForce: with d the distance from
+///   point1 to point2 and ddot its rate, the force F = expression(d, ddot) (N) along the
+///   line between the points, pulling them together when positive (on body1 F (p2 - p1) / d,
+///   on body2 the opposite; OpenSim 4.6 measured: validation/reference/generate_osim_forces.py).
+/// - SmoothContact: OpenSim SmoothSphereHalfSpaceForce (Simbody SmoothSphereHalfSpaceForce,
+///   Serrancoli et al. 2019): one sphere against one half space, a Hunt-Crossley normal force
+///   and friction smoothed with tanh transitions.
 
 #include <string>
 #include <vector>
@@ -113,6 +122,53 @@ struct ContactForce {
   SourceLocation source;
 };
 
+/// OpenSim ExpressionBasedCoordinateForce: generalized force expression(q, qdot).
+struct CoordinateExpression {
+  std::string name;
+  std::string coordinate;
+  std::string expression;  ///< model/expression.h syntax over the variables q and qdot
+  SourceLocation source;
+};
+
+/// OpenSim ExpressionBasedPointToPointForce: tension expression(d, ddot) between two points.
+struct PointExpression {
+  std::string name;
+  std::string body1, body2;
+  Vec3 point1 = Vec3::Zero(), point2 = Vec3::Zero();  ///< m, each in its body frame
+  std::string expression;  ///< over the variables d (m) and ddot (m/s); N, > 0 pulls together
+  SourceLocation source;
+};
+
+/// The sphere or the half space of a SmoothContact. A sphere is centred at its frame's
+/// origin (the frame's orientation has no effect); a half space fills x > 0 of its frame.
+struct SmoothContactSurface {
+  std::string name;
+  std::string body;
+  FrameOffset frame;
+  double radius = 0;  ///< m, the sphere only, > 0
+  SourceLocation source;
+};
+
+/// OpenSim SmoothSphereHalfSpaceForce, OpenSim's defaults. With x the penetration (m), v its
+/// rate, k = 0.5 stiffness^(2/3) and the smoothings bd, bv:
+///   Hertz         fh = (4/3) k sqrt(R k) (sqrt(x^2 + cf))^(3/2) (1/2 + tanh(bd x) / 2)
+///   Hunt-Crossley fn = fh (1 + (3/2) dissipation v) (1/2 + tanh(bv (v + 2 / (3 dissipation))) / 2)
+/// and the Stribeck friction of the slip speed (Simbody's SmoothSphereHalfSpaceForce).
+struct SmoothContact {
+  std::string name;
+  SmoothContactSurface sphere, half_space;
+  double stiffness = 1;                 ///< N/m^2 (plane strain modulus), >= 0
+  double dissipation = 0;               ///< s/m, >= 0
+  double static_friction = 0;           ///< >= 0
+  double dynamic_friction = 0;          ///< >= 0
+  double viscous_friction = 0;          ///< s/m, >= 0
+  double transition_velocity = 0.01;    ///< m/s, > 0
+  double constant_contact_force = 1e-5; ///< cf, m^2 inside the square root, >= 0
+  double hertz_smoothing = 300;         ///< bd, 1/m, > 0
+  double hunt_crossley_smoothing = 50;  ///< bv, s/m, > 0
+  SourceLocation source;
+};
+
 /// All passive force elements of a model (ModelData::forces).
 struct ForceElements {
   std::vector<CoordinateLimitForce> coordinate_limits;
@@ -120,10 +176,14 @@ struct ForceElements {
   std::vector<PointSpring> point_springs;
   std::vector<Bushing> bushings;
   std::vector<ContactForce> contacts;
+  std::vector<CoordinateExpression> coordinate_expressions;
+  std::vector<PointExpression> point_expressions;
+  std::vector<SmoothContact> smooth_contacts;
 
   bool empty() const {
     return coordinate_limits.empty() && coordinate_springs.empty() && point_springs.empty() &&
-           bushings.empty() && contacts.empty();
+           bushings.empty() && contacts.empty() && coordinate_expressions.empty() &&
+           point_expressions.empty() && smooth_contacts.empty();
   }
 };
 

@@ -224,6 +224,49 @@ void compareLineDistanceAndForces(Comparer& c, const ModelData& a, const ModelDa
       c.field(v + ".viscous_friction", p.viscous_friction, q.viscous_friction);
     }
   }
+  c.count("coordinate_expressions", fa.coordinate_expressions.size(), fb.coordinate_expressions.size());
+  for (size_t i = 0; i < fa.coordinate_expressions.size() && !c.different(); ++i) {
+    const CoordinateExpression &x = fa.coordinate_expressions[i], &y = fb.coordinate_expressions[i];
+    const std::string w = item("coordinate_expressions", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".coordinate", x.coordinate, y.coordinate);
+    c.field(w + ".expression", x.expression, y.expression);
+  }
+  c.count("point_expressions", fa.point_expressions.size(), fb.point_expressions.size());
+  for (size_t i = 0; i < fa.point_expressions.size() && !c.different(); ++i) {
+    const PointExpression &x = fa.point_expressions[i], &y = fb.point_expressions[i];
+    const std::string w = item("point_expressions", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    c.field(w + ".body1", x.body1, y.body1);
+    c.field(w + ".body2", x.body2, y.body2);
+    c.field(w + ".point1", x.point1, y.point1);
+    c.field(w + ".point2", x.point2, y.point2);
+    c.field(w + ".expression", x.expression, y.expression);
+  }
+  c.count("smooth_contacts", fa.smooth_contacts.size(), fb.smooth_contacts.size());
+  for (size_t i = 0; i < fa.smooth_contacts.size() && !c.different(); ++i) {
+    const SmoothContact &x = fa.smooth_contacts[i], &y = fb.smooth_contacts[i];
+    const std::string w = item("smooth_contacts", i, x.name);
+    c.field(w + ".name", x.name, y.name);
+    const std::pair<const char*, std::pair<const SmoothContactSurface*, const SmoothContactSurface*>> surfaces[] = {
+        {".sphere", {&x.sphere, &y.sphere}}, {".half_space", {&x.half_space, &y.half_space}}};
+    for (const auto& [tag, pair] : surfaces) {
+      const std::string v = w + tag;
+      c.field(v + ".name", pair.first->name, pair.second->name);
+      c.field(v + ".body", pair.first->body, pair.second->body);
+      c.frame(v + ".frame", pair.first->frame, pair.second->frame);
+      c.field(v + ".radius", pair.first->radius, pair.second->radius);
+    }
+    c.field(w + ".stiffness", x.stiffness, y.stiffness);
+    c.field(w + ".dissipation", x.dissipation, y.dissipation);
+    c.field(w + ".static_friction", x.static_friction, y.static_friction);
+    c.field(w + ".dynamic_friction", x.dynamic_friction, y.dynamic_friction);
+    c.field(w + ".viscous_friction", x.viscous_friction, y.viscous_friction);
+    c.field(w + ".transition_velocity", x.transition_velocity, y.transition_velocity);
+    c.field(w + ".constant_contact_force", x.constant_contact_force, y.constant_contact_force);
+    c.field(w + ".hertz_smoothing", x.hertz_smoothing, y.hertz_smoothing);
+    c.field(w + ".hunt_crossley_smoothing", x.hunt_crossley_smoothing, y.hunt_crossley_smoothing);
+  }
 }
 
 }  // namespace

@@ -13,12 +13,23 @@
 /// - contact (OpenSim HuntCrossleyForce): one contact set of a GeneralContactSubsystem per
 ///   element, the surfaces added with their frames in the body (X_BF X_FP) and their
 ///   materials, and a SimTK::HuntCrossleyForce on that set with the element's transition
-///   velocity (OpenSim's HuntCrossleyForce::extendAddToSystem).
+///   velocity (OpenSim's HuntCrossleyForce::extendAddToSystem);
+/// - coordinate expressions (OpenSim ExpressionBasedCoordinateForce): a Force::Custom,
+///   f = expression(q, qdot) on the coordinate's mobility;
+/// - point expressions (OpenSim ExpressionBasedPointToPointForce): a Force::Custom applying
+///   F = expression(d, ddot) along the line between the points, pulling them together;
+/// - smooth contact (OpenSim SmoothSphereHalfSpaceForce): SimTK::SmoothSphereHalfSpaceForce
+///   with the sphere's centre and the half space's frame in their bodies (OpenSim's
+///   extendAddToSystem). Like Hunt-Crossley contact it is not a passive element the
+///   controller compensates.
+/// The expressions are parsed here, once, when the Skeleton is built (the Model has
+/// validated them).
 
 #include <cmath>
 #include <string>
 
 #include "common/error.h"
+#include "model/expression.h"
 #include "skeleton/skeleton_impl.h"
 
 namespace myospace {
@@ -121,6 +132,74 @@ class CoordinateSpringImplementation : public SimTK::Force::Custom::Implementati
   CoordinateSpring m_p;
 };
 
+Expression parseValidated(const std::string& text, const std::vector<std::string>& variables,
+                           const SourceLocation& where, const std::string& element) {
+  try {
+    return Expression::parse(text, variables);
+  } catch (const ExpressionError& e) {
+    throw InputError(where, element, std::string("expression ") + e.what());
+  }
+}
+
+/// OpenSim ExpressionBasedCoordinateForce on one scalar mobility.
+class CoordinateExpressionImplementation : public SimTK::Force::Custom::Implementation {
+ public:
+  CoordinateExpressionImplementation(const SimTK::SimbodyMatterSubsystem& matter, SimTK::MobilizedBodyIndex mobod,
+                                     int q, int u, Expression law)
+      : m_matter(matter), m_mobod(mobod), m_q(q), m_u(u), m_law(std::move(law)) {}
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobility_forces) const override {
+    const SimTK::MobilizedBody& mobod = m_matter.getMobilizedBody(m_mobod);
+    const double q = mobod.getOneQ(state, m_q);      // rad or m
+    const double qdot = mobod.getOneU(state, m_u);   // rad/s or m/s
+    mobod.applyOneMobilityForce(state, m_u, m_law.evaluate({q, qdot}), mobility_forces);  // N m or N
+  }
+
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }  // as OpenSim: none
+  bool dependsOnlyOnPositions() const override { return false; }
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& m_matter;
+  SimTK::MobilizedBodyIndex m_mobod;
+  int m_q, m_u;
+  Expression m_law;
+};
+
+/// OpenSim ExpressionBasedPointToPointForce between a station on each of two bodies.
+class PointExpressionImplementation : public SimTK::Force::Custom::Implementation {
+ public:
+  PointExpressionImplementation(const SimTK::SimbodyMatterSubsystem& matter, SimTK::MobilizedBodyIndex body1,
+                                const SimTK::Vec3& point1, SimTK::MobilizedBodyIndex body2, const SimTK::Vec3& point2,
+                                Expression law)
+      : m_matter(matter), m_body1(body1), m_body2(body2), m_point1(point1), m_point2(point2), m_law(std::move(law)) {}
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+    const SimTK::MobilizedBody& b1 = m_matter.getMobilizedBody(m_body1);
+    const SimTK::MobilizedBody& b2 = m_matter.getMobilizedBody(m_body2);
+    const SimTK::Vec3 r = b2.findStationLocationInGround(state, m_point2) -
+                          b1.findStationLocationInGround(state, m_point1);  // point1 to point2, m
+    const double d = r.norm();                                              // m
+    const SimTK::Vec3 v = b2.findStationVelocityInGround(state, m_point2) -
+                          b1.findStationVelocityInGround(state, m_point1);  // m/s
+    const double ddot = SimTK::dot(v, r) / d;                               // d' = v . r / d
+    const double tension = m_law.evaluate({d, ddot});                       // N
+    const SimTK::Vec3 f1 = (tension / d) * r;  // on body1, toward point2 when the tension is positive
+    b1.applyForceToBodyPoint(state, m_point1, f1, body_forces);
+    b2.applyForceToBodyPoint(state, m_point2, -f1, body_forces);
+  }
+
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }  // as OpenSim: none
+  bool dependsOnlyOnPositions() const override { return false; }
+
+ private:
+  const SimTK::SimbodyMatterSubsystem& m_matter;
+  SimTK::MobilizedBodyIndex m_body1, m_body2;
+  SimTK::Vec3 m_point1, m_point2;
+  Expression m_law;
+};
+
 SimTK::ContactGeometry contactGeometry(const ContactSurface& s) {
   if (s.shape == ContactShape::Sphere) return SimTK::ContactGeometry::Sphere(s.radius);
   return SimTK::ContactGeometry::HalfSpace();
@@ -160,6 +239,38 @@ void Skeleton::Impl::addForceElements() {
     passive_elements.push_back(SimTK::Force::LinearBushing(
         forces, mobod(b.body1), toTransform(b.frame1), mobod(b.body2), toTransform(b.frame2),
         SimTK::Vec6(ks[0], ks[1], ks[2], kt[0], kt[1], kt[2]), SimTK::Vec6(cs[0], cs[1], cs[2], ct[0], ct[1], ct[2])));
+  }
+  for (const CoordinateExpression& c : f.coordinate_expressions) {
+    const std::string element = "<coordinate_expression name=\"" + c.name + "\">";
+    const CoordinateSlot& slot = slotOf(c.coordinate, c.source, element);
+    passive_elements.push_back(SimTK::Force::Custom(
+        forces, new CoordinateExpressionImplementation(matter, slot.mobod, slot.mobilizer_q, slot.mobilizer_u,
+                                                       parseValidated(c.expression, {"q", "qdot"}, c.source, element))));
+  }
+  for (const PointExpression& p : f.point_expressions) {
+    const std::string element = "<point_expression name=\"" + p.name + "\">";
+    passive_elements.push_back(SimTK::Force::Custom(
+        forces, new PointExpressionImplementation(matter, mobod(p.body1).getMobilizedBodyIndex(), toSimTK(p.point1),
+                                                  mobod(p.body2).getMobilizedBodyIndex(), toSimTK(p.point2),
+                                                  parseValidated(p.expression, {"d", "ddot"}, p.source, element))));
+  }
+  // as OpenSim's SmoothSphereHalfSpaceForce::extendAddToSystem; contact: not a passive element
+  for (const SmoothContact& c : f.smooth_contacts) {
+    SimTK::SmoothSphereHalfSpaceForce force(forces);
+    force.setStiffness(c.stiffness);
+    force.setDissipation(c.dissipation);
+    force.setStaticFriction(c.static_friction);
+    force.setDynamicFriction(c.dynamic_friction);
+    force.setViscousFriction(c.viscous_friction);
+    force.setTransitionVelocity(c.transition_velocity);
+    force.setConstantContactForce(c.constant_contact_force);
+    force.setHertzSmoothing(c.hertz_smoothing);
+    force.setHuntCrossleySmoothing(c.hunt_crossley_smoothing);
+    force.setContactSphereBody(mobod(c.sphere.body));
+    force.setContactSphereLocationInBody(toSimTK(c.sphere.frame.position));  // the centre; orientation unused
+    force.setContactSphereRadius(c.sphere.radius);
+    force.setContactHalfSpaceBody(mobod(c.half_space.body));
+    force.setContactHalfSpaceFrame(toTransform(c.half_space.frame));  // x > 0 of this frame is inside
   }
   if (f.contacts.empty()) return;
   // as OpenSim's Model: one GeneralContactSubsystem, a contact set and a HuntCrossleyForce

@@ -24,7 +24,8 @@ constexpr double kDegree = kPi / 180.0;
 
 std::string bouncingBlock(const char* file) { return test::sharedPath("models/opensim/BouncingBlock/") + file; }
 
-std::string writeOsim(const std::string& name, const std::string& forces, const std::string& constraints = "") {
+std::string writeOsim(const std::string& name, const std::string& forces, const std::string& constraints = "",
+                      const std::string& model_extra = "") {
   const std::string path = test::programScratchDirectory().file("osim_forces_" + name + ".osim");
   std::ofstream(path) << R"(<?xml version="1.0" encoding="UTF-8" ?>
 <OpenSimDocument Version="40000">
@@ -44,7 +45,7 @@ std::string writeOsim(const std::string& name, const std::string& forces, const 
       </SliderJoint>
     </objects></JointSet>
     <ConstraintSet name="constraintset"><objects>)" + constraints + R"(</objects></ConstraintSet>
-    <ForceSet name="forceset"><objects>)" + forces + R"(</objects></ForceSet>
+    <ForceSet name="forceset"><objects>)" + forces + R"(</objects></ForceSet>)" + model_extra + R"(
   </Model>
 </OpenSimDocument>
 )";
@@ -249,4 +250,137 @@ TEST_CASE("BouncingBlock follows OpenSim 4.6's forward simulation") {
     CHECK(rotation < 1e-3);
     CHECK(translation < 1e-4);
   }
+}
+
+TEST_CASE("expression-based forces and smooth contact convert strictly (OpenSim 4.6's own file)") {
+  // validation/reference/generate_osim_expression_forces.py wrote it with OpenSim 4.6
+  ConversionReport report;
+  const ModelData d =
+      convertOsim(test::repoPath("validation/reference/opensim46_expression_forces.osim"), {}, &report);
+  CHECK(report.warnings.empty());
+  for (const std::string& n : report.notes) CHECK_THAT(n, !Contains("contact geometry"));
+  const ForceElements& f = d.forces;
+  REQUIRE(f.coordinate_expressions.size() == 2);
+  CHECK(f.coordinate_expressions[0].name == "pin_law");
+  CHECK(f.coordinate_expressions[0].coordinate == "pin_angle");
+  CHECK(f.coordinate_expressions[0].expression ==
+        "-10*q-0.5*qdot+2*sin(3*q)^2-step(q)*qdot^3+max(q,-0.2)/(1+square(qdot))");
+  CHECK(f.coordinate_expressions[1].coordinate == "ty");
+  REQUIRE(f.point_expressions.size() == 1);
+  const PointExpression& tether = f.point_expressions[0];
+  CHECK(tether.body1 == "link");
+  CHECK(tether.body2 == "block");
+  CHECK(tether.point1 == Vec3(0.1, -1, 0.05));
+  CHECK(tether.point2 == Vec3(0.05, 0.1, -0.1));
+  CHECK(tether.expression == "50*(d-0.8)+3*ddot+0.1*d^3+tanh(ddot)");
+  REQUIRE(f.smooth_contacts.size() == 1);
+  const SmoothContact& c = f.smooth_contacts[0];
+  CHECK(c.name == "ball_contact");
+  CHECK(c.sphere.name == "ball");
+  CHECK(c.sphere.body == "block");
+  CHECK(c.sphere.frame.position == Vec3(0.02, -0.1, 0.03));
+  CHECK(c.sphere.radius == 0.05);
+  CHECK(c.half_space.name == "floor");
+  CHECK(c.half_space.body == "ground");
+  CHECK(c.half_space.frame.orientation == Vec3(0, 0, -kPi / 2));
+  CHECK(c.stiffness == 1e7);
+  CHECK(c.dissipation == 2);
+  CHECK(c.static_friction == 0.8);
+  CHECK(c.dynamic_friction == 0.6);
+  CHECK(c.viscous_friction == 0.4);
+  CHECK(c.transition_velocity == 0.1);
+  CHECK(c.constant_contact_force == 1e-5);  // omitted in the file: OpenSim's default
+  CHECK(c.hertz_smoothing == 300);
+  CHECK(c.hunt_crossley_smoothing == 50);
+  CHECK_NOTHROW(Model(d));
+}
+
+namespace {
+
+const char* const kContactGeometry = R"(
+    <ContactGeometrySet name="contactgeometryset"><objects>
+      <ContactSphere name="ball"><socket_frame>/bodyset/b</socket_frame><location>0 0.1 0</location><radius>0.2</radius></ContactSphere>
+      <ContactHalfSpace name="floor"><socket_frame>/ground</socket_frame><orientation>0 0 -1.5707963267948966</orientation></ContactHalfSpace>
+    </objects></ContactGeometrySet>)";
+
+}  // namespace
+
+TEST_CASE("expression forces: OpenSim strips whitespace; omitted properties take OpenSim 4's defaults") {
+  const std::string path = writeOsim("expressions", R"(
+      <ExpressionBasedCoordinateForce name="law"><coordinate>angle</coordinate><expression> -10 * q
+        - 0.5 * qdot </expression></ExpressionBasedCoordinateForce>
+      <ExpressionBasedCoordinateForce name="zero"><coordinate>x</coordinate></ExpressionBasedCoordinateForce>
+      <ExpressionBasedPointToPointForce name="p2p"><body1>/bodyset/a</body1><body2>b</body2>
+        <expression>-d</expression></ExpressionBasedPointToPointForce>
+      <SmoothSphereHalfSpaceForce name="contact"><socket_sphere>/contactgeometryset/ball</socket_sphere>
+        <socket_half_space>/contactgeometryset/floor</socket_half_space></SmoothSphereHalfSpaceForce>
+      <ExpressionBasedCoordinateForce name="off"><appliesForce>false</appliesForce><coordinate>x</coordinate></ExpressionBasedCoordinateForce>)",
+                                     "", kContactGeometry);
+  ConversionReport report;
+  const ModelData d = convertOsim(path, {}, &report);
+  CHECK(report.warnings.empty());
+  REQUIRE(d.forces.coordinate_expressions.size() == 2);  // "off" left out with a note
+  CHECK(d.forces.coordinate_expressions[0].expression == "-10*q-0.5*qdot");
+  CHECK(d.forces.coordinate_expressions[1].expression == "0.0");
+  REQUIRE(d.forces.point_expressions.size() == 1);
+  CHECK(d.forces.point_expressions[0].body1 == "a");
+  CHECK(d.forces.point_expressions[0].body2 == "b");
+  CHECK(d.forces.point_expressions[0].point1 == Vec3::Zero());
+  REQUIRE(d.forces.smooth_contacts.size() == 1);
+  const SmoothContact& c = d.forces.smooth_contacts[0];
+  // OpenSim 4.6's constructProperties
+  CHECK(c.stiffness == 1);
+  CHECK(c.dissipation == 0);
+  CHECK(c.static_friction == 0);
+  CHECK(c.dynamic_friction == 0);
+  CHECK(c.viscous_friction == 0);
+  CHECK(c.transition_velocity == 0.01);
+  CHECK(c.constant_contact_force == 1e-5);
+  CHECK(c.hertz_smoothing == 300);
+  CHECK(c.hunt_crossley_smoothing == 50);
+  CHECK(c.sphere.body == "b");
+  CHECK(c.sphere.frame.position == Vec3(0, 0.1, 0));
+  CHECK(c.sphere.radius == 0.2);
+  CHECK_NOTHROW(Model(d));
+}
+
+TEST_CASE("bad expression forces and smooth contacts in a .osim are errors with file and line") {
+  CHECK_THROWS_WITH(
+      convertOsim(writeOsim("bad_expression", "<ExpressionBasedCoordinateForce name=\"e\"><coordinate>angle</coordinate>"
+                                              "<expression>-10*q-</expression></ExpressionBasedCoordinateForce>")),
+      Contains("osim_forces_bad_expression.osim:19: <expression>: expression \"-10*q-\" at character 7: expected a number"));
+  CHECK_THROWS_WITH(
+      convertOsim(writeOsim("bad_variable", "<ExpressionBasedPointToPointForce name=\"p\"><body1>a</body1><body2>b</body2>"
+                                            "<expression>10*q</expression></ExpressionBasedPointToPointForce>")),
+      Contains("osim_forces_bad_variable.osim:19: <expression>: expression \"10*q\" at character 4: unknown variable \"q\" "
+               "(the variables are d, ddot"));
+  CHECK_THROWS_WITH(
+      convertOsim(writeOsim("bad_body", "<ExpressionBasedPointToPointForce name=\"p\"><body1>nope</body1><body2>b</body2>"
+                                        "</ExpressionBasedPointToPointForce>")),
+      Contains("frame \"nope\" is not a body or frame of the model"));
+  CHECK_THROWS_WITH(
+      convertOsim(writeOsim("bad_coordinate", "<ExpressionBasedCoordinateForce><coordinate>knee</coordinate>"
+                                              "</ExpressionBasedCoordinateForce>")),
+      Contains("coordinate \"knee\" is not a coordinate"));
+  CHECK_THROWS_WITH(
+      convertOsim(writeOsim("bad_socket", "<SmoothSphereHalfSpaceForce name=\"s\"><socket_sphere>/contactgeometryset/floor</socket_sphere>"
+                                          "<socket_half_space>/contactgeometryset/floor</socket_half_space></SmoothSphereHalfSpaceForce>",
+                            "", kContactGeometry)),
+      Contains("osim_forces_bad_socket.osim:19: <socket_sphere>: socket_sphere = \"/contactgeometryset/floor\" is a "
+               "ContactHalfSpace; expected a ContactSphere"));
+  CHECK_THROWS_WITH(
+      convertOsim(writeOsim("missing_socket", "<SmoothSphereHalfSpaceForce name=\"s\"><socket_sphere>/contactgeometryset/ball</socket_sphere>"
+                                              "</SmoothSphereHalfSpaceForce>", "", kContactGeometry)),
+      Contains("osim_forces_missing_socket.osim:19: <SmoothSphereHalfSpaceForce name=\"s\">: missing property <socket_half_space>"));
+  CHECK_THROWS_WITH(
+      convertOsim(writeOsim("bad_number", "<SmoothSphereHalfSpaceForce name=\"s\"><socket_sphere>ball</socket_sphere>"
+                                          "<socket_half_space>floor</socket_half_space><stiffness>0x10</stiffness>"
+                                          "</SmoothSphereHalfSpaceForce>", "", kContactGeometry)),
+      Contains("osim_forces_bad_number.osim:19"));
+  // a negative stiffness converts; the Model refuses it naming the element
+  CHECK_THROWS_WITH(
+      Model(convertOsim(writeOsim("negative", "<SmoothSphereHalfSpaceForce name=\"s\"><socket_sphere>ball</socket_sphere>"
+                                              "<socket_half_space>floor</socket_half_space><stiffness>-5</stiffness>"
+                                              "</SmoothSphereHalfSpaceForce>", "", kContactGeometry))),
+      Contains("<smooth_contact name=\"s\">: stiffness = -5 N/m^2; must be >= 0"));
 }

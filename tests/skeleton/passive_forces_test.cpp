@@ -333,3 +333,181 @@ TEST_CASE("bad force element and constraint values are errors naming file, line,
              Contains("<constant_distance name=\"c\">: distance = -1 m; must be > 0"));
   CHECK_THAT(error("", R"(<constant_distance body1="ground" body2="b"/>)"), Contains("distance"));
 }
+
+namespace {
+
+// A pendulum ("angle") and a ball on a slider along x ("x"): a coordinate expression on
+// the angle, a point expression from ground to the pendulum, and smooth contact of the
+// ball (radius 0.05 m, centred at the body origin) against the half space x > 0 of ground.
+const char* const kExpressionModel = R"(<myospace_model version="1" name="expressions">
+  <gravity value="0 0 0"/>
+  <bodies>
+    <body name="link" mass="2" mass_center="0 -0.3 0" inertia="0.02 0.01 0.03"/>
+    <body name="ball" mass="3" inertia="0.1 0.1 0.1"/>
+  </bodies>
+  <joints>
+    <joint name="hinge" kind="pin" parent="ground" child="link">
+      <coordinate name="angle"/>
+    </joint>
+    <joint name="rail" kind="slider" parent="ground" child="ball">
+      <coordinate name="x"/>
+    </joint>
+  </joints>
+  <forces>
+    <coordinate_expression name="angle_law" coordinate="angle" expression="-10*q - 0.5*qdot + sin(q)^2"/>
+    <point_expression name="tether" body1="ground" point1="0 1 0" body2="link" point2="0 -0.5 0"
+        expression="20*(d - 0.3) + 2*ddot"/>
+    <smooth_contact name="wall" stiffness="1e7" dissipation="2" static_friction="0.8" dynamic_friction="0.6"
+        viscous_friction="0.4" transition_velocity="0.1">
+      <sphere name="ball" body="ball" radius="0.05"/>
+      <half_space name="wall" body="ground"/>
+    </smooth_contact>
+  </forces>
+</myospace_model>)";
+
+}  // namespace
+
+TEST_CASE("coordinate expression, point expression and smooth contact match their closed forms") {
+  const Model model = parseModelXml(kExpressionModel, "expressions.xml");
+  Skeleton skeleton(model);
+  const int qa = skeleton.coordinateQIndex(model.findCoordinateIndex("angle"));
+  const int qx = skeleton.coordinateQIndex(model.findCoordinateIndex("x"));
+  // round-off of A u_dot + b on forces up to ~100 N
+  constexpr double kTolerance = 1e-10;
+  for (const double angle : {-0.9, -0.3, 0.0, 0.4, 1.1}) {
+    for (const double depth : {-0.002, 0.0, 0.001, 0.003}) {
+      for (const double speed : {-0.3, 0.0, 0.2}) {
+        const double x = -0.05 + depth;  // the ball's deepest point at x = depth
+        VectorX q = VectorX::Zero(skeleton.nq()), u = VectorX::Zero(skeleton.nu());
+        q[qa] = angle;
+        u[qa] = 2 * speed;
+        q[qx] = x;
+        u[qx] = speed;
+        skeleton.setState(q, u);
+        const VectorX f = generalizedForces(skeleton);
+        const double law = -10 * angle - 0.5 * 2 * speed + std::sin(angle) * std::sin(angle);
+        // the tether: tension T = 20 (d - 0.3) + 2 ddot pulling the link's point toward (0, 1, 0)
+        const Vec3 p(0.5 * std::sin(angle), -0.5 * std::cos(angle), 0), dp(0.5 * std::cos(angle), 0.5 * std::sin(angle), 0);
+        const Vec3 to_anchor = Vec3(0, 1, 0) - p;
+        const double d = to_anchor.norm();
+        const double ddot = -to_anchor.dot(dp) * 2 * speed / d;
+        const double tether = (20 * (d - 0.3) + 2 * ddot) * to_anchor.dot(dp) / d;
+        // the wall: Simbody's smooth Hunt-Crossley with k = E^(2/3) / 2, indentation `depth`,
+        // its rate `speed`; no slip, so no friction; the force pushes the ball to -x
+        const double k = 0.5 * std::pow(1e7, 2.0 / 3.0);
+        const double hertz = (4.0 / 3.0) * k * std::sqrt(0.05 * k) * std::pow(std::sqrt(depth * depth + 1e-5), 1.5) *
+                             (0.5 + 0.5 * std::tanh(300 * depth));
+        const double normal = hertz * (1 + 1.5 * 2 * speed) * (0.5 + 0.5 * std::tanh(50 * (speed + 2.0 / (3.0 * 2))));
+        INFO("angle " << angle << " depth " << depth << " speed " << speed);
+        CHECK(f[qa] == Approx(law + tether).margin(kTolerance * 100));
+        CHECK(f[qx] == Approx(-normal).epsilon(1e-12).margin(kTolerance * 100));
+      }
+    }
+  }
+}
+
+TEST_CASE("expression forces and smooth contact give OpenSim 4.6's generalized forces at sampled states") {
+  // validation/reference/generate_osim_expression_forces.py: the model and the samples
+  const ModelData converted = convertOsim(test::repoPath("validation/reference/opensim46_expression_forces.osim"));
+  const test::CsvTable reference = test::readCsv(test::repoPath("validation/reference/opensim46_expression_forces.csv"));
+  REQUIRE(reference.rows.size() == 48);
+  std::map<std::string, double> worst;
+  for (const std::vector<std::string>& row : reference.rows) {
+    const std::string force = row[0];
+    ModelData data = converted;
+    data.gravity.setZero();
+    ForceElements only;
+    for (const CoordinateExpression& c : data.forces.coordinate_expressions)
+      if (c.name == force) only.coordinate_expressions.push_back(c);
+    for (const PointExpression& p : data.forces.point_expressions)
+      if (p.name == force) only.point_expressions.push_back(p);
+    for (const SmoothContact& c : data.forces.smooth_contacts)
+      if (c.name == force) only.smooth_contacts.push_back(c);
+    REQUIRE(!only.empty());
+    data.forces = only;
+    const Model model(data);
+    Skeleton skeleton(model);
+    REQUIRE(skeleton.nq() == 8);
+    REQUIRE(skeleton.nu() == 7);
+    std::vector<double> v;
+    for (size_t i = 1; i < row.size(); ++i) v.push_back(std::stod(row[i]));
+    // OpenSim's block rotation is X-Y-Z angles; ours the quaternion (w x y z) of the same
+    const SimTK::Quaternion quaternion =
+        SimTK::Rotation(SimTK::BodyRotationSequence, v[0], SimTK::XAxis, v[1], SimTK::YAxis, v[2], SimTK::ZAxis)
+            .convertRotationToQuaternion();
+    VectorX q(8), u(7), expected(7);
+    for (int i = 0; i < 4; ++i) q[i] = quaternion[i];
+    for (int i = 0; i < 4; ++i) q[4 + i] = v[3 + i];
+    for (int i = 0; i < 7; ++i) u[i] = v[7 + i], expected[i] = v[14 + i];
+    skeleton.setState(q, u);
+    const VectorX f = generalizedForces(skeleton);
+    // round-off: both sides form M u_dot + b from the same forces (17 digits written);
+    // 1e-9 relative to the row's largest force, as for BouncingBlock
+    const double scale = std::max(1.0, expected.cwiseAbs().maxCoeff());
+    const double error = (f - expected).cwiseAbs().maxCoeff() / scale;
+    worst[force] = std::max(worst[force], error);
+    INFO(force << " q " << q.transpose() << "\nu " << u.transpose() << "\nours " << f.transpose()
+               << "\nOpenSim " << expected.transpose());
+    CHECK(error < 1e-9);
+  }
+  REQUIRE(worst.size() == 4);
+  for (const auto& [force, error] : worst) WARN(force << ": worst |ours - OpenSim| / max|f| = " << error);
+}
+
+TEST_CASE("expression forces and smooth contact survive the native format") {
+  const Model model = parseModelXml(kExpressionModel, "expressions.xml");
+  const std::string xml = modelToXml(model);
+  const ModelData back = parseModelDataXml(xml, "roundtrip.xml");
+  std::string difference;
+  CHECK(sameModel(model.data(), back, &difference));
+  INFO(difference);
+  CHECK(difference.empty());
+  REQUIRE(back.forces.smooth_contacts.size() == 1);
+  const SmoothContact& c = back.forces.smooth_contacts[0];
+  CHECK(c.constant_contact_force == 1e-5);  // the defaults, OpenSim's
+  CHECK(c.hertz_smoothing == 300);
+  CHECK(c.hunt_crossley_smoothing == 50);
+  CHECK(back.forces.coordinate_expressions.at(0).expression == "-10*q - 0.5*qdot + sin(q)^2");
+}
+
+TEST_CASE("bad expression forces and smooth contacts are errors naming file, line, element and value") {
+  auto error = [](const std::string& forces) {
+    const std::string text = std::string(R"(<myospace_model version="1">
+  <bodies><body name="b" mass="1" inertia="1 1 1"/></bodies>
+  <joints><joint name="j" kind="pin" parent="ground" child="b"><coordinate name="q"/></joint></joints>
+  <forces>)") + forces + "</forces>\n</myospace_model>";
+    try {
+      parseModelXml(text, "bad.xml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  using Catch::Matchers::Contains;
+  CHECK_THAT(error(R"(<coordinate_expression name="e" coordinate="q" expression="-10*q-"/>)"),
+             Contains("bad.xml:4: <coordinate_expression name=\"e\">: expression \"-10*q-\" at character 7: expected a number"));
+  CHECK_THAT(error(R"(<coordinate_expression coordinate="q" expression="-10*d"/>)"),
+             Contains("unknown variable \"d\" (the variables are q, qdot"));
+  CHECK_THAT(error(R"(<coordinate_expression coordinate="nope" expression="q"/>)"),
+             Contains("coordinate = \"nope\" is not a coordinate"));
+  CHECK_THAT(error(R"(<coordinate_expression coordinate="q"/>)"), Contains("expression"));
+  CHECK_THAT(error(R"(<point_expression name="p" body1="ground" body2="b" expression="d*qdot"/>)"),
+             Contains("bad.xml:4: <point_expression name=\"p\">: expression \"d*qdot\" at character 3: unknown variable"));
+  CHECK_THAT(error(R"(<point_expression body1="b" body2="b" expression="d"/>)"), Contains("two different bodies"));
+  CHECK_THAT(error(R"(<point_expression body1="ground" body2="c" expression="d"/>)"), Contains("body2 = \"c\" is not a body"));
+  const std::string surfaces = R"(<sphere body="b" radius="0.1"/><half_space body="ground"/>)";
+  CHECK_THAT(error(R"(<smooth_contact name="s" stiffness="-1">)" + surfaces + "</smooth_contact>"),
+             Contains("bad.xml:4: <smooth_contact name=\"s\">: stiffness = -1 N/m^2; must be >= 0"));
+  CHECK_THAT(error(R"(<smooth_contact stiffness="1" transition_velocity="0">)" + surfaces + "</smooth_contact>"),
+             Contains("transition_velocity = 0 m/s; must be > 0"));
+  CHECK_THAT(error(R"(<smooth_contact stiffness="1" hertz_smoothing="0">)" + surfaces + "</smooth_contact>"),
+             Contains("hertz_smoothing = 0 1/m; must be > 0"));
+  CHECK_THAT(error(R"(<smooth_contact stiffness="1"><sphere body="b" radius="0"/><half_space body="ground"/></smooth_contact>)"),
+             Contains("<sphere>: radius = 0 m; must be > 0"));
+  CHECK_THAT(error(R"(<smooth_contact stiffness="1"><sphere body="b" radius="1"/></smooth_contact>)"),
+             Contains("missing <half_space>"));
+  CHECK_THAT(error(R"(<smooth_contact stiffness="1"><sphere body="b" radius="1"/><sphere body="b" radius="1"/><half_space body="ground"/></smooth_contact>)"),
+             Contains("a second <sphere>"));
+  CHECK_THAT(error(R"(<smooth_contact stiffness="1"><sphere body="b" radius="1"/><half_space body="b"/></smooth_contact>)"),
+             Contains("both on body \"b\""));
+}

@@ -203,12 +203,15 @@ TEST_CASE("bad force and constraint properties in a .osim are errors with file a
 
 namespace {
 
-// OpenSim 4.6's 1 s forward run (validation/reference/generate_osim_forces.py: RK-Merson at
-// accuracy 1e-8 from the default state) against ours (CVODE at rtol 1e-8): worst errors
-void compareBouncingBlock(const char* file, const char* reference_file, double& rotation, double& translation) {
-  const Model model(convertOsim(bouncingBlock(file)));
+// OpenSim 4.6's forward run (validation/reference/generate_osim_forces.py,
+// generate_osim_expression_forces.py: RK-Merson at accuracy 1e-8 from the default state)
+// against ours (CVODE at rtol 1e-8): worst errors
+void compareForward(const std::string& path, const char* reference_file, double end_time, double& rotation,
+                    double& translation) {
+  const std::string file = path.substr(path.find_last_of('/') + 1);
+  const Model model(convertOsim(path));
   Scenario scenario;
-  scenario.end_time = 1.0;
+  scenario.end_time = end_time;
   scenario.integrator.relative_tolerance = 1e-8;
   scenario.integrator.absolute_tolerance = 1e-8;
   Simulation simulation(model, scenario);
@@ -245,7 +248,7 @@ TEST_CASE("BouncingBlock follows OpenSim 4.6's forward simulation") {
         {"bouncing_block_weak_spring.osim", "validation/reference/opensim46_forward_bouncing_block_weak_spring.csv"}}) {
     INFO(file);
     double rotation = 0, translation = 0;
-    compareBouncingBlock(file, reference, rotation, translation);
+    compareForward(bouncingBlock(file), reference, 1.0, rotation, translation);
     // the issue's bounds: 1e-3 rad for rotations, 1e-4 m for translations
     CHECK(rotation < 1e-3);
     CHECK(translation < 1e-4);
@@ -383,4 +386,15 @@ TEST_CASE("bad expression forces and smooth contacts in a .osim are errors with 
                                               "<socket_half_space>floor</socket_half_space><stiffness>-5</stiffness>"
                                               "</SmoothSphereHalfSpaceForce>", "", kContactGeometry))),
       Contains("<smooth_contact name=\"s\">: stiffness = -5 N/m^2; must be >= 0"));
+}
+
+TEST_CASE("the expression forces and smooth contact model follows OpenSim 4.6's forward simulation") {
+  // validation/reference/generate_osim_expression_forces.py: 0.5 s with gravity, the ball
+  // sliding and rolling on the floor, the tether and both expression laws acting
+  double rotation = 0, translation = 0;
+  compareForward(test::repoPath("validation/reference/opensim46_expression_forces.osim"),
+                 "validation/reference/opensim46_forward_expression_forces.csv", 0.5, rotation, translation);
+  // BouncingBlock's bounds: 1e-3 rad for rotations, 1e-4 m for translations
+  CHECK(rotation < 1e-3);
+  CHECK(translation < 1e-4);
 }

@@ -22,7 +22,12 @@ tests/convert/osim_forces_test.cpp).
    not leave the floor faster than 2 / (3 dissipation), where the smooth force vanishes. Columns: force, rx ry rz (body-fixed X-Y-Z angles), tx ty tz, pin, u0..u6
    (the block's angular velocity and velocity in ground, the pin's rate), f0..f6 (N m or N),
    17 significant digits.
-3. Printed: the sign of ExpressionBasedPointToPointForce (expression "1": the force on body1
+3. opensim46_forward_expression_forces.csv: the model with all four forces and gravity,
+   FORWARD_END s forward from its default state (the sphere 1 cm above the floor, the block
+   moving at 0.5 m/s along x and -0.2 m/s along z, the pin at 0.3 rad) with the Manager's
+   default integrator (Runge-Kutta-Merson) at accuracy 1e-8; time and every coordinate at
+   100 Hz, 10 significant digits.
+4. Printed: the sign of ExpressionBasedPointToPointForce (expression "1": the force on body1
    points toward point2, i.e. a positive value pulls the points together).
 
 Usage (from the repository root):
@@ -39,6 +44,9 @@ MODEL = os.path.join(HERE, "opensim46_expression_forces.osim")
 SAMPLES = 12
 RADIUS = 0.05
 SPHERE_CENTRE = (0.02, -0.1, 0.03)  # in the block
+FORWARD_END = 0.5
+ACCURACY = 1e-8
+RATE = 100
 
 
 def build_model():
@@ -52,16 +60,21 @@ def build_model():
     names = ["rx", "ry", "rz", "tx", "ty", "tz"]
     for i, n in enumerate(names):
         free.upd_coordinates(i).setName(n)
+    # the forward run's start: the sphere 1 cm above the floor, sliding along x at 0.5 m/s
+    free.upd_coordinates(4).setDefaultValue(0.16)
+    free.upd_coordinates(3).setDefaultSpeedValue(0.5)
+    free.upd_coordinates(5).setDefaultSpeedValue(-0.2)
     model.addJoint(free)
     pin = osim.PinJoint("pin", model.getGround(), osim.Vec3(0, 2, 0), osim.Vec3(0), link, osim.Vec3(0), osim.Vec3(0))
     pin.upd_coordinates(0).setName("pin_angle")
+    pin.upd_coordinates(0).setDefaultValue(0.3)
     model.addJoint(pin)
 
     pin_law = osim.ExpressionBasedCoordinateForce(
         "pin_angle", "-10*q - 0.5*qdot + 2*sin(3*q)^2 - step(q)*qdot^3 + max(q, -0.2)/(1 + square(qdot))")
     pin_law.setName("pin_law")
     model.addForce(pin_law)
-    height_law = osim.ExpressionBasedCoordinateForce("ty", "-100*(q-1)-2*qdot+exp(-q)*cos(qdot)")
+    height_law = osim.ExpressionBasedCoordinateForce("ty", "-100*(q-0.1)-2*qdot+exp(-q)*cos(qdot)")
     height_law.setName("height_law")
     model.addForce(height_law)
     tether = osim.ExpressionBasedPointToPointForce("link", osim.Vec3(0.1, -1.0, 0.05), "block",
@@ -143,6 +156,26 @@ def write_samples():
     print("wrote", out, len(rows), "rows;", osim.GetVersionAndDate())
 
 
+def forward():
+    model = osim.Model(MODEL)
+    state = model.initSystem()
+    coordinates = [model.getCoordinateSet().get(i) for i in range(model.getCoordinateSet().getSize())]
+    manager = osim.Manager(model)
+    manager.setIntegratorAccuracy(ACCURACY)
+    state.setTime(0.0)
+    manager.initialize(state)
+    rows = [[state.getTime()] + [c.getValue(state) for c in coordinates]]
+    for k in range(1, int(round(FORWARD_END * RATE)) + 1):
+        state = manager.integrate(k / RATE)
+        rows.append([state.getTime()] + [c.getValue(state) for c in coordinates])
+    out = os.path.join(HERE, "opensim46_forward_expression_forces.csv")
+    with open(out, "w") as f:
+        f.write(",".join(["time"] + [c.getName() + ".q" for c in coordinates]) + "\n")
+        for r in rows:
+            f.write(",".join("%.10g" % v for v in r) + "\n")
+    print("wrote", out, len(rows), "rows")
+
+
 def point_force_sign():
     """Two free bodies 1 m apart on x, expression "1": the force OpenSim puts on body1."""
     model = osim.Model()
@@ -166,6 +199,7 @@ def main():
     build_model()
     print("wrote", MODEL, os.path.getsize(MODEL), "bytes")
     write_samples()
+    forward()
     point_force_sign()
 
 

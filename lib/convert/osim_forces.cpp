@@ -62,7 +62,7 @@ std::string readExpression(const OsimNode& force, const std::vector<std::string>
   text.erase(std::remove_if(text.begin(), text.end(), [](unsigned char c) { return std::isspace(c) != 0; }),
              text.end());
   try {
-    Expression::parse(text, variables);
+    Expression::parse(text, variables, /*lepton_only=*/true);  // OpenSim 4.6's functions only
   } catch (const ExpressionError& e) {
     (force.has("expression") ? *force.child("expression") : force).fail(std::string("expression ") + e.what());
   }

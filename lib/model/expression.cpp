@@ -107,8 +107,8 @@ std::string excerpt(const std::string& text, size_t at) {
 /// unary(), which bounds the nesting.
 class ExpressionParser {
  public:
-  ExpressionParser(const std::string& text, const std::vector<std::string>& variables)
-      : m_text(text), m_variables(variables) {}
+  ExpressionParser(const std::string& text, const std::vector<std::string>& variables, bool lepton_only)
+      : m_text(text), m_variables(variables), m_lepton_only(lepton_only) {}
 
   Expression run() {
     if (m_text.size() > static_cast<size_t>(Expression::kMaxLength))
@@ -249,6 +249,8 @@ class ExpressionParser {
     for (const FunctionName& k : kFunctions)
       if (name == k.name) f = &k;
     if (f == nullptr) fail(start, "unknown function \"" + name + "\"");
+    if (m_lepton_only && (f->op == Op::Atan2 || f->op == Op::Power))
+      fail(start, "unknown function \"" + name + "\" (not one of OpenSim's Lepton functions; use x^y for pow)");
     ++m_pos;  // "("
     skipSpace();
     int count = 0;
@@ -292,6 +294,7 @@ class ExpressionParser {
 
   const std::string& m_text;
   const std::vector<std::string>& m_variables;
+  bool m_lepton_only;
   size_t m_pos = 0;
   int m_nesting = 0;
   int m_depth = 0, m_max_depth = 0;
@@ -300,8 +303,9 @@ class ExpressionParser {
 
 Expression::Expression() : m_code{{Op::Constant, 0, 0.0}} {}
 
-Expression Expression::parse(const std::string& text, const std::vector<std::string>& variables) {
-  return ExpressionParser(text, variables).run();
+Expression Expression::parse(const std::string& text, const std::vector<std::string>& variables,
+                             bool lepton_only) {
+  return ExpressionParser(text, variables, lepton_only).run();
 }
 
 double Expression::evaluate(const double* values) const {

@@ -18,7 +18,7 @@
 /// (arity): sqrt exp log sin cos tan sec csc cot asin acos atan sinh cosh tanh erf erfc
 /// abs square cube recip step delta (1), min max atan2 pow (2); step(x) = 1 for x >= 0
 /// else 0 and delta(x) = 1 for x = 0 else 0 (Lepton). atan2 and pow are not Lepton's
-/// (OpenSim 4.6 refuses them). Whitespace separates tokens. Limits: 4096 characters and
+/// (OpenSim 4.6 refuses them; parse()'s lepton_only does too). Whitespace separates tokens. Limits: 4096 characters and
 /// 32 levels of nesting (parentheses, function calls, unary minus, "^").
 
 #include <initializer_list>
@@ -47,9 +47,11 @@ class Expression {
 
   /// The constant 0.
   Expression();
-  /// Parses `text` over `variables` (their order is evaluate()'s argument order).
+  /// Parses `text` over `variables` (their order is evaluate()'s argument order). With
+  /// `lepton_only`, atan2 and pow are unknown functions, as in OpenSim 4.6 (for .osim files).
   /// @throws ExpressionError for a syntax error, an unknown name, a wrong argument count.
-  static Expression parse(const std::string& text, const std::vector<std::string>& variables);
+  static Expression parse(const std::string& text, const std::vector<std::string>& variables,
+                          bool lepton_only = false);
 
   /// The value at `values` (one per variable, in parse()'s order). Never throws; IEEE
   /// results (log(-1) is NaN, 1/0 is inf).

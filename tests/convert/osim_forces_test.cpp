@@ -358,6 +358,11 @@ TEST_CASE("bad expression forces and smooth contacts in a .osim are errors with 
       Contains("osim_forces_bad_variable.osim:19: <expression>: expression \"10*q\" at character 4: unknown variable \"q\" "
                "(the variables are d, ddot"));
   CHECK_THROWS_WITH(
+      convertOsim(writeOsim("bad_function", "<ExpressionBasedCoordinateForce name=\"e\"><coordinate>angle</coordinate>"
+                                            "<expression>pow(q,3)</expression></ExpressionBasedCoordinateForce>")),
+      Contains("osim_forces_bad_function.osim:19: <expression>: expression \"pow(q,3)\" at character 1: unknown function "
+               "\"pow\" (not one of OpenSim's Lepton functions"));
+  CHECK_THROWS_WITH(
       convertOsim(writeOsim("bad_body", "<ExpressionBasedPointToPointForce name=\"p\"><body1>nope</body1><body2>b</body2>"
                                         "</ExpressionBasedPointToPointForce>")),
       Contains("frame \"nope\" is not a body or frame of the model"));

@@ -120,6 +120,11 @@ TEST_CASE("expression errors name the text, the position and the problem") {
   CHECK(errorAt("sin()") == 5);
   CHECK(errorAt("q @ 1") == 3);
   CHECK(errorAt("q * * 2") == 5);
+  // OpenSim's Lepton has no atan2 and no pow: refused when asked for Lepton's functions only
+  CHECK_THROWS_WITH(Expression::parse("1 + atan2(q, 1)", {"q"}, /*lepton_only=*/true),
+                    Contains("at character 5: unknown function \"atan2\" (not one of OpenSim's Lepton functions"));
+  CHECK_THROWS_WITH(Expression::parse("pow(q, 2)", {"q"}, true), Contains("unknown function \"pow\""));
+  CHECK(Expression::parse("q^2 + sqrt(q)", {"q"}, true).evaluate({4.0}) == 18);
 }
 
 TEST_CASE("hostile expressions fail fast at the nesting and length bounds") {

@@ -285,6 +285,14 @@ class ExpressionParser {
         m_code.pop_back();
         return;
       }
+      // x^2 and x^3 as products, as Lepton's optimize() makes them (pow is slower)
+      if (op == Op::Power && n >= 1 && m_code[n - 1].op == Op::Constant &&
+          (m_code[n - 1].value == 2.0 || m_code[n - 1].value == 3.0)) {
+        const Op product = m_code[n - 1].value == 2.0 ? Op::Square : Op::Cube;
+        m_code.pop_back();
+        m_code.push_back({product, 0, 0.0});
+        return;
+      }
     } else if (n >= 1 && m_code[n - 1].op == Op::Constant) {
       m_code[n - 1].value = apply1(op, m_code[n - 1].value);
       return;

@@ -52,6 +52,7 @@ TEST_CASE("expressions evaluate to their closed forms") {
   CHECK(eval("atan2(q, qdot)") == std::atan2(q, qdot));
   CHECK(eval("pow(q, 2.5)") == std::pow(q, 2.5));
   CHECK(eval("q^2.5") == std::pow(q, 2.5));
+  CHECK(eval("q^2 + qdot^3") == q * q + qdot * qdot * qdot);  // products, as Lepton's optimize()
   // Lepton's step and delta: 1 at x >= 0 and at x = 0
   CHECK(eval("step(q)") == 1);
   CHECK(eval("step(qdot)") == 0);

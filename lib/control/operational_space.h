@@ -12,8 +12,9 @@
 /// so that Lambda xddot + mu + p = f (Eq 21) and Gamma = J^T f + N^T Gamma_o (Eq 26)
 /// gives xddot = a* for f = Lambda a* + mu + p whatever Gamma_o is. g holds gravity and
 /// the load of the skeleton's passive force elements other than contact (joint limits,
-/// springs, bushings: Skeleton::calcPassiveElementLoad()), which act like gravity on the
-/// plant; contact is an interaction with the world and is not compensated.
+/// springs, bushings, expression laws: Skeleton::calcPassiveElementLoad()), which act
+/// like gravity on the plant; contact (Hunt-Crossley, smooth) is an interaction with the
+/// world and is not compensated.
 ///
 /// Priority levels k = 0, 1, ... (0 highest). With N_0 = I and, after level k,
 /// N_{k+1} = N_k - J-bar_{k|prec} J_{k|prec}, the null-space projector of all levels up

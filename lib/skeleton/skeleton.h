@@ -20,7 +20,8 @@
 /// (so that g = -J^T m*gravity).
 ///
 /// Passive force elements (Model::data().forces: coordinate limits, coordinate springs,
-/// point springs, bushings, Hunt-Crossley contact) are Simbody force elements of the
+/// point springs, bushings, coordinate and point expressions, Hunt-Crossley and smooth
+/// contact) are Simbody force elements of the
 /// system, as OpenSim adds them: calcAccelerations() includes them, calcEnergy() their
 /// potential energy; b(q,u) and g(q) do not (they are muscle-free, force-free terms).
 ///

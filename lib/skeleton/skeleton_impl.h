@@ -50,7 +50,8 @@ struct Skeleton::Impl {
   /// Hunt-Crossley contact (passive_forces.cpp): the handle Simbody's HuntCrossleyForce
   /// keeps a reference to, so it lives as long as the system; null without contact.
   std::unique_ptr<SimTK::GeneralContactSubsystem> contacts;
-  /// Handles of the passive force elements other than contact (limits, springs, bushings),
+  /// Handles of the passive force elements other than contact (limits, springs, bushings,
+  /// expression laws),
   /// for Skeleton::calcPassiveElementLoad().
   std::vector<SimTK::Force> passive_elements;
 

@@ -511,3 +511,28 @@ TEST_CASE("bad expression forces and smooth contacts are errors naming file, lin
   CHECK_THAT(error(R"(<smooth_contact stiffness="1"><sphere body="b" radius="1"/><half_space body="b"/></smooth_contact>)"),
              Contains("both on body \"b\""));
 }
+
+TEST_CASE("the controller's passive load holds the expression laws but not smooth contact") {
+  // calcPassiveElementLoad(): minus the generalized force of the passive elements, which
+  // are the coordinate and point expressions here; smooth contact (like Hunt-Crossley) is not one
+  const Model model = parseModelXml(kExpressionModel, "expressions.xml");
+  ModelData without_contact = model.data();
+  without_contact.forces.smooth_contacts.clear();
+  const Model laws(without_contact);
+  Skeleton skeleton(model), laws_only(laws);
+  const int qa = skeleton.coordinateQIndex(model.findCoordinateIndex("angle"));
+  const int qx = skeleton.coordinateQIndex(model.findCoordinateIndex("x"));
+  VectorX q = VectorX::Zero(skeleton.nq()), u = VectorX::Zero(skeleton.nu());
+  q[qa] = 0.4;
+  u[qa] = -0.7;
+  q[qx] = -0.048;  // the ball 2 mm into the wall: the contact force is large
+  u[qx] = 0.1;
+  skeleton.setState(q, u);
+  laws_only.setState(q, u);
+  VectorX load;
+  skeleton.calcPassiveElementLoad(load);
+  const VectorX f = generalizedForces(laws_only);
+  CHECK(std::fabs(generalizedForces(skeleton)[qx]) > 10);  // the contact acts on the ball
+  CHECK((load + f).cwiseAbs().maxCoeff() < 1e-10 * std::max(1.0, f.cwiseAbs().maxCoeff()));
+  CHECK(load[qx] == 0);
+}

@@ -39,6 +39,29 @@ elseif(MYOSPACE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# MYOSPACE_PYTHON: the Python module `myospace` (python/, pybind11 from Debian), built
+# when pybind11 is found; it links the static libraries into a shared object, so they are
+# then compiled as position-independent code. Not with the sanitizers or for fuzzing (the
+# interpreter would have to preload their runtimes).
+option(MYOSPACE_PYTHON "Build the Python module when pybind11 is found" ON)
+set(myospace_build_python OFF)
+if(MYOSPACE_PYTHON AND NOT MYOSPACE_FUZZ AND NOT MYOSPACE_SANITIZE)
+  # Debian's interpreter (its numpy, pandas and pytest), not one first on PATH (pyenv)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter for the module and its tests")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(myospace_build_python ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "myospace: pybind11 not found (apt-get install pybind11-dev python3-dev): no Python module")
+  endif()
+endif()
+
+include(GNUInstallDirs)
+
 # warnings for our own code only
 add_library(myospace_warnings INTERFACE)
 target_compile_options(myospace_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -46,15 +69,23 @@ target_compile_options(myospace_warnings INTERFACE -Wall -Wextra -Wpedantic)
 # The repository root, so tests can find ../shared/ and data/.
 set(MYOSPACE_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# myospace_module(NAME SOURCES... DEPS ...): one static library per architectural part.
+# myospace_module(NAME SOURCES... DEPS ...): one static library per architectural part,
+# installed as lib/libmyospace_NAME.a with its headers (lib/NAME/*.h) under
+# include/myospace/NAME/, and exported as myospace::NAME (cmake/myospaceConfig.cmake.in).
 function(myospace_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(myospace_${name} STATIC ${ARG_SOURCES})
-  target_include_directories(myospace_${name} PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-  target_link_libraries(myospace_${name} PUBLIC ${ARG_DEPS} PRIVATE myospace_warnings)
+  target_include_directories(myospace_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/myospace>)
+  target_link_libraries(myospace_${name} PUBLIC ${ARG_DEPS} PRIVATE $<BUILD_INTERFACE:myospace_warnings>)
+  set_target_properties(myospace_${name} PROPERTIES EXPORT_NAME ${name})
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/myospace/${name})
+  install(TARGETS myospace_${name} EXPORT myospaceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
 add_subdirectory(lib)
+include(cmake/package.cmake)
 if(MYOSPACE_FUZZ)
   add_subdirectory(fuzz)
   return()  # a fuzzing build is the libraries and the fuzz targets only
@@ -64,6 +95,10 @@ add_subdirectory(tools)
 option(MYOSPACE_BUILD_BENCH "Build the benchmark programs under bench/" ON)
 if(MYOSPACE_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(myospace_build_python)
+  add_subdirectory(python)
 endif()
 
 include(CTest)

@@ -1,7 +1,8 @@
 // Embedding myospace: load a model, build a scenario in code (no XML), run it, and read
 // the trajectory and the integrator's counters from memory.
 //
-// Build: part of the myospace CMake project (target example_embed_simulation).
+// Build: part of the myospace CMake project (target example_embed_simulation), or on its
+//        own against an installed myospace (examples/CMakeLists.txt, docs/cpp-api.md).
 // Run:   example_embed_simulation [MODEL.xml]   (default: data/models/planar_arm.xml)
 //
 // Only the public headers below are used; none of them exposes Simbody or SUNDIALS.

@@ -25,9 +25,22 @@ struct SourceLocation {
 /// Bad user input. what() is the full, user-facing message.
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  /// A message that may begin with a location, "file:line: " (SourceLocation::prefix());
+  /// that prefix, when present, is what location() and detail() split off.
+  explicit InputError(const std::string& message);
   /// Builds "file:line: <element name="x">: message".
   InputError(const SourceLocation& where, const std::string& element, const std::string& message);
+
+  /// Where the bad input is: the file and 1-based line, when known (file empty and line 0
+  /// when the message names none; the file alone when the line is unknown and the error
+  /// was built from a SourceLocation).
+  const SourceLocation& location() const { return m_location; }
+  /// The message without the location prefix: "<element name="x">: what is wrong".
+  const std::string& detail() const { return m_detail; }
+
+ private:
+  SourceLocation m_location;
+  std::string m_detail;
 };
 
 /// Numerical failure during a computation on valid input.

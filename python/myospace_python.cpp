@@ -17,6 +17,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -467,7 +468,7 @@ PYBIND11_MODULE(_myospace, m) {
       .def("run",
            [](PySimulation& s, py::object progress) {
              if (s.ran)
-               throw InputError("Simulation.run(): this simulation has run already; make a new Simulation");
+               throw std::runtime_error("Simulation.run(): this simulation has run already; make a new Simulation");
              s.ran = true;
              return runSimulation(s.simulation, progress);
            },

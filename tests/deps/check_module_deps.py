@@ -4,7 +4,7 @@
 The modules and their order come from lib/CMakeLists.txt (`foreach(module ...)`), and
 each module's dependencies from the DEPS of its myospace_module() call in
 lib/<module>/CMakeLists.txt. A module may include its own headers and those of the
-modules it depends on, directly or transitively; every other `#include "<module>/..."`
+modules it depends on, directly or transitively; every other `#include "<module>/..."` (or `<module/...>`)
 in lib/<module>/ (headers and sources) is a forbidden edge, reported as
   lib/io/foo.cpp:12: #include "sim/simulation.h": io may not include sim (io depends on: common, model, muscle)
 Also refused: a DEPS entry naming a module that comes later in the module order (or is
@@ -18,7 +18,7 @@ import re
 import sys
 
 DEPS_ENTRY = re.compile(r"^myospace_(\w+)$")
-INCLUDE = re.compile(r'^\s*#\s*include\s*"([A-Za-z0-9_]+)/[^"]*"')
+INCLUDE = re.compile(r'^\s*#\s*include\s*["<]([A-Za-z0-9_]+)/[^">]*[">]')
 # directories above every module: lib/ must never include them
 ABOVE_ALL = ("tools", "python")
 
@@ -88,10 +88,9 @@ def check(root):
     known = set(order)
     for module in order:
         mdir = os.path.join(lib_dir, module)
-        for name in sorted(os.listdir(mdir)):
-            if not name.endswith((".h", ".hpp", ".cpp", ".cc", ".c")):
-                continue
-            path = os.path.join(mdir, name)
+        sources = sorted(os.path.join(d, n) for d, _, names in os.walk(mdir) for n in names
+                         if n.endswith((".h", ".hpp", ".cpp", ".cc", ".c")))
+        for path in sources:
             with open(path, encoding="utf-8", errors="replace") as f:
                 for number, line in enumerate(f, 1):
                     m = INCLUDE.match(line)

@@ -47,6 +47,13 @@ class CheckerTest(unittest.TestCase):
         self.assertIn('lib/base/b.cpp:3: #include "mid/m.h": base may not include mid '
                       "(forbidden edge base -> mid; base depends on: nothing)", r.stderr)
 
+    def test_angle_brackets_and_subdirectories(self):
+        write(self.root, "lib/mid/detail/x.h", '#pragma once\n#include <top/t.h>\n')
+        r = self.run_checker()
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("lib/mid/detail/x.h:2: #include <top/t.h>: mid may not include top "
+                      "(forbidden edge mid -> top; mid depends on: base)", r.stderr)
+
     def test_include_of_tools_is_refused(self):
         write(self.root, "lib/top/t.h", '#pragma once\n#include "tools/commands.h"\n')
         r = self.run_checker()

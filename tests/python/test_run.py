@@ -73,7 +73,7 @@ def test_trajectory_arrays_and_names(source_root):
     assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
     stats = simulation.statistics
     assert stats["steps"] > 0 and stats["rhs_evaluations"] > 0 and "steps" in stats["summary"]
-    with pytest.raises(myospace.InputError, match="has run already"):
+    with pytest.raises(RuntimeError, match="has run already"):
         simulation.run()
 
 

@@ -46,3 +46,17 @@ def test_two_threads(source_root):
     print(f"\nalone: {names[0]} {serial[0][0]:.2f} s, {names[1]} {serial[1][0]:.2f} s (sum {serial_total:.2f} s); "
           f"in two threads: {seconds[0]:.2f} s and {seconds[1]:.2f} s, wall {wall:.2f} s "
           f"({serial_total / wall:.2f}x)")
+
+
+def test_run_releases_the_gil(source_root):
+    """While a run goes on in a thread, Python code in the main thread keeps running."""
+    scenario = myospace.load_scenario(os.path.join(source_root, "data", "scenarios", "reach.xml"))
+    simulation = myospace.Simulation(myospace.scenario_model(scenario), scenario)
+    thread = threading.Thread(target=simulation.run)
+    iterations = 0
+    thread.start()
+    while thread.is_alive():
+        iterations += 1
+    thread.join()
+    print(f"\nmain-thread loop iterations during a {simulation.statistics['wall_seconds']:.2f} s run: {iterations}")
+    assert iterations > 1000

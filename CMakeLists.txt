@@ -79,7 +79,10 @@ function(myospace_module name)
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/myospace>)
   target_link_libraries(myospace_${name} PUBLIC ${ARG_DEPS} PRIVATE $<BUILD_INTERFACE:myospace_warnings>)
   set_target_properties(myospace_${name} PROPERTIES EXPORT_NAME ${name})
-  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  # globbed at configure time (not CONFIGURE_DEPENDS, which would make every build re-check
+  # and say so): a new header is installed once CMake runs again, as it does when a source
+  # is added to a module's CMakeLists.txt
+  file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/myospace/${name})
   install(TARGETS myospace_${name} EXPORT myospaceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()

@@ -12,3 +12,12 @@ target_link_libraries(myospace_python PRIVATE myospace::myospace myospace_warnin
 
 configure_file(myospace/__init__.py ${myospace_python_dir}/__init__.py @ONLY)
 configure_file(myospace/_errors.py ${myospace_python_dir}/_errors.py COPYONLY)
+
+# `cmake --install` puts the package where Debian's python3 looks for a prefix's modules
+# (/usr/local/lib/python3.11/dist-packages for the default prefix); another place with
+# -DMYOSPACE_PYTHON_INSTALL_DIR=... (relative to the prefix, or absolute).
+set(MYOSPACE_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the Python package myospace")
+install(TARGETS myospace_python LIBRARY DESTINATION ${MYOSPACE_PYTHON_INSTALL_DIR}/myospace COMPONENT python)
+install(FILES ${myospace_python_dir}/__init__.py ${myospace_python_dir}/_errors.py
+        DESTINATION ${MYOSPACE_PYTHON_INSTALL_DIR}/myospace COMPONENT python)

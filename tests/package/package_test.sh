@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # The installed package, as an out-of-tree consumer sees it:
-#   package_test.sh BUILD_DIR SOURCE_ROOT CMAKE GENERATOR [MAKE_PROGRAM]
+#   package_test.sh BUILD_DIR SOURCE_ROOT CMAKE GENERATOR MAKE_PROGRAM [PYTHON]
 # installs BUILD_DIR into a temporary prefix (cmake --install --prefix), checks the
 # layout (headers under include/myospace/<module>/, the archives, the CMake package, no
 # path into the source or build tree), configures examples/ against it with
 # find_package(myospace CONFIG REQUIRED), checks the link rule on its link line (static
-# SUNDIALS before Simbody, --exclude-libs,ALL), builds it, runs the example and the
-# pkg-config file. Removes the prefix and the consumer's build afterwards.
+# SUNDIALS before Simbody, --exclude-libs,ALL), builds it, runs the example, imports the
+# installed Python package (when built) and reads the pkg-config file. Removes the prefix and the consumer's build afterwards.
 set -uo pipefail
-build=$1 root=$2 cmake=$3 generator=$4 make_program=${5:-}
+build=$1 root=$2 cmake=$3 generator=$4 make_program=${5:-} python=${6:-}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/myospace_package_XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
@@ -71,11 +71,29 @@ grep -q "^51 rows" <<< "$out" || fail "unexpected output of example_embed_simula
 echo "run example_embed_simulation: $(elapsed "$t") s"
 echo "$out" | sed 's/^/  /'
 
+# the Python package, when built: importable from where it was installed
+module=$(find "$prefix" -name '_myospace*.so' | head -1)
+if [ -n "$module" ] && [ -n "$python" ]; then
+  site=$(dirname "$(dirname "$module")")
+  py=$(PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 "$python" -c \
+       'import myospace; m = myospace.load_model("'"$root"'/data/models/planar_arm.xml"); print(myospace.__file__, len(m.muscles))' 2>&1) ||
+    fail "import myospace from ${site#$prefix/}: $py"
+  case "$py" in "$site/myospace/__init__.py 9") ;; *) fail "installed Python module: $py";; esac
+  echo "python: import myospace from ${site#$prefix/}: OK"
+fi
+
 if command -v pkg-config > /dev/null; then
   libs=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --libs myospace) || fail "pkg-config --libs myospace"
   case " $libs " in *" -lmyospace_sim "*) ;; *) fail "pkg-config --libs: no -lmyospace_sim: $libs";; esac
   libdir=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --variable=libdir myospace)
   [ "$(realpath "$libdir")" = "$(realpath "$prefix/lib")" ] || fail "pkg-config libdir $libdir is not $prefix/lib"
   echo "pkg-config --libs myospace: $libs"
+  # and a link by hand with it
+  t=$(now)
+  flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs myospace)
+  c++ -O2 -DMYOSPACE_SOURCE_ROOT="\"$root\"" "$root/examples/embed_simulation.cpp" $flags -o "$tmp/embed_pc" \
+    > "$tmp/pc.log" 2>&1 || fail "c++ ... \$(pkg-config --cflags --libs myospace): $(cat "$tmp/pc.log")"
+  out=$("$tmp/embed_pc" 2>&1) && grep -q "^51 rows" <<< "$out" || fail "example linked with pkg-config: $out"
+  echo "build and run the example with pkg-config's flags: $(elapsed "$t") s"
 fi
 echo "package_test: OK"

@@ -457,7 +457,8 @@ PYBIND11_MODULE(_myospace, m) {
       .def("write", [](const Trajectory& t, const std::string& path, const std::string& format,
                        const std::string& name) { writeTrajectory(t, path, format, name); },
            py::arg("path"), py::arg("format") = "csv", py::arg("name") = "",
-           "writes the trajectory as the command line does (csv or sto), atomically");
+           "Writes the trajectory atomically: csv as `myospace run` writes it, or sto with these "
+           "column names (not the OpenSim names of `run --format sto`).");
 
   py::class_<PySimulation>(m, "Simulation", "A scenario set up on a model, ready to run.")
       .def(py::init([](const LoadedModel& model, const Scenario& scenario) {

@@ -20,7 +20,7 @@ from . import _myospace
 from ._myospace import Body, Coordinate, MomentArms, Model, Muscle, Scenario, Simulation, SourceLocation, Trajectory
 
 __all__ = [
-    "load_model", "load_scenario", "run", "convert", "Model", "Scenario", "Simulation", "Trajectory",
+    "load_model", "load_scenario", "scenario_model", "run", "convert", "Model", "Scenario", "Simulation", "Trajectory",
     "MomentArms", "Body", "Coordinate", "Muscle", "SourceLocation", "InputError", "SimulationError",
     "ConversionWarning",
 ]

@@ -100,11 +100,10 @@ void checkScenarioRanges(const Scenario& s) {
 
 void checkScenarioAgainstModel(const Model& model, const Scenario& s) {
   checkScenarioRanges(s);
-  int unlocked = 0;
-  for (int c = 0; c < model.numCoordinates(); ++c) unlocked += model.coordinate(c).locked ? 0 : 1;
-  if (unlocked == 0 && model.muscles().empty())
+  // (a locked coordinate is still a state: it is held by a lock, and a run shows it hold)
+  if (model.numCoordinates() == 0 && model.muscles().empty())
     throw InputError(model.data().source, "<myospace_model name=\"" + model.data().name + "\">",
-                     "nothing to simulate: the model has no unlocked coordinate and no muscle (" +
+                     "nothing to simulate: the model has no coordinate and no muscle (" +
                          std::to_string(model.bodies().size()) + " bodies, " + std::to_string(model.numCoordinates()) +
                          " coordinates)");
   const std::string model_name = " (model " + model.data().source.file + ")";

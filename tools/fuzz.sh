@@ -26,12 +26,18 @@ if ! command -v clang++ >/dev/null || ! dpkg-query -W libomp-14-dev >/dev/null 2
   sudo=(); [ "$(id -u)" -eq 0 ] || sudo=(sudo)
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends clang libclang-rt-14-dev libomp-14-dev >&2
 fi
+# one build at a time in build-fuzz/ (two concurrent ninja runs on one tree can leave
+# objects of different header versions side by side: bogus findings)
+mkdir -p "$build"
+exec 9>"$build/.fuzz-build.lock"
+flock 9
 if [ ! -f "$build/build.ninja" ]; then
   log "configuring the fuzzing build in $build"
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DMYOSPACE_FUZZ=ON -DBUILD_TESTING=OFF -DMYOSPACE_BUILD_BENCH=OFF >&2
 fi
 cmake --build "$build" --target $(printf 'fuzz_%s ' "${targets[@]}") >&2
+flock -u 9
 
 # seeds: small inputs of each kind (libFuzzer mutates up to -max_len bytes)
 seed() {  # seed <target> <files...>
@@ -56,7 +62,7 @@ for t in "${targets[@]}"; do
   logfile="$build/fuzz_$t.log"
   # inputs up to: whole small models for the XML readers; SIMM files are converted four
   # times per input (strict, lenient; as joint and muscle file), so shorter
-  case "$t" in simm) max_len=8192 ;; osim|model_xml) max_len=32768 ;; *) max_len=16384 ;; esac
+  case "$t" in simm) max_len=4096 ;; osim|model_xml) max_len=32768 ;; *) max_len=16384 ;; esac
   if "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -max_len="$max_len" \
        -print_final_stats=1 -artifact_prefix="$build/findings/${t}_" "$build/corpus/$t" >"$logfile" 2>&1; then
     result=ok

@@ -312,14 +312,27 @@ void OsimReader::readModel(const OsimNode& model) {
                 (b.mass == 0 ? "massless body" : "body with a non-physical inertia " + vecText(b.inertia_moments) +
                                                      " " + vecText(b.inertia_products) + " kg m^2") +
                 " welded to its parent: merged into the parent (the composite rigid body)");
-  // a non-physical inertia that could not be merged: OpenSim 3's Body rule, a sphere's
-  // inertia with diag = |(Ixx, Iyy, Izz)| / sqrt(3)
+  // a non-physical inertia that could not be merged: used as given where Simbody accepts
+  // it, as OpenSim 4.6 does (Body::getInertia returns the file's values). Where Simbody's
+  // own test rejects it (Debian's Simbody enforces the test that OpenSim's release build
+  // compiles out), OpenSim's fallback for an inertia SimTK::Inertia rejects: a sphere with
+  // diag = |(Ixx, Iyy, Izz)| / sqrt(3), lenient only (it is not the model OpenSim 4.6 runs)
   for (Body& b : m_data.bodies)
     if (!isPhysicalInertia(b.inertia_moments, b.inertia_products)) {
+      if (isSimbodyValidInertia(b.inertia_moments, b.inertia_products)) {
+        b.allow_nonphysical_inertia = true;
+        m_diag.note(b.source.prefix() + "<Body name=\"" + b.name + "\">: inertia " + vecText(b.inertia_moments) + " " +
+                    vecText(b.inertia_products) +
+                    " kg m^2 is not physical (its principal moments fail the triangle inequality) but passes Simbody's "
+                    "test: used as given, as OpenSim 4.6 does (allow_nonphysical_inertia)");
+        continue;
+      }
       const double diag = b.inertia_moments.norm() / std::sqrt(3.0);
-      m_diag.unrepresentable(b.source, "<Body name=\"" + b.name + "\">", "inertia " + vecText(b.inertia_moments) + " " + vecText(b.inertia_products) +
-                                        " kg m^2 is not physical (triangle inequality); lenient: replaced by " +
-                                        num(diag) + " " + num(diag) + " " + num(diag) + " 0 0 0");
+      m_diag.unrepresentable(b.source, "<Body name=\"" + b.name + "\">",
+                             "inertia " + vecText(b.inertia_moments) + " " + vecText(b.inertia_products) +
+                                 " kg m^2 is not physical and fails Simbody's inertia test (OpenSim 4.6's release "
+                                 "build uses it as given; Debian's Simbody refuses it); lenient: OpenSim's fallback "
+                                 "sphere " + num(diag) + " " + num(diag) + " " + num(diag) + " 0 0 0");
       b.inertia_moments = Vec3::Constant(diag);
       b.inertia_products.setZero();
     }

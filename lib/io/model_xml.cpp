@@ -188,7 +188,7 @@ FrameOffset readOptionalFrame(const Element& parent, const char* tag) {
 }
 
 Body readBody(const Element& e) {
-  e.allowAttributes({"name", "mass", "mass_center", "inertia", "inertia_products"});
+  e.allowAttributes({"name", "mass", "mass_center", "inertia", "inertia_products", "allow_nonphysical_inertia"});
   e.children({});
   Body b;
   b.source = e.where();
@@ -197,6 +197,7 @@ Body readBody(const Element& e) {
   b.mass_center = e.vec3("mass_center", Vec3::Zero());
   b.inertia_moments = e.requireVec3("inertia");
   b.inertia_products = e.vec3("inertia_products", Vec3::Zero());
+  b.allow_nonphysical_inertia = e.boolean("allow_nonphysical_inertia", false);
   return b;
 }
 
@@ -711,6 +712,7 @@ std::string modelDataToXml(const ModelData& d) {
     w.attribute("mass_center", b.mass_center);
     w.attribute("inertia", b.inertia_moments);
     w.attribute("inertia_products", b.inertia_products);
+    if (b.allow_nonphysical_inertia) w.attribute("allow_nonphysical_inertia", true);
     w.close();
   }
   w.close();

@@ -116,6 +116,18 @@ void checkFrame(const SourceLocation& w, const std::string& e, const std::string
     fail(w, e, which + " orientation = " + quote(vec(frame.orientation)) + ": must be finite");
 }
 
+}  // namespace
+
+bool isSimbodyValidInertia(const Vec3& m, const Vec3& p) {
+  if (!m.allFinite() || !p.allFinite()) return false;
+  if (!(m.minCoeff() >= 0)) return false;
+  const double slop = std::max(m.sum(), 1.0) * 1e-14;  // SimTK's getSignificant() scale
+  if (!(m[0] + m[1] + slop >= m[2] && m[0] + m[2] + slop >= m[1] && m[1] + m[2] + slop >= m[0])) return false;
+  return m[0] + slop >= std::abs(2 * p[2]) && m[1] + slop >= std::abs(2 * p[1]) && m[2] + slop >= std::abs(2 * p[0]);
+}
+
+namespace {
+
 void checkBody(const Body& b) {
   const std::string e = element("body", b.name);
   // mass 0 is a massless body (a frame with no inertia, as OpenSim allows); whether the
@@ -132,6 +144,15 @@ void checkBody(const Body& b) {
     fail(b.source, e,
          "mass = 0 kg with inertia moments = " + quote(vec(m)) + ", products = " + quote(vec(p)) +
              " kg m^2: a massless body has no inertia (give it mass > 0 or inertia 0 0 0)");
+  // an inertia used as given (an imported .osim body's): Simbody's own test
+  if (b.allow_nonphysical_inertia) {
+    if (!isSimbodyValidInertia(b.inertia_moments, b.inertia_products))
+      fail(b.source, e,
+           "inertia moments = " + quote(vec(b.inertia_moments)) + ", products = " + quote(vec(b.inertia_products)) +
+               " kg m^2 fail Simbody's inertia test even with allow_nonphysical_inertia (moments >= 0 satisfying "
+               "the triangle inequality, |2 Iyz| <= Ixx, |2 Ixz| <= Iyy, |2 Ixy| <= Izz)");
+    return;
+  }
   for (int i = 0; i < 3; ++i)
     if (m[i] < 0)
       fail(b.source, e, "inertia moments = " + quote(vec(m)) + " kg m^2: moments must be >= 0");
@@ -155,7 +176,8 @@ void checkBody(const Body& b) {
     fail(b.source, e,
          "inertia moments = " + quote(vec(m)) + ", products = " + quote(vec(p)) +
              " kg m^2 are not a physical inertia (principal moments " + quote(vec(principal)) +
-             " must be >= 0 and satisfy the triangle inequality)");
+             " must be >= 0 and satisfy the triangle inequality; allow_nonphysical_inertia=\"true\" uses it as "
+             "given, as OpenSim does)");
 }
 
 // expected motion of each coordinate of a built-in joint kind

@@ -44,8 +44,20 @@ struct Body {
   /// kg m^2 about the COM: (Ixx, Iyy, Izz) and products (Ixy, Ixz, Iyz).
   Vec3 inertia_moments = Vec3::Zero();
   Vec3 inertia_products = Vec3::Zero();
+  /// true: the inertia need not be physical (principal moments >= 0 satisfying the
+  /// triangle inequality, as any mass distribution has), only pass Simbody's own test
+  /// (isSimbodyValidInertia), and is used as given, as OpenSim 4.6 uses an .osim body's
+  /// inertia (docs/model-format.md).
+  bool allow_nonphysical_inertia = false;
   SourceLocation source;
 };
+
+/// Whether a central inertia (moments Ixx, Iyy, Izz; products Ixy, Ixz, Iyz, kg m^2) passes
+/// Simbody's own test (SimTK::Inertia::isValidInertiaMatrix, enforced by Debian's build):
+/// moments >= 0 satisfying the triangle inequality and |2 Iyz| <= Ixx, |2 Ixz| <= Iyy,
+/// |2 Ixy| <= Izz, in the body frame, to Simbody's slop. Weaker than physical (which asks
+/// it of the principal moments): what a body with allow_nonphysical_inertia must meet.
+bool isSimbodyValidInertia(const Vec3& moments, const Vec3& products);
 
 enum class MotionType { Rotational, Translational, Coupled };
 

@@ -285,6 +285,7 @@ bool sameModel(const ModelData& a, const ModelData& b, std::string* first_differ
     c.field(w + ".mass_center", x.mass_center, y.mass_center);
     c.field(w + ".inertia_moments", x.inertia_moments, y.inertia_moments);
     c.field(w + ".inertia_products", x.inertia_products, y.inertia_products);
+    c.field(w + ".allow_nonphysical_inertia", x.allow_nonphysical_inertia, y.allow_nonphysical_inertia);
   }
 
   c.count("joints", a.joints.size(), b.joints.size());

@@ -244,7 +244,8 @@ const LenientModel kLenientModels[] = {
      "90 Schutte1993Muscles approximated by Thelen2003, 6 Thelen2003Muscles' Vmax0 and damping left out, "
      "the toes' non-physical inertias replaced by spheres"},
     {"opensim/ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim",
-     "the clavicle, scapula and radius inertias are not physical (replaced by spheres, OpenSim's rule)"},
+     "the radius's inertia is not physical and fails Simbody's own inertia test, which Debian's Simbody enforces "
+     "(replaced by OpenSim's fallback sphere); the clavicle's and scapula's pass it and are used as given"},
     {"simm/bothlegs/BothLegs.osim", "93 Schutte1993Muscles approximated by Thelen2003"},
     {"simm/bothlegs/BothLegs_v20302_2011.osim", "93 Schutte1993Muscles approximated by Thelen2003"},
 };

@@ -479,3 +479,27 @@ TEST_CASE("De Groote-Fregly curve parameters are read, written back and validate
   requireRejected(edit(xml, "fiber_damping=\"0.01\"", "damping=\"0.01\""),
                   "test.xml:12: <degroote>: unknown attribute \"damping\"");
 }
+
+TEST_CASE("allow_nonphysical_inertia takes an inertia that passes Simbody's test though it is not physical") {
+  // the thoracoscapular shoulder's clavicle: principal moments (1.44e-5, 2.47e-4, 3.23e-4)
+  // fail the triangle inequality (1.44e-5 + 2.47e-4 < 3.23e-4), its body-axis entries pass
+  // Simbody's test (moments' triangle inequality, |2 Iyz| <= Ixx, |2 Ixz| <= Iyy, |2 Ixy| <= Izz)
+  auto model = [](const std::string& attributes, const std::string& products) {
+    return std::string(R"(<myospace_model version="1" name="m">
+  <bodies><body name="clavicle" mass="0.2" inertia="0.00026767372964065194 0.00026767372964065194 4.901323980777646e-05" inertia_products=")") +
+           products + "\" " + attributes + R"(/></bodies>
+  <joints><joint name="j" kind="pin" parent="ground" child="clavicle"><coordinate name="q"/></joint></joints>
+</myospace_model>)";
+  };
+  const std::string clavicle = "-2.0942636311609564e-05 -7.717230909574294e-05 5.9260645548665655e-05";
+  CHECK_THROWS_WITH(parseModelXml(model("", clavicle), "m.xml"),
+                    Catch::Contains("m.xml:2") && Catch::Contains("are not a physical inertia") &&
+                        Catch::Contains("allow_nonphysical_inertia"));
+  const Model accepted = parseModelXml(model("allow_nonphysical_inertia=\"true\"", clavicle), "m.xml");
+  CHECK(accepted.bodies()[0].allow_nonphysical_inertia);
+  // written back with the attribute, read back the same
+  CHECK(parseModelXml(modelToXml(accepted), "again.xml").bodies()[0].allow_nonphysical_inertia);
+  // a product beyond Simbody's bound (|2 Ixy| = 1e-4 > Izz = 4.9e-5) is refused even so
+  CHECK_THROWS_WITH(parseModelXml(model("allow_nonphysical_inertia=\"true\"", "5e-05 0 0"), "m.xml"),
+                    Catch::Contains("fail Simbody's inertia test"));
+}

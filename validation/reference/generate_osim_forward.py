@@ -49,12 +49,13 @@ Further runs, same settings unless said:
                        ScapulothoracicJoint, a PointConstraint, 33 Millard2012 muscles) for
                        0.3 s with every muscle at 0.3, where OpenSim 4.6 is exact and runs
                        the model the importer builds: the clavicle, scapula and radius
-                       inertias, which are not physical (principal moments fail the triangle
-                       inequality; the radius's smallest is -4.5e-6 kg m^2) and which OpenSim
-                       4.6 uses as they are, set to the spheres of OpenSim's own fallback
-                       rule, as the importer sets them (with the file's inertias OpenSim
-                       differs from ours by 3.2e-3 rad in axial_rot at 0.02 s and integrates
-                       in 150 s instead of 12 s; see SPHERE_INERTIAS); the second
+                       inertias are not physical (principal moments fail the triangle
+                       inequality; the radius's smallest is -4.5e-6 kg m^2) and OpenSim 4.6
+                       uses them as they are; so does the importer for the clavicle and the
+                       scapula, which pass Simbody's own inertia test, while Debian's Simbody
+                       refuses the radius's, which the importer (--lenient) replaces by the
+                       sphere of OpenSim's own fallback rule, and so it is given here (see
+                       SPHERE_INERTIAS); the second
                        wrap of each two-wrap path removed (wrap objects Tmajscapula,
                        hheadInfra, hhead, hheadsupraTminor: TeresMajor, Infraspinatus_I/S,
                        Subscapularis_S/M/I, Supraspinatus_A keep one wrap, so no path has two
@@ -149,9 +150,12 @@ DROPPED_MUSCLES = {"thoracoscapular_exact": ("LatissimusDorsi_S", "LatissimusDor
 # are: Body::getInertia returns the file's values (measured: toes_r (8.849e-5, 1.7698e-4,
 # 8.8488e-4) kg m^2, whose diagonal alone fails the inequality), so its fallback for an
 # inertia SimTK::Inertia rejects, a sphere with diag = |(Ixx, Iyy, Izz)| / sqrt(3) and no
-# products, does not happen. The importer (--lenient) uses that sphere; these runs give
-# OpenSim the same sphere, so that both simulate one model.
-SPHERE_INERTIAS = {"thoracoscapular_exact": ("clavicle", "scapula", "radius"),
+# products, does not happen. The importer uses the file's inertia where it passes
+# Simbody's own test (SimTK::Inertia::isValidInertiaMatrix, which Debian's Simbody enforces:
+# moments, products and the triangle inequality in the body frame), as OpenSim does, and
+# OpenSim's sphere (--lenient) where it does not; these runs give OpenSim the same sphere
+# for the latter, so that both simulate one model.
+SPHERE_INERTIAS = {"thoracoscapular_exact": ("radius",),
                    "arnold2010_exact": ("toes_r", "toes_l")}
 # runs whose Schutte1993Muscles become Thelen2003Muscles (see the docstring)
 SCHUTTE_AS_THELEN = ("arnold2010_exact",)

@@ -83,6 +83,9 @@ function(myospace_module name)
   # and say so): a new header is installed once CMake runs again, as it does when a source
   # is added to a module's CMakeLists.txt
   file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  # private headers (a module's implementation, included by its own .cpp files only) are
+  # not part of the installed API: *_impl.h and the .osim reader's internals
+  list(FILTER headers EXCLUDE REGEX "(_impl|/osim_reader|/osim_xml)\\.h$")
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/myospace/${name})
   install(TARGETS myospace_${name} EXPORT myospaceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()

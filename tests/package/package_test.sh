@@ -31,6 +31,11 @@ for m in common muscle model io convert skeleton control sim validate; do
   [ -d "$prefix/include/myospace/$m" ] || fail "no include/myospace/$m/"
 done
 [ -z "$(find "$prefix/include" -name '*.cpp')" ] || fail "sources installed"
+# private headers stay private (the module's own .cpp files include them)
+for f in include/myospace/skeleton/skeleton_impl.h include/myospace/convert/osim_reader.h \
+         include/myospace/convert/osim_xml.h; do
+  [ ! -e "$prefix/$f" ] || fail "private header installed: $f"
+done
 # relocatable: nothing in the package names the source or the build tree
 if grep -rl -e "$root/lib" -e "$build" "$prefix/lib/cmake" "$prefix/lib/pkgconfig"; then
   fail "the installed package names the source or build tree (above)"

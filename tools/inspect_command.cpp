@@ -72,6 +72,7 @@ const char* familyName(MuscleFamily family) {
     case MuscleFamily::Thelen2003: return "thelen2003";
     case MuscleFamily::Millard2012: return "millard2012";
     case MuscleFamily::DeGrooteFregly2016: return "degroote_fregly2016";
+    case MuscleFamily::Schutte1993: return "schutte1993";
   }
   return "?";
 }

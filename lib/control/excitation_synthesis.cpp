@@ -76,8 +76,15 @@ double findRoot(const F& f, double lo, double hi) {
 }
 
 double paperRisingTimeConstant(const ActivationModel& dyn, double u) {
+  if (dyn.law == ActivationLaw::Schutte1993)  // T / (activation1 u + activation2), s (ActivationModel::of)
+    return 1.0 / (u / dyn.activation_time_constant + (1.0 - u) / dyn.deactivation_time_constant);
   return (dyn.activation_time_constant - dyn.deactivation_time_constant) * u +
          dyn.deactivation_time_constant;  // Eq 5, u >= a
+}
+
+// laws whose time constant depends on u only (not on a): exponential over a period
+bool constantTimeConstant(ActivationLaw law) {
+  return law == ActivationLaw::Paper2005 || law == ActivationLaw::Schutte1993;
 }
 
 void demandValid(const ActivationModel& dyn) {
@@ -95,6 +102,13 @@ double clampToRange(const ActivationModel& dyn, double value) {
 }  // namespace
 
 ActivationModel ActivationModel::of(const MuscleParameters& parameters) {
+  if (parameters.activation_law == ActivationLaw::Schutte1993) {
+    // tau(u) = T / (activation1 u + activation2) = 1 / (u / tau_a + (1 - u) / tau_d) with
+    // tau_a = T / (activation1 + activation2) (u = 1) and tau_d = T / activation2 (u = 0)
+    const Schutte1993Parameters& s = parameters.schutte;
+    return {parameters.activation_law, s.time_scale / (s.activation1 + s.activation2),
+            s.time_scale / s.activation2, parameters.minimum_activation};
+  }
   return {parameters.activation_law, parameters.activation_time_constant,
           parameters.deactivation_time_constant, parameters.minimum_activation};
 }
@@ -105,6 +119,7 @@ double calcActivationRate(const ActivationModel& dyn, double excitation, double 
   double tau = 0;
   switch (dyn.law) {
     case ActivationLaw::Paper2005:  // Eq 5
+    case ActivationLaw::Schutte1993:  // OpenSim Schutte1993Muscle_Deprecated (ActivationModel::of)
       tau = u >= a ? paperRisingTimeConstant(dyn, u) : dyn.deactivation_time_constant;
       break;
     case ActivationLaw::Thelen2003:  // Thelen (2003) Eq 1-2
@@ -122,7 +137,7 @@ double calcActivationAfter(const ActivationModel& dyn, double excitation, double
   MYO_DEMAND(period >= 0, "calcActivationAfter: period must be >= 0");
   if (u == a0 || period == 0) return a0;
   const bool rising = u > a0;
-  if (dyn.law == ActivationLaw::Paper2005) {
+  if (constantTimeConstant(dyn.law)) {
     // constant tau over the period: exponential approach to u
     const double tau = rising ? paperRisingTimeConstant(dyn, u) : dyn.deactivation_time_constant;
     return u + (a0 - u) * std::exp(-period / tau);
@@ -155,7 +170,7 @@ ExcitationResult calcExcitation(const ActivationModel& dyn, double activation,
   const bool rising = a_d > a0;
   const double c = kThelenC, k = kThelenK;
 
-  if (dyn.law == ActivationLaw::Paper2005) {
+  if (constantTimeConstant(dyn.law)) {
     if (!rising) {
       // closed form on the tau_d branch
       const double E = std::exp(-period / dyn.deactivation_time_constant);

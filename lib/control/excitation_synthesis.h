@@ -5,6 +5,9 @@
 ///
 /// Activation dynamics, a_dot = (u - a) / tau(u, a), with u in [0, 1] the excitation:
 /// - Paper2005 (Eq 5): tau = (tau_a - tau_d) u + tau_d if u >= a, else tau_d.
+/// - Schutte1993 (OpenSim): tau = 1 / (u / tau_a + (1 - u) / tau_d) if u >= a, else tau_d,
+///   with tau_a = time_scale / (activation1 + activation2), tau_d = time_scale / activation2;
+///   like Paper2005, tau depends on u only, so the same closed forms apply.
 /// - Thelen2003 (as OpenSim's Thelen2003Muscle): tau = tau_a (0.5 + 1.5 a) if u > a, else
 ///   tau_d / (0.5 + 1.5 a).
 ///

@@ -1,7 +1,7 @@
 /// @file osim_muscle.cpp
 /// OpenSim .osim reader, the ForceSet: muscles (Thelen2003Muscle,
-/// Millard2012EquilibriumMuscle, DeGrooteFregly2016Muscle; Schutte1993Muscle(_Deprecated)
-/// and RigidTendonMuscle only approximately, in lenient mode) with every property at
+/// Millard2012EquilibriumMuscle, DeGrooteFregly2016Muscle, Schutte1993Muscle(_Deprecated);
+/// RigidTendonMuscle only approximately, in lenient mode) with every property at
 /// OpenSim 4.x's default where the file omits it, and their GeometryPaths (PathPoint,
 /// ConditionalPathPoint, MovingPathPoint, PathWrap). Other forces are unrepresentable.
 ///
@@ -20,6 +20,10 @@
 ///   2 / (e1 - e0), 0.75); TendonForceLengthCurve's stiffness_at_one_norm_force,
 ///   norm_force_at_toe_end, curviness likewise (1.375 / e0, 2/3, 0.5).
 /// - ActivationFiberLengthMuscle / Millard: default_activation 0.05.
+/// - Schutte1993Muscle_Deprecated: time_scale 0.1 s, activation1 7.667, activation2
+///   1.459854, damping 0.1, the tendon / active / passive curves of its constructProperties
+///   (a passive curve left at its default means the exponential exp(8 (l~ - 1)) / exp(4));
+///   no minimum activation, no fibre-length clamp; ignore_tendon_compliance has no effect.
 /// - DeGrooteFregly2016Muscle: time constants 0.015/0.060 s, active_force_width_scale 1,
 ///   fiber_damping 0, passive_fiber_strain_at_one_norm_force 0.6,
 ///   tendon_strain_at_one_norm_force 0.049, default_activation 0.5; no minimum activation
@@ -122,7 +126,7 @@ void OsimReader::readForces(const OsimNode& model) {
     } else {
       m_diag.unrepresentable(force, "force class " + tag +
                                         " is not represented (muscles: Thelen2003Muscle, "
-                                        "Millard2012EquilibriumMuscle, DeGrooteFregly2016Muscle; actuators: "
+                                        "Millard2012EquilibriumMuscle, DeGrooteFregly2016Muscle, Schutte1993Muscle; actuators: "
                                         "CoordinateActuator, TorqueActuator, PointActuator, PathActuator, PathSpring)");
     }
   }
@@ -287,16 +291,46 @@ void OsimReader::readMuscle(const OsimNode& node) {
                                                 "is singular at zero activation"
                                           : ""));
   } else if (tag == "Schutte1993Muscle" || tag == "Schutte1993Muscle_Deprecated") {
+    // exact: OpenSim 4.6 reads Schutte1993Muscle as Schutte1993Muscle_Deprecated
+    // (muscle/schutte1993.h has its equations)
     m_diag.checkChildren(node, withCommon({"time_scale", "activation1", "activation2", "damping",
                                            "tendon_force_length_curve", "active_force_length_curve",
                                            "passive_force_length_curve", "force_velocity_curve"}));
-    approximate = tag + " (tabulated curves, damping " + num(node.number("damping", 0.1)) +
-                  ", activation law da/dt = (u - a)(activation1 u + activation2) / time_scale) cannot be "
-                  "represented exactly; lenient: Thelen2003 with this muscle's forces, lengths, pennation and "
-                  "max_contraction_velocity and OpenSim's Thelen2003Muscle defaults for the rest";
-    p.family = MuscleFamily::Thelen2003;
-    p.activation_time_constant = 0.015;
-    p.deactivation_time_constant = 0.050;
+    p.family = MuscleFamily::Schutte1993;
+    p.activation_law = ActivationLaw::Schutte1993;
+    p.minimum_activation = 0.0;  // OpenSim's class does not bound activation
+    Schutte1993Parameters& sc = p.schutte;
+    sc = Schutte1993Parameters{};  // constructProperties() defaults, curves included
+    sc.time_scale = node.number("time_scale", sc.time_scale);
+    sc.activation1 = node.number("activation1", sc.activation1);
+    sc.activation2 = node.number("activation2", sc.activation2);
+    sc.damping = node.number("damping", sc.damping);
+    // the curves (OpenSim reads NaturalCubicSpline as SimmSpline); a given
+    // passive_force_length_curve replaces calcNonzeroPassiveForce's exponential
+    if (const std::optional<OsimNode> c = node.child("tendon_force_length_curve"))
+      sc.tendon_force_length = readFunctionProperty(*c);
+    if (const std::optional<OsimNode> c = node.child("active_force_length_curve"))
+      sc.active_force_length = readFunctionProperty(*c);
+    if (const std::optional<OsimNode> c = node.child("passive_force_length_curve")) {
+      sc.passive_force_length = readFunctionProperty(*c);
+      sc.passive_curve_given = true;
+    }
+    if (node.has("force_velocity_curve"))
+      m_diag.note(node, "force_velocity_curve not used: OpenSim 4.6's Schutte1993Muscle_Deprecated has no such "
+                        "property (its force-velocity law is closed-form, calcFiberVelocity)");
+    if (p.tendon == TendonModel::Stiff) {
+      m_diag.note(node, "ignore_tendon_compliance = true ignored, as OpenSim 4.6's Schutte1993Muscle_Deprecated "
+                        "does: compliant tendon");
+      p.tendon = TendonModel::Elastic;
+    }
+    // the time constants the controller's activation model uses: time_scale / (activation1 +
+    // activation2) at u = 1 and time_scale / activation2 (falling), s (the plant uses the law itself)
+    if (sc.activation2 > 0 && sc.activation1 + sc.activation2 > 0) {
+      p.activation_time_constant = sc.time_scale / (sc.activation1 + sc.activation2);
+      p.deactivation_time_constant = sc.time_scale / sc.activation2;
+    }
+    if (!(p.max_pennation_angle > p.pennation_angle_at_optimal))
+      p.max_pennation_angle = 0.5 * (p.pennation_angle_at_optimal + kPi / 2);  // no role in this family
   } else {  // RigidTendonMuscle
     m_diag.checkChildren(node, withCommon({"active_force_length_curve", "passive_force_length_curve",
                                            "force_velocity_curve"}));

@@ -32,9 +32,10 @@ const std::vector<std::pair<const char*, MotionType>> kMotions = {
     {"coupled", MotionType::Coupled}};
 const std::vector<std::pair<const char*, MuscleFamily>> kFamilies = {
     {"thelen2003", MuscleFamily::Thelen2003}, {"millard2012", MuscleFamily::Millard2012},
-    {"degroote_fregly2016", MuscleFamily::DeGrooteFregly2016}};
+    {"degroote_fregly2016", MuscleFamily::DeGrooteFregly2016}, {"schutte1993", MuscleFamily::Schutte1993}};
 const std::vector<std::pair<const char*, ActivationLaw>> kActivationLaws = {
-    {"thelen2003", ActivationLaw::Thelen2003}, {"paper2005", ActivationLaw::Paper2005}};
+    {"thelen2003", ActivationLaw::Thelen2003}, {"paper2005", ActivationLaw::Paper2005},
+    {"schutte1993", ActivationLaw::Schutte1993}};
 const std::vector<std::pair<const char*, TendonModel>> kTendons = {
     {"elastic", TendonModel::Elastic}, {"stiff", TendonModel::Stiff}};
 const std::vector<std::pair<const char*, PathInterpolation>> kInterpolations = {
@@ -110,6 +111,14 @@ const std::vector<NumberField<DeGrooteFreglyCurveParameters>> kDeGrooteFields = 
     {"passive_fiber_strain_at_one_norm_force", &DeGrooteFreglyCurveParameters::passive_fiber_strain_at_one_norm_force},
     {"tendon_strain_at_one_norm_force", &DeGrooteFreglyCurveParameters::tendon_strain_at_one_norm_force},
     {"fiber_damping", &DeGrooteFreglyCurveParameters::fiber_damping}};
+
+// <schutte1993> attributes (OpenSim Schutte1993Muscle_Deprecated property names); its
+// curves are the children <tendon_force_length>, <active_force_length>, <passive_force_length>
+const std::vector<NumberField<Schutte1993Parameters>> kSchutteFields = {
+    {"time_scale", &Schutte1993Parameters::time_scale},
+    {"activation1", &Schutte1993Parameters::activation1},
+    {"activation2", &Schutte1993Parameters::activation2},
+    {"damping", &Schutte1993Parameters::damping}};
 
 const char* const kAxisTags[6] = {"rotation1", "rotation2", "rotation3",
                                   "translation1", "translation2", "translation3"};
@@ -434,7 +443,7 @@ std::vector<std::string> attributeNames(const std::vector<NumberField<Struct>>& 
 
 Muscle readMuscle(const Element& e) {
   e.allowAttributes(attributeNames(kMuscleFields, {"name", "family", "activation_law", "tendon", "applies_force"}));
-  e.children({"thelen", "millard", "degroote", "path"});
+  e.children({"thelen", "millard", "degroote", "schutte1993", "path"});
   Muscle m;
   m.source = e.where();
   m.name = e.requireString("name");
@@ -459,6 +468,26 @@ Muscle readMuscle(const Element& e) {
     degroote->allowAttributes(attributeNames(kDeGrooteFields));
     degroote->children({});
     readNumberFields(*degroote, kDeGrooteFields, p.degroote);
+  }
+  if (const std::optional<Element> schutte = e.optionalChild("schutte1993")) {
+    // absent curves: OpenSim's defaults; an absent passive curve: OpenSim's exponential
+    schutte->allowAttributes(attributeNames(kSchutteFields));
+    schutte->children({"tendon_force_length", "active_force_length", "passive_force_length"});
+    readNumberFields(*schutte, kSchutteFields, p.schutte);
+    Schutte1993Parameters& sc = p.schutte;
+    if (const std::optional<Element> c = schutte->optionalChild("tendon_force_length")) {
+      c->allowAttributes({});
+      sc.tendon_force_length = readFunctionChild(*c, std::nullopt);
+    }
+    if (const std::optional<Element> c = schutte->optionalChild("active_force_length")) {
+      c->allowAttributes({});
+      sc.active_force_length = readFunctionChild(*c, std::nullopt);
+    }
+    if (const std::optional<Element> c = schutte->optionalChild("passive_force_length")) {
+      c->allowAttributes({});
+      sc.passive_force_length = readFunctionChild(*c, std::nullopt);
+      sc.passive_curve_given = true;
+    }
   }
   const std::optional<Element> path = e.optionalChild("path");
   if (!path) e.fail("missing required element <path>");
@@ -635,10 +664,28 @@ class Writer {
     attribute("activation_law", std::string(wordOf(kActivationLaws, p.activation_law)));
     attribute("tendon", std::string(wordOf(kTendons, p.tendon)));
     for (const NumberField<MuscleParameters>& f : kMuscleFields) attribute(f.attribute, p.*(f.member));
+    if (!m.applies_force) attribute("applies_force", false);  // attributes before any child
     changedFields("thelen", p.thelen, kThelenFields);
     changedFields("millard", p.millard, kMillardFields);
     changedFields("degroote", p.degroote, kDeGrooteFields);
-    if (!m.applies_force) attribute("applies_force", false);
+    if (p.family == MuscleFamily::Schutte1993 || p.activation_law == ActivationLaw::Schutte1993) {
+      // every number and curve written out: the block is self-contained
+      const Schutte1993Parameters& sc = p.schutte;
+      open("schutte1993");
+      for (const NumberField<Schutte1993Parameters>& f : kSchutteFields) attribute(f.attribute, sc.*(f.member));
+      open("tendon_force_length");
+      function(sc.tendon_force_length);
+      close();
+      open("active_force_length");
+      function(sc.active_force_length);
+      close();
+      if (sc.passive_curve_given) {
+        open("passive_force_length");
+        function(sc.passive_force_length);
+        close();
+      }
+      close();
+    }
     path(m.path);
     close();
   }

@@ -279,6 +279,7 @@ const char* familyName(MuscleFamily f) {
     case MuscleFamily::Thelen2003: return "thelen2003";
     case MuscleFamily::Millard2012: return "millard2012";
     case MuscleFamily::DeGrooteFregly2016: return "degroote_fregly2016";
+    case MuscleFamily::Schutte1993: return "schutte1993";
   }
   return "unknown";
 }
@@ -303,6 +304,8 @@ std::string undampedClause(const MuscleParameters& p) {
              ": classic Hill)";
     case MuscleFamily::DeGrooteFregly2016:
       return " with fiber_damping = 0";
+    case MuscleFamily::Schutte1993:
+      return "";
   }
   return "";
 }
@@ -315,6 +318,8 @@ std::string dampingRemedy(const MuscleParameters& p) {
       return " (or give fiber_damping >= " + num(kMillardMinimumDamping) + ")";
     case MuscleFamily::DeGrooteFregly2016:
       return " (or give fiber_damping > 0)";
+    case MuscleFamily::Schutte1993:
+      return "";
   }
   return "";
 }
@@ -429,6 +434,23 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
   requirePositive(w, e, "degroote passive_fiber_strain_at_one_norm_force", g.passive_fiber_strain_at_one_norm_force, "");
   requirePositive(w, e, "degroote tendon_strain_at_one_norm_force", g.tendon_strain_at_one_norm_force, "");
   requireNonNegative(w, e, "degroote fiber_damping", g.fiber_damping, "");
+
+  // Schutte (1993) (OpenSim Schutte1993Muscle_Deprecated): calcFiberVelocity divides by
+  // damping, the rates by time_scale; activation2 > 0 lets activation fall
+  const Schutte1993Parameters& sc = p.schutte;
+  requirePositive(w, e, "schutte1993 time_scale", sc.time_scale, " s");
+  if (sc.time_scale > 0 && (sc.time_scale < kMinTimeConstant || sc.time_scale > kMaxTimeConstant))
+    fail(w, e, "schutte1993 time_scale = " + num(sc.time_scale) + " s: implausible (outside [1e-4, 10] s)");
+  requireNonNegative(w, e, "schutte1993 activation1", sc.activation1, "");
+  requirePositive(w, e, "schutte1993 activation2", sc.activation2, "");
+  requirePositive(w, e, "schutte1993 damping", sc.damping, "");
+  if (p.family == MuscleFamily::Schutte1993 && p.activation_law != ActivationLaw::Schutte1993)
+    fail(w, e, "family = schutte1993 needs activation_law = schutte1993 (OpenSim's class has only that law)");
+  if (p.family == MuscleFamily::Schutte1993 && p.tendon != TendonModel::Elastic)
+    fail(w, e, "family = schutte1993 needs tendon = elastic (OpenSim's class always has a compliant tendon)");
+  if (p.family == MuscleFamily::Schutte1993 && p.minimum_activation != 0)
+    fail(w, e, "minimum_activation = " + num(p.minimum_activation) +
+                   "; family = schutte1993 has none (OpenSim's class does not bound activation): give 0");
 }
 
 

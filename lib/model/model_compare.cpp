@@ -126,6 +126,16 @@ void compareParameters(Comparer& c, const std::string& w, const MuscleParameters
   c.field(g + "tendon_strain_at_one_norm_force", ga.tendon_strain_at_one_norm_force,
           gb.tendon_strain_at_one_norm_force);
   c.field(g + "fiber_damping", ga.fiber_damping, gb.fiber_damping);
+  const Schutte1993Parameters &sa = a.schutte, &sb = b.schutte;
+  const std::string s = w + ".schutte1993.";
+  c.field(s + "time_scale", sa.time_scale, sb.time_scale);
+  c.field(s + "activation1", sa.activation1, sb.activation1);
+  c.field(s + "activation2", sa.activation2, sb.activation2);
+  c.field(s + "damping", sa.damping, sb.damping);
+  c.function(s + "tendon_force_length", sa.tendon_force_length, sb.tendon_force_length);
+  c.function(s + "active_force_length", sa.active_force_length, sb.active_force_length);
+  c.field(s + "passive_curve_given", sa.passive_curve_given, sb.passive_curve_given);
+  c.function(s + "passive_force_length", sa.passive_force_length, sb.passive_force_length);
 }
 
 // point-on-line and constant-distance constraints, and the passive force elements

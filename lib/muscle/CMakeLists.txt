@@ -11,5 +11,8 @@ myospace_module(muscle
     stiff_tendon.cpp
     equilibrium.cpp
     muscle_set.cpp
+    schutte1993.cpp
+    # the model module's Function (only lib/common): the Schutte1993 curves are SIMM splines
+    ../model/function.cpp
     metabolics.cpp
   DEPS myospace_common Eigen3::Eigen)

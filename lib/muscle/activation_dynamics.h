@@ -6,6 +6,11 @@
 ///   Paper2005:  tau = (tau_a - tau_d) u + tau_d  if u >= a, else tau_d      paper Eq 5
 ///   Thelen2003: tau = tau_a (0.5 + 1.5 a)        if u > a,  else tau_d / (0.5 + 1.5 a)
 ///               (Thelen 2003 Eq 4; OpenSim 4.x MuscleFirstOrderActivationDynamicModel)
+///   Schutte1993: da/dt = (u - a)(activation1 u + activation2) / T if u >= a,
+///                else (u - a) activation2 / T, T = time_scale
+///                (OpenSim Schutte1993Muscle_Deprecated::computeActuation); as a time
+///                constant tau = T / (activation1 u + activation2), resp. T / activation2.
+///                a_min is 0 for this law (OpenSim's class has none).
 ///
 /// Minimum activation a_min (what we do, exactly):
 /// - The activation used everywhere (in tau, in the rate and in every force) is
@@ -52,6 +57,8 @@ class ActivationDynamics {
  private:
   ActivationLaw m_law;
   double m_tau_a, m_tau_d, m_min;
+  // Schutte1993 only: activation1, activation2 (dimensionless), time_scale (s)
+  double m_activation1 = 0, m_activation2 = 0, m_time_scale = 1;
 };
 
 }  // namespace myospace

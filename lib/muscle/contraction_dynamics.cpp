@@ -1,4 +1,5 @@
 #include "muscle/contraction_dynamics.h"
+#include "muscle/schutte1993.h"
 
 #include <algorithm>
 #include <cmath>
@@ -97,6 +98,8 @@ DampedVelocity solveDampedNormFiberVelocity(const QuinticBezierCurve& fv, double
 ContractionInfo calcElasticTendonContraction(const Musculotendon& muscle, double activation,
                                              double musculotendon_length,
                                              double musculotendon_speed, double fiber_length) {
+  if (muscle.getFamily() == MuscleFamily::Schutte1993)  // OpenSim's own computeActuation
+    return calcSchutte1993Contraction(muscle, activation, musculotendon_length, musculotendon_speed, fiber_length);
   const MuscleParameters& p = muscle.getParameters();
   const double f_iso = p.max_isometric_force;
   ContractionInfo out;

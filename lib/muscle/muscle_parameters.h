@@ -6,6 +6,8 @@
 /// Defaults are OpenSim 4.x's (Thelen2003Muscle, Millard2012EquilibriumMuscle), so a
 /// model file that omits a value gets what an OpenSim user expects.
 
+#include "model/function.h"
+
 namespace myospace {
 
 /// Which family of constitutive curves (force-length, force-velocity, tendon) a muscle uses.
@@ -13,6 +15,9 @@ enum class MuscleFamily {
   Thelen2003,          ///< Thelen (2003) closed forms, as in OpenSim's Thelen2003Muscle.
   Millard2012,         ///< Millard et al. (2013) quintic Bezier curves, OpenSim defaults.
   DeGrooteFregly2016,  ///< De Groote et al. (2016) smooth analytic curves.
+  /// Schutte (1993) as OpenSim 4.6's Schutte1993Muscle_Deprecated: tabulated SIMM-spline
+  /// curves, a closed-form damped force-velocity law, time normalised by time_scale.
+  Schutte1993,
 };
 
 /// Activation dynamics law (maps excitation u to activation rate).
@@ -21,6 +26,10 @@ enum class ActivationLaw {
   Paper2005,
   /// Thelen (2003) / OpenSim: tau = tau_a (0.5 + 1.5 a) if u > a, else tau_d / (0.5 + 1.5 a).
   Thelen2003,
+  /// Schutte (1993) / OpenSim Schutte1993Muscle_Deprecated::computeActuation:
+  /// da/dt = (u - a)(activation1 u + activation2) / time_scale if u >= a,
+  /// else (u - a) activation2 / time_scale (Schutte1993Parameters).
+  Schutte1993,
 };
 
 /// Tendon compliance model.
@@ -81,6 +90,28 @@ struct DeGrooteFreglyCurveParameters {
   double fiber_damping = 0.0;  ///< [fiber_damping] normalised damping coefficient, dimensionless, >= 0.
 };
 
+/// Schutte (1993) parameters, OpenSim Schutte1993Muscle_Deprecated property names; the
+/// defaults are OpenSim 4.6's constructProperties() (the curves as SIMM splines).
+struct Schutte1993Parameters {
+  double time_scale = 0.1;       ///< [time_scale] s: time normaliser (velocities in l_M^o / time_scale).
+  double activation1 = 7.667;    ///< [activation1] dimensionless: rise-rate slope in u.
+  double activation2 = 1.459854; ///< [activation2] dimensionless: rise/fall rate constant.
+  double damping = 0.1;          ///< [damping] normalised fibre damping, dimensionless.
+  /// [tendon_force_length_curve] f_T / F_iso of tendon strain l_T / l_T^s - 1.
+  Function tendon_force_length = defaultTendonForceLength();
+  /// [active_force_length_curve] f_L of l_M / l_M^o.
+  Function active_force_length = defaultActiveForceLength();
+  /// [passive_force_length_curve] f_PE of l_M / l_M^o, used when passive_curve_given;
+  /// otherwise OpenSim's calcNonzeroPassiveForce exponential exp(8 (l~ - 1)) / exp(4)
+  /// (OpenSim's rule: the exponential applies while the property is at its default).
+  Function passive_force_length = defaultPassiveForceLength();
+  bool passive_curve_given = false;
+
+  static Function defaultTendonForceLength();
+  static Function defaultActiveForceLength();
+  static Function defaultPassiveForceLength();
+};
+
 /// Everything that defines one musculotendon actuator's dynamics (not its path).
 struct MuscleParameters {
   MuscleFamily family = MuscleFamily::Thelen2003;
@@ -101,6 +132,7 @@ struct MuscleParameters {
   ThelenCurveParameters thelen;
   MillardCurveParameters millard;
   DeGrooteFreglyCurveParameters degroote;
+  Schutte1993Parameters schutte;
 };
 
 }  // namespace myospace

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "muscle/schutte1993.h"
 
 namespace myospace {
 
@@ -25,6 +26,11 @@ double minimumFiberLengthFloor(const MuscleParameters& p) {
     return p.millard.active_min_norm_fiber_length * p.optimal_fiber_length;
   if (p.family == MuscleFamily::DeGrooteFregly2016)
     return DeGrooteFregly2016Curves::kMinNormFiberLength * p.optimal_fiber_length;
+  // Schutte1993: OpenSim's class has no fibre-length clamp; its contraction
+  // (schutte1993.cpp) never applies one. The floor the equilibrium and stiff-tendon
+  // computations use is the muscle width l_M^o sin(alpha_o) (computeIsometricForce's).
+  if (p.family == MuscleFamily::Schutte1993)
+    return p.optimal_fiber_length * std::sin(p.pennation_angle_at_optimal);
   // Thelen2003: as OpenSim 4.6 (MuscleFixedWidthPennationModel): h / sin(alpha_max), which
   // is 0 for an unpennated muscle; 1 % of l_M^o only when alpha_max <= SimTK::SignificantReal.
   // An unpennated fibre may shorten to l_M = 0, where the Thelen curves are finite
@@ -54,6 +60,8 @@ bool invertsForceVelocity(const MuscleParameters& p) {
       return Musculotendon::selectMillardFormulation(p) == MillardFormulation::ClassicHill;
     case MuscleFamily::DeGrooteFregly2016:
       return p.degroote.fiber_damping == 0;
+    case MuscleFamily::Schutte1993:
+      return false;  // damped (calcFiberVelocity is defined at zero activation)
   }
   return true;
 }
@@ -73,7 +81,9 @@ Musculotendon::Musculotendon(const MuscleParameters& p, std::string name,
                   minimumFiberLengthFloor(p)),
       m_thelen(checkedThelen(p)),
       m_degroote(checkedDeGroote(p)),
-      m_max_fiber_velocity(p.max_contraction_velocity * p.optimal_fiber_length) {
+      m_max_fiber_velocity(p.family == MuscleFamily::Schutte1993
+                               ? p.optimal_fiber_length / p.schutte.time_scale  // l_M^o / T, m/s
+                               : p.max_contraction_velocity * p.optimal_fiber_length) {
   MYO_DEMAND(!invertsForceVelocity(p) || p.minimum_activation >= kMinimumActivationWithoutDamping,
              "minimum activation below the fibre-velocity inversion's need, not checked by the Model");
   switch (p.family) {
@@ -94,22 +104,59 @@ Musculotendon::Musculotendon(const MuscleParameters& p, std::string name,
     case MuscleFamily::DeGrooteFregly2016:
       m_damping = p.degroote.fiber_damping;
       break;
+    case MuscleFamily::Schutte1993:
+      MYO_DEMAND(p.schutte.time_scale > 0 && p.schutte.damping > 0,
+                 "Schutte1993 time_scale and damping not checked by the Model");
+      m_damping = p.schutte.damping;
+      break;
+  }
+}
+
+namespace {
+
+CurveValue fromFunction(const Function& f, double x) {
+  const FunctionValue v = f.calcDerivatives(x);
+  return {v.value, v.d1};
+}
+
+}  // namespace
+
+CurveValue Musculotendon::calcSchutteCurve(int which, double x) const {
+  const Schutte1993Parameters& s = m_p.schutte;
+  switch (which) {
+    case 0: {  // active: f_L(l~), clamped at 0 as computeActuation
+      const CurveValue v = fromFunction(s.active_force_length, x);
+      return v.value < 0 ? CurveValue{0.0, 0.0} : v;
+    }
+    case 1: {  // passive: calcNonzeroPassiveForce(l~, 0)
+      if (s.passive_curve_given) return fromFunction(s.passive_force_length, x);
+      const double e = std::exp(8.0 * (x - 1.0)) / std::exp(4.0);
+      return {e, 8.0 * e};
+    }
+    default: {  // tendon: calcTendonForce, argument l~_T = l_T / l_T^s, strain l~_T - 1
+      const double strain = x - 1.0;
+      if (strain < 0.0) return {0.0, 0.0};
+      return fromFunction(s.tendon_force_length, strain);
+    }
   }
 }
 
 CurveValue Musculotendon::calcActiveForceLength(double l) const {
+  if (m_p.family == MuscleFamily::Schutte1993) return calcSchutteCurve(0, l);
   if (m_p.family == MuscleFamily::Millard2012) return m_millard->getActiveForceLength().calcValueAndSlope(l);
   if (m_p.family == MuscleFamily::DeGrooteFregly2016) return m_degroote.calcActiveForceLength(l);
   return m_thelen.calcActiveForceLength(l);
 }
 
 CurveValue Musculotendon::calcPassiveForceLength(double l) const {
+  if (m_p.family == MuscleFamily::Schutte1993) return calcSchutteCurve(1, l);
   if (m_p.family == MuscleFamily::Millard2012) return m_millard->getFiberForceLength().calcValueAndSlope(l);
   if (m_p.family == MuscleFamily::DeGrooteFregly2016) return m_degroote.calcPassiveForceLength(l);
   return m_thelen.calcPassiveForceLength(l);
 }
 
 CurveValue Musculotendon::calcTendonForceLength(double l) const {
+  if (m_p.family == MuscleFamily::Schutte1993) return calcSchutteCurve(2, l);
   if (m_p.family == MuscleFamily::Millard2012) return m_millard->getTendonForceLength().calcValueAndSlope(l);
   if (m_p.family == MuscleFamily::DeGrooteFregly2016) return m_degroote.calcTendonForceLength(l);
   return m_thelen.calcTendonForceLength(l);
@@ -131,6 +178,7 @@ double Musculotendon::calcTendonForceLengthValue(double l) const {
 }
 
 CurveValue Musculotendon::calcForceVelocity(double v, double activation) const {
+  if (m_p.family == MuscleFamily::Schutte1993) return calcSchutte1993ForceVelocity(v);
   if (m_p.family == MuscleFamily::Millard2012) return m_millard->getForceVelocity().calcValueAndSlope(v);
   if (m_p.family == MuscleFamily::DeGrooteFregly2016) return m_degroote.calcForceVelocity(v);
   return m_thelen.calcForceVelocity(v, activation);

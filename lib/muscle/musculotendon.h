@@ -27,6 +27,11 @@
 ///   0.01 l_M^o and the hip by 2.6e-4 rad against OpenSim.
 /// - Millard2012: max(h / sin(alpha_max), min_norm_active_fiber_length l_M^o).
 /// - DeGrooteFregly2016: max(h / sin(alpha_max), 0.2 l_M^o) (the curves' lower domain end).
+/// - Schutte1993: none in its contraction (OpenSim's class has none; schutte1993.h); the
+///   muscle width h = l_M^o sin(alpha_o) for the equilibrium and stiff-tendon computations.
+///
+/// Schutte1993 (schutte1993.h): OpenSim 4.6's Schutte1993Muscle_Deprecated, its own damped
+/// closed-form fibre velocity; velocities normalised by l_M^o / time_scale.
 
 #include <memory>
 #include <string>
@@ -105,6 +110,9 @@ class Musculotendon {
   static MillardFormulation selectMillardFormulation(const MuscleParameters& parameters);
 
  private:
+  // Schutte1993 curves: 0 active f_L(l~), 1 passive f_PE(l~), 2 tendon f_T(l~_T)
+  CurveValue calcSchutteCurve(int which, double x) const;
+
   MuscleParameters m_p;
   std::string m_name;
   ActivationDynamics m_activation;

@@ -85,6 +85,7 @@ MuscleFamily familyFromWord(const Attributes& where, const std::string& word) {
   if (word == "thelen2003") return MuscleFamily::Thelen2003;
   if (word == "millard2012") return MuscleFamily::Millard2012;
   if (word == "degroote_fregly2016") return MuscleFamily::DeGrooteFregly2016;
+  if (word == "schutte1993") return MuscleFamily::Schutte1993;
   where.fail("families: \"" + word + "\" is not a muscle family; allowed: thelen2003, millard2012, degroote_fregly2016");
 }
 
@@ -93,6 +94,7 @@ const char* familyTitle(MuscleFamily family) {
     case MuscleFamily::Thelen2003: return "Thelen 2003";
     case MuscleFamily::Millard2012: return "Millard 2012";
     case MuscleFamily::DeGrooteFregly2016: return "De Groote 2016";
+    case MuscleFamily::Schutte1993: return "Schutte 1993";
   }
   return "?";
 }

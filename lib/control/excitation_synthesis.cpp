@@ -104,7 +104,8 @@ double clampToRange(const ActivationModel& dyn, double value) {
 ActivationModel ActivationModel::of(const MuscleParameters& parameters) {
   if (parameters.activation_law == ActivationLaw::Schutte1993) {
     // tau(u) = T / (activation1 u + activation2) = 1 / (u / tau_a + (1 - u) / tau_d) with
-    // tau_a = T / (activation1 + activation2) (u = 1) and tau_d = T / activation2 (u = 0)
+    // tau_a = T / (activation1 + activation2) (u = 1) and tau_d = T / activation2 (u = 0);
+    // infinite (activation frozen) where the rate constants are 0
     const Schutte1993Parameters& s = parameters.schutte;
     return {parameters.activation_law, s.time_scale / (s.activation1 + s.activation2),
             s.time_scale / s.activation2, parameters.minimum_activation};

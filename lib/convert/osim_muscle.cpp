@@ -23,7 +23,8 @@
 /// - Schutte1993Muscle_Deprecated: time_scale 0.1 s, activation1 7.667, activation2
 ///   1.459854, damping 0.1, the tendon / active / passive curves of its constructProperties
 ///   (a passive curve left at its default means the exponential exp(8 (l~ - 1)) / exp(4));
-///   no minimum activation, no fibre-length clamp; ignore_tendon_compliance has no effect.
+///   no minimum activation, no fibre-length clamp; ignore_tendon_compliance has no effect;
+///   default activation 0 (ActivationFiberLengthMuscle_Deprecated's constructor).
 /// - DeGrooteFregly2016Muscle: time constants 0.015/0.060 s, active_force_width_scale 1,
 ///   fiber_damping 0, passive_fiber_strain_at_one_norm_force 0.6,
 ///   tendon_strain_at_one_norm_force 0.049, default_activation 0.5; no minimum activation
@@ -299,6 +300,8 @@ void OsimReader::readMuscle(const OsimNode& node) {
     p.family = MuscleFamily::Schutte1993;
     p.activation_law = ActivationLaw::Schutte1993;
     p.minimum_activation = 0.0;  // OpenSim's class does not bound activation
+    // ActivationFiberLengthMuscle_Deprecated's constructor: _defaultActivation = 0
+    default_activation = 0.0;
     Schutte1993Parameters& sc = p.schutte;
     sc = Schutte1993Parameters{};  // constructProperties() defaults, curves included
     sc.time_scale = node.number("time_scale", sc.time_scale);
@@ -322,12 +325,6 @@ void OsimReader::readMuscle(const OsimNode& node) {
       m_diag.note(node, "ignore_tendon_compliance = true ignored, as OpenSim 4.6's Schutte1993Muscle_Deprecated "
                         "does: compliant tendon");
       p.tendon = TendonModel::Elastic;
-    }
-    // the time constants the controller's activation model uses: time_scale / (activation1 +
-    // activation2) at u = 1 and time_scale / activation2 (falling), s (the plant uses the law itself)
-    if (sc.activation2 > 0 && sc.activation1 + sc.activation2 > 0) {
-      p.activation_time_constant = sc.time_scale / (sc.activation1 + sc.activation2);
-      p.deactivation_time_constant = sc.time_scale / sc.activation2;
     }
     if (!(p.max_pennation_angle > p.pennation_angle_at_optimal))
       p.max_pennation_angle = 0.5 * (p.pennation_angle_at_optimal + kPi / 2);  // no role in this family

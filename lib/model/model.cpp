@@ -436,13 +436,14 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
   requireNonNegative(w, e, "degroote fiber_damping", g.fiber_damping, "");
 
   // Schutte (1993) (OpenSim Schutte1993Muscle_Deprecated): calcFiberVelocity divides by
-  // damping, the rates by time_scale; activation2 > 0 lets activation fall
+  // damping, the rates by time_scale; activation1 = activation2 = 0 freezes activation
+  // (Arnold2010's patellar ligaments), as in OpenSim
   const Schutte1993Parameters& sc = p.schutte;
   requirePositive(w, e, "schutte1993 time_scale", sc.time_scale, " s");
   if (sc.time_scale > 0 && (sc.time_scale < kMinTimeConstant || sc.time_scale > kMaxTimeConstant))
     fail(w, e, "schutte1993 time_scale = " + num(sc.time_scale) + " s: implausible (outside [1e-4, 10] s)");
   requireNonNegative(w, e, "schutte1993 activation1", sc.activation1, "");
-  requirePositive(w, e, "schutte1993 activation2", sc.activation2, "");
+  requireNonNegative(w, e, "schutte1993 activation2", sc.activation2, "");
   requirePositive(w, e, "schutte1993 damping", sc.damping, "");
   if (p.family == MuscleFamily::Schutte1993 && p.activation_law != ActivationLaw::Schutte1993)
     fail(w, e, "family = schutte1993 needs activation_law = schutte1993 (OpenSim's class has only that law)");

@@ -161,4 +161,100 @@ ContractionInfo calcSchutte1993Contraction(const Musculotendon& muscle, double a
   return out;
 }
 
+Schutte1993Isometric calcSchutte1993IsometricForce(const Musculotendon& muscle, double activation, double length) {
+  // OpenSim Schutte1993Muscle_Deprecated::computeIsometricForce, step for step (MAX_ITERATIONS
+  // 100, ERROR_LIMIT 0.01 N); lengths in m, forces in N
+  const MuscleParameters& p = muscle.getParameters();
+  const Schutte1993Parameters& s = p.schutte;
+  const double l_opt = p.optimal_fiber_length, l_slack = p.tendon_slack_length, f_iso = p.max_isometric_force;
+  const double alpha_o = p.pennation_angle_at_optimal;
+  constexpr int kMaxIterations = 100;
+  constexpr double kErrorLimit = 0.01;  // N
+  auto active = [&](double l_m) {
+    double f = s.active_force_length.calcValue(l_m / l_opt);
+    return f;
+  };
+  auto passive = [&](double l_m) {  // calcNonzeroPassiveForce(l~, 0)
+    const double x = l_m / l_opt;
+    return s.passive_curve_given ? s.passive_force_length.calcValue(x) : std::exp(8.0 * (x - 1.0)) / std::exp(4.0);
+  };
+  Schutte1993Isometric out;
+  if (l_opt < kRoundoffError) return out;
+  const double muscle_width = l_opt * std::sin(alpha_o);  // m
+  double fiber_length, tendon_length, cos_factor;
+  if (l_slack < kRoundoffError) {
+    cos_factor = std::cos(std::atan(muscle_width / length));
+    fiber_length = length / cos_factor;
+    double active_force = active(fiber_length) * activation * f_iso;
+    if (active_force < 0.0) active_force = 0.0;
+    const double passive_force = passive(fiber_length) * f_iso;
+    out.fiber_length = fiber_length;
+    out.tendon_force = (active_force + passive_force) * cos_factor;
+    return out;
+  }
+  if (length < l_slack) {
+    out.fiber_length = muscle_width;
+    return out;
+  }
+  fiber_length = l_opt;
+  cos_factor = std::cos(calcPennation(fiber_length, l_opt, alpha_o));
+  tendon_length = length - fiber_length * cos_factor;
+  if (tendon_length < l_slack) {
+    tendon_length = l_slack;
+    cos_factor = std::cos(std::atan(muscle_width / (length - tendon_length)));
+    fiber_length = (length - tendon_length) / cos_factor;
+    if (fiber_length < muscle_width) fiber_length = muscle_width;
+  }
+  auto sign = [](double v) { return v >= 0.0 ? 1 : -1; };  // SimmMacros DSIGN
+  double old_fiber_length = std::nan(""), error_force = 0.0, tendon_force = 0.0;
+  int i = 0;
+  for (i = 0; i < kMaxIterations; i++) {
+    double active_force = active(fiber_length) * activation;
+    if (active_force < 0.0) active_force = 0.0;
+    double passive_force = passive(fiber_length);
+    if (passive_force < 0.0) passive_force = 0.0;
+    const double fiber_force = (active_force + passive_force) * f_iso * cos_factor;
+    const double tendon_strain = tendon_length / l_slack - 1.0;
+    tendon_force = tendon_strain < 0.0 ? 0.0 : s.tendon_force_length.calcValue(tendon_strain) * f_iso;
+    double old_error_force = error_force;
+    error_force = tendon_force - fiber_force;
+    if (std::abs(error_force) <= kErrorLimit) break;  // muscle-tendon force found
+    if (i == 0) old_error_force = error_force;
+    if (sign(error_force) != sign(old_error_force)) {
+      // secant step between the last two fibre lengths
+      const double percent = std::abs(error_force) / (std::abs(error_force) + std::abs(old_error_force));
+      const double tmp_fiber_length = old_fiber_length;
+      old_fiber_length = fiber_length;
+      fiber_length += percent * (tmp_fiber_length - fiber_length);
+    } else {
+      // stiffness estimates: tendon (raised to (a f_L + f_PE) E F_iso / (sigma l_T^s),
+      // E = 1200, sigma = 32) and fibre, N/m
+      const double tendon_elastic_modulus = 1200.0, tendon_max_stress = 32.0;
+      double tendon_stiffness = s.tendon_force_length.calcValue(tendon_strain) * f_iso / l_slack;
+      const double min_tendon_stiffness =
+          (active_force + passive_force) * tendon_elastic_modulus * f_iso / (tendon_max_stress * l_slack);
+      if (tendon_stiffness < min_tendon_stiffness) tendon_stiffness = min_tendon_stiffness;
+      const double fiber_stiffness = f_iso / l_opt * (active(fiber_length) + passive(fiber_length));
+      double length_change = std::fabs(error_force / (fiber_stiffness / cos_factor + tendon_stiffness));
+      if (std::fabs(length_change / l_opt) > 0.5) length_change = 0.5 * l_opt;
+      old_fiber_length = fiber_length;
+      if (error_force > 0.0)
+        fiber_length += length_change;
+      else
+        fiber_length -= length_change;
+    }
+    cos_factor = std::cos(calcPennation(fiber_length, l_opt, alpha_o));
+    tendon_length = length - fiber_length * cos_factor;
+    if (tendon_length < l_slack) {
+      tendon_length = l_slack;
+      cos_factor = std::cos(std::atan(muscle_width / (length - tendon_length)));
+      fiber_length = (length - tendon_length) / cos_factor;
+    }
+  }
+  out.fiber_length = fiber_length;
+  out.tendon_force = tendon_force;
+  out.iterations = i;
+  return out;
+}
+
 }  // namespace myospace

@@ -53,3 +53,22 @@ ContractionInfo calcSchutte1993Contraction(const Musculotendon& muscle, double a
                                            double fiber_length);
 
 }  // namespace myospace
+
+namespace myospace {
+
+/// Fibre length and tendon force of OpenSim's Schutte1993Muscle_Deprecated::
+/// computeIsometricForce (its equilibrateMuscles): the iteration on l_M, m, from l_M^o until
+/// |f_T - (a f_L + f_PE) F_iso cos(alpha)| <= 0.01 N (ERROR_LIMIT) or 100 iterations, with
+/// its secant step on a sign change and its stiffness-estimate step otherwise (tendon
+/// stiffness at least (a f_L + f_PE) 1200 F_iso / (32 l_T^s)), the step at most l_M^o / 2,
+/// and the tendon held at its slack length when the fibre would make it shorter.
+/// @param activation a (as the state), @param musculotendon_length l, m.
+struct Schutte1993Isometric {
+  double fiber_length = 0;  ///< m
+  double tendon_force = 0;  ///< N
+  int iterations = 0;
+};
+Schutte1993Isometric calcSchutte1993IsometricForce(const Musculotendon& muscle, double activation,
+                                                   double musculotendon_length);
+
+}  // namespace myospace

@@ -134,12 +134,11 @@ TEST_CASE("welded bodies a native body cannot hold are merged into their parent 
   CHECK(noted);
 }
 
-TEST_CASE("BothLegs.osim (OpenSim 1.9 format) imports leniently: Schutte muscles approximated") {
+TEST_CASE("BothLegs.osim (OpenSim 1.9 format) imports strictly: its Schutte muscles are the schutte1993 family") {
   MYO_REQUIRE_SHARED("models/simm/bothlegs/BothLegs.osim");
   const std::string path = test::sharedPath("models/simm/bothlegs/BothLegs.osim");
-  REQUIRE_THROWS_WITH(convertOsim(path), Contains("BothLegs.osim:222: <Schutte1993Muscle name=\"GMED1\">"));
   ConversionReport report;
-  const ModelData data = convertOsim(path, lenient(), &report);
+  const ModelData data = convertOsim(path, {}, &report);
   // SOURCE.txt: 13 joints (CustomJoint), 25 coordinates, 8 couplers, 93 muscles, 16 via points
   CHECK(data.bodies.size() == 13);
   CHECK(data.joints.size() == 13);
@@ -151,15 +150,16 @@ TEST_CASE("BothLegs.osim (OpenSim 1.9 format) imports leniently: Schutte muscles
   CHECK(data.couplers.size() == 8);
   CHECK(data.muscles.size() == 93);
   CHECK(via == 16);
-  CHECK(report.warnings.size() == 93);  // one per Schutte1993Muscle
+  CHECK(report.warnings.empty());
+  for (const Muscle& m : data.muscles) CHECK(m.parameters.family == MuscleFamily::Schutte1993);
   // the same model as saved in 2011 (Version 20302) reads the same
   ConversionReport report_2011;
   const ModelData data_2011 =
-      convertOsim(test::sharedPath("models/simm/bothlegs/BothLegs_v20302_2011.osim"), lenient(), &report_2011);
+      convertOsim(test::sharedPath("models/simm/bothlegs/BothLegs_v20302_2011.osim"), {}, &report_2011);
   CHECK(data_2011.joints.size() == data.joints.size());
   CHECK(data_2011.couplers.size() == data.couplers.size());
   CHECK(data_2011.muscles.size() == data.muscles.size());
-  CHECK(report_2011.warnings.size() == 93);
+  CHECK(report_2011.warnings.empty());
   // GMED1 as written in the file (line 222 ff.)
   const Muscle& gmed1 = data.muscles.front();
   CHECK(gmed1.name == "GMED1");
@@ -167,6 +167,15 @@ TEST_CASE("BothLegs.osim (OpenSim 1.9 format) imports leniently: Schutte muscles
   CHECK(gmed1.parameters.optimal_fiber_length == 0.0535);
   CHECK(gmed1.parameters.tendon_slack_length == 0.078);
   CHECK(gmed1.parameters.pennation_angle_at_optimal == 0.13962634);
+  // its Schutte properties (line 268 ff.): time_scale 0.1, activation1 0.01, activation2 0.04,
+  // damping 0.05, the tabulated curves
+  CHECK(gmed1.parameters.activation_law == ActivationLaw::Schutte1993);
+  CHECK(gmed1.parameters.schutte.time_scale == 0.1);
+  CHECK(gmed1.parameters.schutte.activation1 == 0.01);
+  CHECK(gmed1.parameters.schutte.activation2 == 0.04);
+  CHECK(gmed1.parameters.schutte.damping == 0.05);
+  CHECK(gmed1.parameters.schutte.tendon_force_length.x().size() == 17);
+  CHECK(gmed1.parameters.schutte.passive_curve_given);
   CHECK(gmed1.path.points.front().body == "pelvis");
   CHECK(gmed1.path.points.front().location == Vec3(-0.0408, 0.0304, 0.1209));
 }
@@ -199,8 +208,8 @@ TEST_CASE("the shared models without wrapping simulate 1 s at constant excitatio
 }
 
 // The four shared models with wrapping convert with their wraps (leniently where they hold
-// what is not wrapping: Arnold2010's Schutte1993
-// muscles, the shoulder's non-physical inertias) and simulate from OpenSim's default state
+// what is not wrapping: Arnold2010's Thelen2003Muscle_Deprecated damping and toe inertias,
+// the shoulder's non-physical inertias) and simulate from OpenSim's default state
 // with every muscle at 0.5 without an integrator failure at contact onset or lift-off: arm26
 // 1 s, Rajagopal2016 0.2 s, the shoulder 0.2 s, Arnold2010 0.05 s (its 30 ellipsoids are
 // OpenSim's costly hybrid construction, ~30 us each).
@@ -241,12 +250,10 @@ struct LenientModel {
 };
 const LenientModel kLenientModels[] = {
     {"opensim/Arnold2010/Arnold2010_pelvisFixed.osim",
-     "90 Schutte1993Muscles approximated by Thelen2003, 6 Thelen2003Muscles' Vmax0 and damping left out, "
-     "the toes' non-physical inertias replaced by spheres"},
+     "6 Thelen2003Muscles' Vmax0 and damping left out, the toes' non-physical inertias replaced by spheres "
+     "(its 90 Schutte1993Muscles are exact)"},
     {"opensim/ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim",
      "the clavicle, scapula and radius inertias are not physical (replaced by spheres, OpenSim's rule)"},
-    {"simm/bothlegs/BothLegs.osim", "93 Schutte1993Muscles approximated by Thelen2003"},
-    {"simm/bothlegs/BothLegs_v20302_2011.osim", "93 Schutte1993Muscles approximated by Thelen2003"},
 };
 // models that cannot be simulated, with the reason
 const LenientModel kNotSimulated[] = {

@@ -22,7 +22,7 @@ constexpr const char* kArnold = "models/opensim/Arnold2010/Arnold2010_pelvisFixe
 
 ConvertOptions lenient() {
   ConvertOptions o;
-  o.lenient = true;  // its 90 Schutte1993Muscle become Thelen2003 (warned)
+  o.lenient = true;  // its Thelen2003Muscle_Deprecated damping, the toes (warned; the Schutte1993Muscles are exact)
   return o;
 }
 

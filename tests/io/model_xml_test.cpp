@@ -360,10 +360,10 @@ TEST_CASE("unknown enumeration words are errors listing the allowed words") {
   requireRejected(edit(pendulum(), "range=", "clamped=\"yes\" range="),
                   "test.xml:7: <coordinate name=\"angle\">: clamped = \"yes\" is not a boolean; allowed: true, false");
   requireRejected(edit(pendulum(), "max_isometric_force", "family=\"hill\" max_isometric_force"),
-                  "test.xml:11: <muscle name=\"flexor\">: family = \"hill\" is not a muscle family; allowed: thelen2003, millard2012, degroote_fregly2016");
+                  "test.xml:11: <muscle name=\"flexor\">: family = \"hill\" is not a muscle family; allowed: thelen2003, millard2012, degroote_fregly2016, schutte1993");
   requireRejected(edit(pendulum(), "max_isometric_force", "tendon=\"rigid\" max_isometric_force"), "tendon = \"rigid\" is not a tendon model; allowed: elastic, stiff");
   requireRejected(edit(pendulum(), "max_isometric_force", "activation_law=\"fast\" max_isometric_force"),
-                  "activation_law = \"fast\" is not an activation law; allowed: thelen2003, paper2005");
+                  "activation_law = \"fast\" is not an activation law; allowed: thelen2003, paper2005, schutte1993");
 }
 
 TEST_CASE("functions are read strictly, with the line of the function element") {

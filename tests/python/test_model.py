@@ -34,7 +34,7 @@ def test_inspect(source_root):
     assert "m3_elbow_flexor" in model.muscle_names
     muscle = model.muscles[model.muscle_names.index("m3_elbow_flexor")]
     assert muscle.max_isometric_force > 0 and muscle.optimal_fiber_length > 0
-    assert muscle.family in ("thelen2003", "millard2012", "degroote_fregly2016")
+    assert muscle.family in ("thelen2003", "millard2012", "degroote_fregly2016", "schutte1993")
     assert model.bodies[0].mass_center.shape == (3,)
     assert model.to_xml().startswith("<?xml")
 

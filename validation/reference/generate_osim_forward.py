@@ -85,6 +85,9 @@ Further runs, same settings unless said:
                        them as they are) the importer's spheres, so that both runs are of one
                        model (the importer reads the rewritten file, --lenient, as the same
                        native model as the original). Coordinates only.
+    arnold2010_schutte as arnold2010_exact, but with the file's own 90 Schutte1993Muscles
+                       (OpenSim 4.6's Schutte1993Muscle_Deprecated; the importer's exact
+                       schutte1993 family): coordinates, activations and fibre lengths.
 The wall time of each run's integration (manager.integrate calls only) is printed.
 
 After each reference, when the myospace command is built (build/tools/myospace), the run's
@@ -99,7 +102,7 @@ Usage (from the repository root, with ../shared/ present):
 writes validation/reference/opensim46_forward_<model>.csv for every model (or the named
 ones: tug_of_war, leg6dof9musc, gait10dof18musc, arm26, arm26_flex_extend, rajagopal2016,
 rajagopal2016_exact, gait2392_thelen, gait2392_millard, gait2354, double_pendulum,
-thoracoscapular_exact, arnold2010_exact). MYOSPACE_KEEP_MODIFIED=<file> keeps a copy of
+thoracoscapular_exact, arnold2010_exact, arnold2010_schutte). MYOSPACE_KEEP_MODIFIED=<file> keeps a copy of
 arnold2010_exact's modified .osim (to check that the importer reads it strictly as the
 same model it builds from the original with --lenient).
 """
@@ -131,6 +134,7 @@ MODELS = {
     "double_pendulum": ("DoublePendulum/double_pendulum.osim", False),
     "thoracoscapular_exact": ("ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim", True),
     "arnold2010_exact": ("Arnold2010/Arnold2010_pelvisFixed.osim", False),
+    "arnold2010_schutte": ("Arnold2010/Arnold2010_pelvisFixed.osim", True),
 }
 # name: {actuator: constant control} for the actuators other than muscles
 CONTROLS = {"double_pendulum": {"Torq1": 3.0, "Torq2": -1.5}}
@@ -139,9 +143,12 @@ CONTROLS = {"double_pendulum": {"Torq1": 3.0, "Torq2": -1.5}}
 DROPPED_WRAP_OBJECTS = {"rajagopal2016_exact": ("Gastroc_at_condyles_r", "Gastroc_at_condyles_l"),
                         "thoracoscapular_exact": ("Tmajscapula", "hheadInfra", "hhead", "hheadsupraTminor"),
                         "arnold2010_exact": ("Gastroc_at_condyles_r", "Gastroc_at_condyles_l",
-                                             "AMmid_at_femshaft_r", "AMmid_at_femshaft_l")}
+                                             "AMmid_at_femshaft_r", "AMmid_at_femshaft_l"),
+                        "arnold2010_schutte": ("Gastroc_at_condyles_r", "Gastroc_at_condyles_l",
+                                               "AMmid_at_femshaft_r", "AMmid_at_femshaft_l")}
 LOCKED = {"rajagopal2016_exact": ("knee_angle_r", "knee_angle_l"),
-          "arnold2010_exact": ("knee_angle_r", "knee_angle_l")}
+          "arnold2010_exact": ("knee_angle_r", "knee_angle_l"),
+          "arnold2010_schutte": ("knee_angle_r", "knee_angle_l")}
 # muscles removed from the model (with their paths)
 DROPPED_MUSCLES = {"thoracoscapular_exact": ("LatissimusDorsi_S", "LatissimusDorsi_M", "LatissimusDorsi_I")}
 # bodies whose inertia in the file is not physical (principal moments that fail the
@@ -152,16 +159,17 @@ DROPPED_MUSCLES = {"thoracoscapular_exact": ("LatissimusDorsi_S", "LatissimusDor
 # products, does not happen. The importer (--lenient) uses that sphere; these runs give
 # OpenSim the same sphere, so that both simulate one model.
 SPHERE_INERTIAS = {"thoracoscapular_exact": ("clavicle", "scapula", "radius"),
-                   "arnold2010_exact": ("toes_r", "toes_l")}
+                   "arnold2010_exact": ("toes_r", "toes_l"), "arnold2010_schutte": ("toes_r", "toes_l")}
 # runs whose Schutte1993Muscles become Thelen2003Muscles (see the docstring)
 SCHUTTE_AS_THELEN = ("arnold2010_exact",)
 EXCITATION = 0.5
 # name: excitation, where it is not EXCITATION
-EXCITATIONS = {"thoracoscapular_exact": 0.3, "arnold2010_exact": 0.3}
+EXCITATIONS = {"thoracoscapular_exact": 0.3, "arnold2010_exact": 0.3, "arnold2010_schutte": 0.3}
 END_TIME = 1.0
 # name: end time (s), where it is not END_TIME
 # (OpenSim's arnold2010_exact run turns NaN between 0.2718 and 0.2720 s: see the docstring)
-END_TIMES = {"rajagopal2016": 0.5, "rajagopal2016_exact": 0.5, "thoracoscapular_exact": 0.3, "arnold2010_exact": 0.25}
+END_TIMES = {"rajagopal2016": 0.5, "rajagopal2016_exact": 0.5, "thoracoscapular_exact": 0.3, "arnold2010_exact": 0.25,
+             "arnold2010_schutte": 0.25}
 # arm26_flex_extend: (first-phase level, second-phase level) per muscle; switch and ramp (s)
 FLEX_EXTEND = {
     "BIClong": (0.3, 0.05), "BICshort": (0.3, 0.05), "BRA": (0.3, 0.05),

@@ -136,6 +136,10 @@ void printSummary(const Model& model, std::ostream& out) {
         << " (" << (m.path.interpolation == PathInterpolation::Straight ? "straight" : "catmull_rom") << ")";
     for (size_t w = 0; w < m.path.wraps.size(); ++w)
       out << (w == 0 ? ", wraps " : ", ") << describeWrap(d, m.path.wraps[w]);
+    if (p.family == MuscleFamily::Schutte1993)
+      out << "  (time_scale " << num(p.schutte.time_scale) << " s, activation1 " << num(p.schutte.activation1)
+          << ", activation2 " << num(p.schutte.activation2) << ", damping " << num(p.schutte.damping)
+          << (p.schutte.passive_curve_given ? "" : ", exponential passive force") << ")";
     if (!m.applies_force) out << "  (applies no force)";
     out << "\n";
   }

@@ -20,4 +20,4 @@ myospace_test(test_convert_osim_forces SOURCES osim_forces_test.cpp DEPS myospac
 myospace_test(test_convert_ellipsoid_joint SOURCES osim_ellipsoid_joint_test.cpp DEPS myospace_sim myospace_convert)
 
 # Schutte1993Muscle as the Schutte1993 family (Arnold2010 against OpenSim 4.6).
-myospace_test(test_convert_schutte1993 SOURCES osim_schutte1993_test.cpp DEPS myospace_sim myospace_convert)
+myospace_test(test_convert_schutte1993 SOURCES osim_schutte1993_test.cpp DEPS myospace_sim myospace_convert myospace_control)

@@ -18,6 +18,7 @@
 #include "convert/osim_convert.h"
 #include "io/model_xml.h"
 #include "model/model.h"
+#include "control/excitation_synthesis.h"
 #include "muscle/contraction_dynamics.h"
 #include "muscle/schutte1993.h"
 #include "support/csv_table.h"
@@ -121,4 +122,38 @@ TEST_CASE("Schutte1993 muscles round-trip through the native XML and bad values 
   bad.replace(at, damping.size(), "damping=\"0\"");
   REQUIRE_THROWS_WITH(parseModelXml(bad, "bad.xml"),
                       Contains("bad.xml:") && Contains("schutte1993 damping = 0"));
+}
+
+TEST_CASE("the Schutte1993 activation law: OpenSim's rates, and the controller's closed forms integrate it") {
+  MuscleParameters p;
+  p.family = MuscleFamily::Schutte1993;
+  p.activation_law = ActivationLaw::Schutte1993;
+  p.minimum_activation = 0;
+  p.schutte.time_scale = 0.1;
+  p.schutte.activation1 = 7.6;
+  p.schutte.activation2 = 2.5;
+  const ActivationDynamics dynamics(p);
+  // computeActuation: (u - a)(activation1 u + activation2) / time_scale rising, (u - a) activation2 / time_scale falling
+  CHECK(dynamics.calcActivationRate(0.2, 0.7) == (0.7 - 0.2) * (7.6 * 0.7 + 2.5) / 0.1);
+  CHECK(dynamics.calcActivationRate(0.7, 0.2) == (0.2 - 0.7) * 2.5 / 0.1);
+  // calcActivationAfter (exponential at constant u) against RK4 of the plant's rate
+  const ActivationModel model = ActivationModel::of(p);
+  for (const auto& [u, a0] : {std::pair<double, double>{0.9, 0.1}, {0.05, 0.8}, {0.5, 0.5}}) {
+    const double period = 0.03;
+    double a = a0;
+    const int steps = 3000;
+    const double h = period / steps;
+    for (int k = 0; k < steps; ++k) {
+      const double k1 = dynamics.calcActivationRate(a, u), k2 = dynamics.calcActivationRate(a + 0.5 * h * k1, u),
+                   k3 = dynamics.calcActivationRate(a + 0.5 * h * k2, u), k4 = dynamics.calcActivationRate(a + h * k3, u);
+      a += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    CHECK(std::abs(calcActivationAfter(model, u, a0, period) - a) < 1e-12);
+    CHECK(std::abs(calcActivationRate(model, u, a0) - dynamics.calcActivationRate(a0, u)) <
+          1e-12 * std::max(1.0, std::abs(dynamics.calcActivationRate(a0, u))));
+    if (u != a0) {
+      const ExcitationResult e = calcExcitation(model, a0, a, period);
+      CHECK(std::abs(e.excitation - u) < 1e-9);
+    }
+  }
 }

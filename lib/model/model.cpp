@@ -445,6 +445,19 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
   requireNonNegative(w, e, "schutte1993 activation1", sc.activation1, "");
   requireNonNegative(w, e, "schutte1993 activation2", sc.activation2, "");
   requirePositive(w, e, "schutte1993 damping", sc.damping, "");
+  // the curves' knots: the right-hand side stays finite for any finite state (the splines
+  // extrapolate linearly); |x|, |y| <= 1e6 bounds them (OpenSim's own curves reach 345)
+  const std::pair<const char*, const Function*> curves[] = {{"tendon_force_length", &sc.tendon_force_length},
+                                                            {"active_force_length", &sc.active_force_length},
+                                                            {"passive_force_length", &sc.passive_force_length}};
+  for (const auto& [curve, f] : curves) {
+    std::vector<double> values = f->x();
+    values.insert(values.end(), f->y().begin(), f->y().end());
+    values.insert(values.end(), f->coefficients().begin(), f->coefficients().end());
+    for (double v : values)
+      if (!(std::abs(v) <= 1e6))
+        fail(w, e, std::string("schutte1993 ") + curve + ": value " + num(v) + "; its knots and coefficients must lie in [-1e6, 1e6]");
+  }
   if (p.family == MuscleFamily::Schutte1993 && p.activation_law != ActivationLaw::Schutte1993)
     fail(w, e, "family = schutte1993 needs activation_law = schutte1993 (OpenSim's class has only that law)");
   if (p.family == MuscleFamily::Schutte1993 && p.tendon != TendonModel::Elastic)

@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <fstream>
 #include <cmath>
 #include <map>
 #include <string>
@@ -23,6 +24,7 @@
 #include "muscle/schutte1993.h"
 #include "support/csv_table.h"
 #include "model/model_compare.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 using namespace myospace;
@@ -155,5 +157,38 @@ TEST_CASE("the Schutte1993 activation law: OpenSim's rates, and the controller's
       const ExcitationResult e = calcExcitation(model, a0, a, period);
       CHECK(std::abs(e.excitation - u) < 1e-9);
     }
+  }
+}
+
+TEST_CASE("bad Schutte1993Muscle values in an .osim name the file, line, element and value") {
+  MYO_REQUIRE_SHARED(kArnold);
+  const std::string text = test::readFile(test::sharedPath(kArnold));
+  ConvertOptions options;
+  options.lenient = true;
+  test::ScratchDirectory scratch("schutte");
+  // addbrev_r's damping 0 (calcFiberVelocity divides by it): the muscle's line and the value
+  {
+    std::string bad = text;
+    const size_t muscle = bad.find("<Schutte1993Muscle name=\"addbrev_r\">");
+    REQUIRE(muscle != std::string::npos);
+    const size_t damping = bad.find("<damping>", muscle);
+    bad.replace(damping, bad.find("</damping>", damping) - damping, "<damping> 0 ");
+    const std::string path = scratch.file("damping.osim");
+    std::ofstream(path) << bad;
+    const int line = 1 + static_cast<int>(std::count(bad.begin(), bad.begin() + static_cast<long>(muscle), '\n'));
+    REQUIRE_THROWS_WITH(Model(convertOsim(path, options)),
+                        Contains("damping.osim:" + std::to_string(line) + ": <muscle name=\"addbrev_r\">") &&
+                            Contains("schutte1993 damping = 0; must be > 0"));
+  }
+  // a curve that is not a function
+  {
+    std::string bad = text;
+    const size_t curve = bad.find("<NaturalCubicSpline", bad.find("<tendon_force_length_curve>"));
+    bad.replace(curve, std::string("<NaturalCubicSpline").size(), "<Splinish");
+    const size_t end = bad.find("</NaturalCubicSpline>", curve);
+    bad.replace(end, std::string("</NaturalCubicSpline>").size(), "</Splinish>");
+    const std::string path = scratch.file("curve.osim");
+    std::ofstream(path) << bad;
+    REQUIRE_THROWS_WITH(convertOsim(path, options), Contains("curve.osim:") && Contains("Splinish"));
   }
 }

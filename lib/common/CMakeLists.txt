@@ -1,1 +1,1 @@
-myospace_module(common SOURCES error.cpp atomic_file.cpp input_file.cpp DEPS Eigen3::Eigen)
+myospace_module(common SOURCES error.cpp atomic_file.cpp input_file.cpp function.cpp DEPS Eigen3::Eigen)

@@ -18,7 +18,7 @@
 #include "common/error.h"
 #include "common/math.h"
 #include "convert/convert.h"
-#include "model/function.h"
+#include "common/function.h"
 
 namespace myospace::osim {
 

@@ -28,7 +28,7 @@
 #include "common/math.h"
 #include "model/force_elements.h"
 #include "model/frame_offset.h"
-#include "model/function.h"
+#include "common/function.h"
 #include "muscle/metabolics.h"
 #include "muscle/muscle_parameters.h"
 

@@ -12,7 +12,5 @@ myospace_module(muscle
     equilibrium.cpp
     muscle_set.cpp
     schutte1993.cpp
-    # the model module's Function (only lib/common): the Schutte1993 curves are SIMM splines
-    ../model/function.cpp
     metabolics.cpp
   DEPS myospace_common Eigen3::Eigen)

@@ -6,7 +6,7 @@
 /// Defaults are OpenSim 4.x's (Thelen2003Muscle, Millard2012EquilibriumMuscle), so a
 /// model file that omits a value gets what an OpenSim user expects.
 
-#include "model/function.h"
+#include "common/function.h"
 
 namespace myospace {
 

@@ -82,7 +82,7 @@
 #include <vector>
 
 #include "common/math.h"
-#include "model/function.h"
+#include "common/function.h"
 #include "model/model.h"
 #include "skeleton/skeleton.h"
 #include "skeleton/wrap_geometry.h"

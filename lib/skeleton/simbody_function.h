@@ -6,7 +6,7 @@
 
 #include <Simbody.h>
 
-#include "model/function.h"
+#include "common/function.h"
 
 namespace myospace {
 

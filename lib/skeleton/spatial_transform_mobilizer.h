@@ -27,7 +27,7 @@
 #include <array>
 #include <ostream>
 
-#include "model/function.h"
+#include "common/function.h"
 
 namespace myospace {
 

@@ -1,7 +1,7 @@
-// Tests of model/function.h: values against closed forms, derivatives against finite
+// Tests of common/function.h: values against closed forms, derivatives against finite
 // differences, SimmSpline's defining properties, construction errors.
 
-#include "model/function.h"
+#include "common/function.h"
 
 #include <cmath>
 #include <vector>

@@ -15,7 +15,7 @@
 /// despite its name, a copy of the SIMM algorithm; a converter that must reproduce an
 /// OpenSim NaturalCubicSpline exactly maps it to Function::simmSpline.
 
-#include "model/function.h"
+#include "common/function.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- OpenSim's Arnold2010_pelvisFixed (pelvis fixed; subtalar and mtp locked, as in the
+<!-- Superseded by arnold2010_schutte.xml (validation case forward_arnold2010_rotations):
+     the importer now builds the file's Schutte1993Muscles exactly (schutte1993 family), not
+     the Thelen2003 muscles this scenario and its reference (opensim46_forward_arnold2010_exact.csv)
+     were made for; kept for the record. Original description:
+     OpenSim's Arnold2010_pelvisFixed (pelvis fixed; subtalar and mtp locked, as in the
      file) with every muscle excited at 0.3 for 0.25 s from OpenSim's default state, both
      knees held at their default angles (locked in OpenSim, a constant prescribed motion
      here; the patellae follow through their couplers). Lenient: its 90 Schutte1993Muscles

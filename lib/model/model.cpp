@@ -301,6 +301,7 @@ const char* familyName(MuscleFamily f) {
     case MuscleFamily::Thelen2003: return "thelen2003";
     case MuscleFamily::Millard2012: return "millard2012";
     case MuscleFamily::DeGrooteFregly2016: return "degroote_fregly2016";
+    case MuscleFamily::Schutte1993: return "schutte1993";
   }
   return "unknown";
 }
@@ -325,6 +326,8 @@ std::string undampedClause(const MuscleParameters& p) {
              ": classic Hill)";
     case MuscleFamily::DeGrooteFregly2016:
       return " with fiber_damping = 0";
+    case MuscleFamily::Schutte1993:
+      return "";
   }
   return "";
 }
@@ -337,6 +340,8 @@ std::string dampingRemedy(const MuscleParameters& p) {
       return " (or give fiber_damping >= " + num(kMillardMinimumDamping) + ")";
     case MuscleFamily::DeGrooteFregly2016:
       return " (or give fiber_damping > 0)";
+    case MuscleFamily::Schutte1993:
+      return "";
   }
   return "";
 }
@@ -451,6 +456,37 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
   requirePositive(w, e, "degroote passive_fiber_strain_at_one_norm_force", g.passive_fiber_strain_at_one_norm_force, "");
   requirePositive(w, e, "degroote tendon_strain_at_one_norm_force", g.tendon_strain_at_one_norm_force, "");
   requireNonNegative(w, e, "degroote fiber_damping", g.fiber_damping, "");
+
+  // Schutte (1993) (OpenSim Schutte1993Muscle_Deprecated): calcFiberVelocity divides by
+  // damping, the rates by time_scale; activation1 = activation2 = 0 freezes activation
+  // (Arnold2010's patellar ligaments), as in OpenSim
+  const Schutte1993Parameters& sc = p.schutte;
+  requirePositive(w, e, "schutte1993 time_scale", sc.time_scale, " s");
+  if (sc.time_scale > 0 && (sc.time_scale < kMinTimeConstant || sc.time_scale > kMaxTimeConstant))
+    fail(w, e, "schutte1993 time_scale = " + num(sc.time_scale) + " s: implausible (outside [1e-4, 10] s)");
+  requireNonNegative(w, e, "schutte1993 activation1", sc.activation1, "");
+  requireNonNegative(w, e, "schutte1993 activation2", sc.activation2, "");
+  requirePositive(w, e, "schutte1993 damping", sc.damping, "");
+  // the curves' knots: the right-hand side stays finite for any finite state (the splines
+  // extrapolate linearly); |x|, |y| <= 1e6 bounds them (OpenSim's own curves reach 345)
+  const std::pair<const char*, const Function*> curves[] = {{"tendon_force_length", &sc.tendon_force_length},
+                                                            {"active_force_length", &sc.active_force_length},
+                                                            {"passive_force_length", &sc.passive_force_length}};
+  for (const auto& [curve, f] : curves) {
+    std::vector<double> values = f->x();
+    values.insert(values.end(), f->y().begin(), f->y().end());
+    values.insert(values.end(), f->coefficients().begin(), f->coefficients().end());
+    for (double v : values)
+      if (!(std::abs(v) <= 1e6))
+        fail(w, e, std::string("schutte1993 ") + curve + ": value " + num(v) + "; its knots and coefficients must lie in [-1e6, 1e6]");
+  }
+  if (p.family == MuscleFamily::Schutte1993 && p.activation_law != ActivationLaw::Schutte1993)
+    fail(w, e, "family = schutte1993 needs activation_law = schutte1993 (OpenSim's class has only that law)");
+  if (p.family == MuscleFamily::Schutte1993 && p.tendon != TendonModel::Elastic)
+    fail(w, e, "family = schutte1993 needs tendon = elastic (OpenSim's class always has a compliant tendon)");
+  if (p.family == MuscleFamily::Schutte1993 && p.minimum_activation != 0)
+    fail(w, e, "minimum_activation = " + num(p.minimum_activation) +
+                   "; family = schutte1993 has none (OpenSim's class does not bound activation): give 0");
 }
 
 

@@ -11,5 +11,6 @@ myospace_module(muscle
     stiff_tendon.cpp
     equilibrium.cpp
     muscle_set.cpp
+    schutte1993.cpp
     metabolics.cpp
   DEPS myospace_common Eigen3::Eigen)

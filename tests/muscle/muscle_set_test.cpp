@@ -15,11 +15,15 @@
 // Counting allocator for this test binary (test-only global state; the library has none).
 // Eigen allocates with malloc, not operator new, so on glibc malloc itself is interposed
 // (forwarding to glibc's __libc_* entry points); operator new is counted elsewhere.
+#include "support/sanitizers.h"
+
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-#if defined(__GLIBC__)
+#if MYO_TEST_UNDER_ASAN
+// ASan owns malloc: no counting (the allocation test below is skipped)
+#elif defined(__GLIBC__)
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -162,6 +166,10 @@ TEST_CASE("MuscleSet evaluation allocates nothing, for hundreds of muscles") {
   VectorX rate(set.size());
   VectorX state(4 * set.size());
   state.setConstant(0.3);
+  if (MYO_TEST_UNDER_ASAN) {
+    WARN("SKIPPED: allocation counting is off under AddressSanitizer");
+    return;
+  }
   const long before = g_allocations.load();
   set.calcDynamics(in.a, in.u, in.l, in.l_dot, in.l_m, out);
   set.calcStiffTendon(in.a, in.l, in.l_dot, out);

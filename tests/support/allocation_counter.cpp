@@ -5,6 +5,8 @@
 
 #include <atomic>
 
+#include "support/sanitizers.h"
+
 extern "C" {
 void* __libc_malloc(std::size_t size) noexcept;
 void* __libc_calloc(std::size_t count, std::size_t size) noexcept;
@@ -19,6 +21,7 @@ namespace myospace::test {
 std::size_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
 }  // namespace myospace::test
 
+#if !MYO_TEST_UNDER_ASAN  // ASan owns malloc: allocationCount() stays 0 there
 extern "C" {
 void* malloc(std::size_t size) noexcept {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -33,3 +36,4 @@ void* realloc(void* p, std::size_t size) noexcept {
   return __libc_realloc(p, size);
 }
 }
+#endif

@@ -8,7 +8,8 @@
 
 namespace myospace::test {
 
-/// Number of heap allocations so far in this process.
+/// Number of heap allocations so far in this process (always 0 under AddressSanitizer,
+/// which owns malloc: see support/sanitizers.h; tools/sanitize.sh runs no test that relies on it).
 std::size_t allocationCount();
 
 }  // namespace myospace::test

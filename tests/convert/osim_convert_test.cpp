@@ -475,7 +475,8 @@ TEST_CASE("ignoring wrapping strips every wrap, one warning per wrapped muscle")
   CHECK(report.warnings.size() == 5);
   CHECK(report.warnings.front().find("wrapping over TRI") != std::string::npos);
   CHECK(data.wrap_objects.empty());
-  for (const Muscle& m : Model(data).muscles()) CHECK(m.path.wraps.empty());
+  const Model stripped(data);  // named: a range-for over a temporary's member dangles (ASan found it)
+  for (const Muscle& m : stripped.muscles()) CHECK(m.path.wraps.empty());
 }
 
 // ---------------------------------------------------------------------------------------

@@ -12,17 +12,31 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "common/error.h"
 
 namespace myospace::fuzz {
 
+/// The scratch files handed out so far, removed when the process exits (libFuzzer ends a
+/// timed run with exit()); tools/fuzz.sh also runs each target in its own scratch $TMPDIR.
+inline std::vector<std::string>& scratchFiles() {
+  static std::vector<std::string> files;
+  return files;
+}
+
 /// A scratch path of this process ending in `suffix` (".osim", ".jnt", ...), in
-/// $TMPDIR or /tmp; the same path on every call with that suffix.
+/// $TMPDIR or /tmp; call once per suffix and keep the result.
 inline std::string scratchPath(const std::string& suffix) {
   const char* dir = std::getenv("TMPDIR");
-  return std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/myospace_fuzz_" + std::to_string(getpid()) +
-         suffix;
+  const std::string path = std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/myospace_fuzz_" +
+                           std::to_string(getpid()) + suffix;
+  if (scratchFiles().empty())
+    std::atexit([] {
+      for (const std::string& f : scratchFiles()) std::remove(f.c_str());
+    });
+  scratchFiles().push_back(path);
+  return path;
 }
 
 /// Writes the input to `path` (replacing it).

@@ -52,12 +52,16 @@ shared="$root/../shared"
 shopt -s nullglob
 seed model_xml "$root"/data/models/*.xml "$root"/validation/reference/*.xml
 seed scenario_xml "$root"/data/scenarios/*.xml "$root"/validation/scenarios/*.xml "$root"/validation/cases/*.xml
-seed osim "$root"/validation/reference/*.osim "$shared"/models/opensim/*/*.osim
+seed osim "$root"/data/models/opensim/*.osim "$shared"/models/opensim/*/*.osim
 seed simm "$shared"/models/simm/*/*.jnt "$shared"/models/simm/*/*.msl
 seed table "$root"/validation/reference/*.csv "$root"/validation/reference/*.sto "$shared"/data/published/*/*.csv
 
 status=0
 mkdir -p "$build/findings"
+# the targets' scratch files go to a directory of this run, removed at the end whatever happens
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/myospace_fuzz_run_XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+export TMPDIR="$scratch"
 for t in "${targets[@]}"; do
   logfile="$build/fuzz_$t.log"
   # inputs up to: whole small models for the XML readers; SIMM files are converted four

@@ -23,7 +23,7 @@ namespace {
 
 using Catch::Matchers::Contains;
 
-const char* const kModel = "validation/reference/ellipsoid_joint_test_model.osim";
+const char* const kModel = "data/models/opensim/ellipsoid_joint_test_model.osim";
 const char* const kReference = "validation/reference/opensim46_ellipsoid_joint.csv";
 
 std::string writeTemporary(const std::string& name, const std::string& text) {

@@ -259,7 +259,7 @@ TEST_CASE("expression-based forces and smooth contact convert strictly (OpenSim 
   // validation/reference/generate_osim_expression_forces.py wrote it with OpenSim 4.6
   ConversionReport report;
   const ModelData d =
-      convertOsim(test::repoPath("validation/reference/opensim46_expression_forces.osim"), {}, &report);
+      convertOsim(test::repoPath("data/models/opensim/opensim46_expression_forces.osim"), {}, &report);
   CHECK(report.warnings.empty());
   for (const std::string& n : report.notes) CHECK_THAT(n, !Contains("contact geometry"));
   const ForceElements& f = d.forces;
@@ -397,7 +397,7 @@ TEST_CASE("the expression forces and smooth contact model follows OpenSim 4.6's 
   // validation/reference/generate_osim_expression_forces.py: 0.5 s with gravity, the ball
   // sliding and rolling on the floor, the tether and both expression laws acting
   double rotation = 0, translation = 0;
-  compareForward(test::repoPath("validation/reference/opensim46_expression_forces.osim"),
+  compareForward(test::repoPath("data/models/opensim/opensim46_expression_forces.osim"),
                  "validation/reference/opensim46_forward_expression_forces.csv", 0.5, rotation, translation);
   // BouncingBlock's bounds: 1e-3 rad for rotations, 1e-4 m for translations
   CHECK(rotation < 1e-3);

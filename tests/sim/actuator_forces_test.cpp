@@ -87,7 +87,7 @@ PathPoint fixedPoint(const std::string& body, const Vec3& location) {
 }  // namespace
 
 TEST_CASE("each actuator's generalized forces match OpenSim 4.6 at sampled states and controls", "[actuators]") {
-  const std::string model_file = test::repoPath("validation/reference/actuators_test_model.osim");
+  const std::string model_file = test::repoPath("data/models/opensim/actuators_test_model.osim");
   const test::CsvTable reference = test::readCsv(test::repoPath("validation/reference/opensim46_actuator_forces.csv"));
   REQUIRE(reference.rows.size() == 28);  // 7 actuators x 4 samples
   ConversionReport report;

@@ -408,7 +408,7 @@ TEST_CASE("coordinate expression, point expression and smooth contact match thei
 
 TEST_CASE("expression forces and smooth contact give OpenSim 4.6's generalized forces at sampled states") {
   // validation/reference/generate_osim_expression_forces.py: the model and the samples
-  const ModelData converted = convertOsim(test::repoPath("validation/reference/opensim46_expression_forces.osim"));
+  const ModelData converted = convertOsim(test::repoPath("data/models/opensim/opensim46_expression_forces.osim"));
   const test::CsvTable reference = test::readCsv(test::repoPath("validation/reference/opensim46_expression_forces.csv"));
   REQUIRE(reference.rows.size() == 48);
   std::map<std::string, double> worst;

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """OpenSim 4.6 reference for the actuators' generalized forces (tests/sim/actuator_forces_test.cpp).
 
-Builds a small spatial model (validation/reference/actuators_test_model.osim, written by this
+Builds a small spatial model (data/models/opensim/actuators_test_model.osim, written by this
 script): a thigh on a PinJoint to ground, a shank on a UniversalJoint, a foot on a
 SliderJoint, no muscles; and one of each actuator class the importer maps:
     knee_y_motor   CoordinateActuator on knee_y, optimal_force 7
@@ -23,7 +23,7 @@ speed. Coordinates are in CoordinateSet order, which is the mobility order for t
 10 significant digits.
 
 Usage (from the repository root): /opt/osimvenv/bin/python validation/reference/generate_osim_actuators.py
-writes validation/reference/actuators_test_model.osim and opensim46_actuator_forces.csv.
+writes data/models/opensim/actuators_test_model.osim and opensim46_actuator_forces.csv.
 """
 import os
 import random
@@ -99,7 +99,7 @@ def build():
 
 def main():
     model = build()
-    model_file = os.path.join(HERE, "actuators_test_model.osim")
+    model_file = os.path.join(HERE, "..", "..", "data", "models", "opensim", "actuators_test_model.osim")
     model.printToXML(model_file)
     model = osim.Model(model_file)  # what the importer reads
     state = model.initSystem()

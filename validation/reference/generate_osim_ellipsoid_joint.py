@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """OpenSim 4.6 reference for the ellipsoid joint (tests/convert/osim_ellipsoid_joint_test.cpp).
 
-Model (written to ellipsoid_joint_test_model.osim next to this script): ground and one body
+Model (written to data/models/opensim/ellipsoid_joint_test_model.osim): ground and one body
 "link" (1.3 kg, its COM and inertia off the axes) on an EllipsoidJoint "ellipsoid" with
 radii_x_y_z = (0.07, 0.15, 0.1) m, whose parent frame on ground and child frame on the link
 are offset and turned, so that every term of F, M and the ellipsoid matters. Gravity
@@ -51,7 +51,7 @@ def build_model():
 
 def main():
     model = build_model()
-    osim_path = os.path.join(HERE, "ellipsoid_joint_test_model.osim")
+    osim_path = os.path.join(HERE, "..", "..", "data", "models", "opensim", "ellipsoid_joint_test_model.osim")
     model.printToXML(osim_path)
     model = osim.Model(osim_path)  # the file, as the test reads it
     state = model.initSystem()

@@ -3,7 +3,7 @@
 and SmoothSphereHalfSpaceForce (tests/skeleton/passive_forces_test.cpp,
 tests/convert/osim_forces_test.cpp).
 
-1. opensim46_expression_forces.osim: a small model built here. A block on a FreeJoint
+1. data/models/opensim/opensim46_expression_forces.osim: a small model built here. A block on a FreeJoint
    ("free": rx ry rz tx ty tz) and a link on a PinJoint ("pin", 2 m above the origin), with
    - pin_law: ExpressionBasedCoordinateForce on pin_angle using +, -, *, /, ^, unary minus,
      sin, square, step, max and whitespace (OpenSim strips it before parsing);
@@ -40,7 +40,7 @@ import random
 import opensim as osim
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-MODEL = os.path.join(HERE, "opensim46_expression_forces.osim")
+MODEL = os.path.join(HERE, "..", "..", "data", "models", "opensim", "opensim46_expression_forces.osim")
 SAMPLES = 12
 RADIUS = 0.05
 SPHERE_CENTRE = (0.02, -0.1, 0.03)  # in the block

@@ -327,6 +327,23 @@ void OsimReader::readModel(const OsimNode& model) {
                     "test: used as given, as OpenSim 4.6 does (allow_nonphysical_inertia)");
         continue;
       }
+      // held rigid to its parent (every coordinate of its joint locked): the skeleton carries
+      // what Simbody refuses on the parent, exactly (docs/model-format.md)
+      bool rigid = false;
+      for (const Joint& j : m_data.joints)
+        if (j.child_body == b.name) {
+          rigid = true;
+          for (const Coordinate& c : j.coordinates) rigid = rigid && c.locked;
+        }
+      if (rigid) {
+        b.allow_nonphysical_inertia = true;
+        m_diag.note(b.source.prefix() + "<Body name=\"" + b.name + "\">: inertia " + vecText(b.inertia_moments) + " " +
+                    vecText(b.inertia_products) +
+                    " kg m^2 is not physical and fails Simbody's inertia test; its joint is locked, so it is used "
+                    "as given, as OpenSim 4.6 does (allow_nonphysical_inertia: the skeleton carries the part "
+                    "Simbody refuses on the parent)");
+        continue;
+      }
       const double diag = b.inertia_moments.norm() / std::sqrt(3.0);
       m_diag.unrepresentable(b.source, "<Body name=\"" + b.name + "\">",
                              "inertia " + vecText(b.inertia_moments) + " " + vecText(b.inertia_products) +

@@ -175,8 +175,14 @@ void OsimReader::readMuscle(const OsimNode& node) {
     p.thelen = ThelenCurveParameters{};
     readFields(node, kThelenFields, p.thelen);
     if (node.has("Vmax")) p.max_contraction_velocity = node.number("Vmax", 10.0);
-    if (node.has("Vmax0") || node.has("damping"))
-      m_diag.unrepresentable(node, "Thelen2003Muscle_Deprecated's Vmax0 and damping are not represented");
+    // OpenSim 2's Thelen2003Muscle had Vmax0 (the maximum contraction velocity at zero
+    // activation) and a damping; OpenSim 4.6 reads such a file as today's Thelen2003Muscle,
+    // Vmax as max_contraction_velocity, and ignores both (checked: tests/convert)
+    if (tag == "Thelen2003Muscle_Deprecated")
+      m_diag.unrepresentable(node, "Thelen2003Muscle_Deprecated (OpenSim 2's formulation, its force-velocity "
+                                   "with Vmax0 and damping) is not represented; Thelen2003Muscle is");
+    else if (node.has("Vmax0") || node.has("damping"))
+      m_diag.note(node, "Vmax0 and damping (OpenSim 2's Thelen2003Muscle) ignored, as OpenSim 4.6 ignores them");
     if (p.tendon == TendonModel::Stiff)
       m_diag.note(node, "ignore_tendon_compliance = true: stiff tendon (OpenSim 4.6 itself refuses this for "
                         "Thelen2003Muscle)");

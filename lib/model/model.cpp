@@ -145,14 +145,9 @@ void checkBody(const Body& b) {
          "mass = 0 kg with inertia moments = " + quote(vec(m)) + ", products = " + quote(vec(p)) +
              " kg m^2: a massless body has no inertia (give it mass > 0 or inertia 0 0 0)");
   // an inertia used as given (an imported .osim body's): Simbody's own test
-  if (b.allow_nonphysical_inertia) {
-    if (!isSimbodyValidInertia(b.inertia_moments, b.inertia_products))
-      fail(b.source, e,
-           "inertia moments = " + quote(vec(b.inertia_moments)) + ", products = " + quote(vec(b.inertia_products)) +
-               " kg m^2 fail Simbody's inertia test even with allow_nonphysical_inertia (moments >= 0 satisfying "
-               "the triangle inequality, |2 Iyz| <= Ixx, |2 Ixz| <= Iyy, |2 Ixy| <= Izz)");
-    return;
-  }
+  // an inertia used as given (an imported .osim body's). One that fails Simbody's own test
+  // is allowed only on a joint that holds the body rigid to its parent (checkCarriedInertias)
+  if (b.allow_nonphysical_inertia) return;
   for (int i = 0; i < 3; ++i)
     if (m[i] < 0)
       fail(b.source, e, "inertia moments = " + quote(vec(m)) + " kg m^2: moments must be >= 0");
@@ -508,6 +503,7 @@ class Validator {
     requireFinite(m_data.source, element("myospace_model", m_data.name), "gravity", m_data.gravity);
     checkBodies();
     checkJoints();
+    checkCarriedInertias();
     checkTopology();
     checkConstraints();
     checkStations();
@@ -530,6 +526,29 @@ class Validator {
       if (!m_index.body_index.emplace(b.name, static_cast<int>(i) + 1).second)
         fail(b.source, element("body", b.name), "a body with this name is already defined");
       checkBody(b);
+    }
+  }
+
+  // A body with allow_nonphysical_inertia whose inertia fails Simbody's test (which Simbody
+  // cannot represent) must be held rigid to its parent, by a weld or with every coordinate of
+  // its joint locked: the Skeleton then carries the part Simbody refuses on the parent, which
+  // changes nothing in the motion (docs/model-format.md).
+  void checkCarriedInertias() {
+    for (const Body& b : m_data.bodies) {
+      if (!b.allow_nonphysical_inertia || isSimbodyValidInertia(b.inertia_moments, b.inertia_products)) continue;
+      const Joint* joint = nullptr;
+      for (const Joint& j : m_data.joints)
+        if (j.child_body == b.name) joint = &j;
+      bool rigid = joint != nullptr;
+      if (joint)
+        for (const Coordinate& c : joint->coordinates) rigid = rigid && c.locked;
+      if (!rigid)
+        fail(b.source, element("body", b.name),
+             "inertia moments = " + quote(vec(b.inertia_moments)) + ", products = " + quote(vec(b.inertia_products)) +
+                 " kg m^2 fail Simbody's inertia test (moments >= 0 satisfying the triangle inequality, |2 Iyz| <= "
+                 "Ixx, |2 Ixz| <= Iyy, |2 Ixy| <= Izz) even with allow_nonphysical_inertia; such an inertia is "
+                 "allowed only on a body held rigid to its parent (a weld, or every coordinate of its joint " +
+                 (joint ? quote(joint->name) + " " : std::string()) + "locked)");
     }
   }
 

@@ -58,11 +58,17 @@ SimTK::Transform toTransform(const FrameOffset& frame) {
                           toSimTK(frame.position));
 }
 
-/// Mass properties about the body origin from the model's central inertia.
-SimTK::MassProperties toMassProperties(const Body& body) {
+Eigen::Matrix3d inertiaMatrix(const Vec3& m, const Vec3& p) {
+  Eigen::Matrix3d inertia;
+  inertia << m[0], p[0], p[1], p[0], m[1], p[2], p[1], p[2], m[2];
+  return inertia;
+}
+
+/// Mass properties about the body origin from a central inertia (kg m^2, body axes).
+SimTK::MassProperties toMassProperties(const Body& body, const Eigen::Matrix3d& I) {
   const SimTK::Vec3 com = toSimTK(body.mass_center);
   try {
-    const SimTK::Inertia central(toSimTK(body.inertia_moments), toSimTK(body.inertia_products));
+    const SimTK::Inertia central(SimTK::Vec3(I(0, 0), I(1, 1), I(2, 2)), SimTK::Vec3(I(0, 1), I(0, 2), I(1, 2)));
     // parallel axis theorem: I_o = I_c + m (|c|^2 1 - c c^T), c = origin from the COM
     return SimTK::MassProperties(body.mass, com, central.shiftFromMassCenter(-com, body.mass));
   } catch (const std::exception& e) {
@@ -159,6 +165,7 @@ Skeleton::Impl::Impl(const Model& model_in, const std::vector<CoordinatePrescrip
   addPrescriptions(prescriptions);
   realizeAndIndex();
   computeDefaults();
+  carryRefusedInertias();
   setUpMassAndScratch();
   setWorkingStateToDefaults();
 }
@@ -167,7 +174,18 @@ SimTK::MobilizedBodyIndex Skeleton::Impl::addMobilizer(const Joint& joint,
                                                        SimTK::MobilizedBodyIndex parent,
                                                        const Body& body) {
   SimTK::MobilizedBody& parent_mobod = matter.updMobilizedBody(parent);
-  const SimTK::Body::Rigid body_info(toMassProperties(body));
+  Eigen::Matrix3d inertia = inertiaMatrix(body.inertia_moments, body.inertia_products);
+  if (body.allow_nonphysical_inertia && !isSimbodyValidInertia(body.inertia_moments, body.inertia_products)) {
+    // Simbody refuses this inertia; the model holds the body rigid to its parent (a weld or
+    // every coordinate locked), so the body gets OpenSim's fallback sphere, diag =
+    // |(Ixx, Iyy, Izz)| / sqrt(3), and the rest, inertia - sphere, goes to the parent
+    // (carryRefusedInertias): the rigid pair's inertia is the file's, the motion unchanged
+    const double diag = body.inertia_moments.norm() / std::sqrt(3.0);
+    const Eigen::Matrix3d sphere = diag * Eigen::Matrix3d::Identity();
+    carried_inertias.emplace_back(model.findBodyIndex(body.name), inertia - sphere);
+    inertia = sphere;
+  }
+  const SimTK::Body::Rigid body_info(toMassProperties(body, inertia));
   const SimTK::Transform X_PF = toTransform(joint.frame_in_parent);
   const SimTK::Transform X_BM = toTransform(joint.frame_in_child);
   SimTK::MobilizedBodyIndex index;
@@ -455,6 +473,138 @@ void Skeleton::Impl::computeDefaults() {
       for (int i = 0; i < 4; ++i) default_q[slot.quaternion_q_index + i] = quaternion[i];
     }
   }
+}
+
+namespace {
+
+// mass properties in one body's frame: mass (kg), centre of mass (m), inertia about it (kg m^2)
+struct MassPacket {
+  double mass = 0;
+  Vec3 com = Vec3::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+};
+
+Eigen::Matrix3d parallelAxis(double mass, const Vec3& d) {
+  return mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+}
+
+// the rigid union of two packets in one frame (parallel-axis theorem)
+MassPacket combine(const MassPacket& a, const MassPacket& b) {
+  MassPacket out;
+  out.mass = a.mass + b.mass;
+  out.com = out.mass > 0 ? Vec3((a.mass * a.com + b.mass * b.com) / out.mass) : a.com;
+  out.inertia = a.inertia + parallelAxis(a.mass, a.com - out.com) + b.inertia + parallelAxis(b.mass, b.com - out.com);
+  return out;
+}
+
+// Simbody's test with a margin of 1e-9 of the trace, so that Simbody's own shift of the
+// inertia to the body origin and back cannot tip it over
+bool passesSimbodyTest(const Eigen::Matrix3d& I) {
+  const double margin = 1e-9 * std::abs(I.trace());
+  return isSimbodyValidInertia(Vec3(I(0, 0), I(1, 1), I(2, 2)) - Vec3::Constant(margin),
+                               Vec3(I(0, 1), I(0, 2), I(1, 2)));
+}
+
+std::string inertiaText(const Eigen::Matrix3d& I) {
+  using detail::formatNumber;
+  return "moments " + formatNumber(I(0, 0)) + " " + formatNumber(I(1, 1)) + " " + formatNumber(I(2, 2)) +
+         ", products " + formatNumber(I(0, 1)) + " " + formatNumber(I(0, 2)) + " " + formatNumber(I(1, 2)) + " kg m^2";
+}
+
+}  // namespace
+
+// A body whose inertia Simbody refuses is held rigid to its parent (a weld or locked joint;
+// Model checks it), so only the pair's total mass properties matter to the motion. The body
+// keeps a share eps of its mass at its centre of mass with eps times the sphere of
+// addMobilizer (a valid inertia), and its parent takes the rest: mass (1 - eps) m at the
+// same centre of mass and inertia I - eps sphere, combined with the parent's own by the
+// parallel-axis theorem at the default pose (where the locks hold the pair). The pair's
+// mass, centre of mass and inertia are the file's, exactly, for any eps; eps is the largest
+// of 1, 1/2, 1/5, 1/10, 1/100, 1/1000 for which the parent's sum passes Simbody's test (the
+// moved mass adds its parallel-axis inertia to the parent's, which is what makes a small
+// parent able to carry it). Where none does and the parent is itself rigid to its parent,
+// the rest goes one body further up. A body rigid to ground does not move: its rest is
+// dropped. Then the system is built again with the new mass properties. Everything that
+// uses the model's masses (centre of mass, total mass) is unchanged.
+void Skeleton::Impl::carryRefusedInertias() {
+  if (carried_inertias.empty()) return;
+  const ModelData& data = model.data();
+  SimTK::State pose = system.getDefaultState();
+  for (int i = 0; i < num_q; ++i) pose.updQ()[i] = default_q[i];
+  system.realize(pose, SimTK::Stage::Position);
+  const std::size_t n = data.bodies.size() + 1;
+  std::vector<int> parent_of(n, -1);
+  std::vector<bool> rigid(n, false);
+  for (const Joint& j : data.joints) {
+    const int child = model.findBodyIndex(j.child_body);
+    parent_of[child] = model.findBodyIndex(j.parent_body);
+    bool locked = true;
+    for (const Coordinate& c : j.coordinates) locked = locked && c.locked;
+    rigid[child] = locked;
+  }
+  // a packet in body b's frame re-expressed in body a's (both at the default pose)
+  auto toFrameOf = [&](int a, int b, const MassPacket& in_b) {
+    const SimTK::Transform X = ~matter.getMobilizedBody(body_mobods[a]).getBodyTransform(pose) *
+                               matter.getMobilizedBody(body_mobods[b]).getBodyTransform(pose);
+    Eigen::Matrix3d R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) R(r, c) = X.R()[r][c];
+    const Vec3 p(X.p()[0], X.p()[1], X.p()[2]);
+    MassPacket out = in_b;
+    out.com = p + R * in_b.com;
+    out.inertia = R * in_b.inertia * R.transpose();
+    return out;
+  };
+  // the mass properties each body gets in Simbody, starting from the file's
+  std::vector<MassPacket> built(n);
+  for (std::size_t b = 1; b < n; ++b) {
+    const Body& body = data.bodies[b - 1];
+    built[b] = MassPacket{body.mass, body.mass_center, inertiaMatrix(body.inertia_moments, body.inertia_products)};
+  }
+  std::vector<bool> changed(n, false);
+  for (const auto& [body, refused] : carried_inertias) {
+    const Body& b = data.bodies[static_cast<std::size_t>(body) - 1];
+    const MassPacket file = built[body];
+    const Eigen::Matrix3d sphere = file.inertia - refused;
+    changed[body] = true;
+    bool placed = false;
+    for (int target = parent_of[body]; !placed;) {
+      if (target == 0) {  // rigid to ground: nothing moves, the body keeps its sphere
+        built[body] = MassPacket{file.mass, file.com, sphere};
+        break;
+      }
+      for (double eps : {1.0, 0.5, 0.2, 0.1, 0.01, 0.001}) {
+        const MassPacket rest{(1 - eps) * file.mass, file.com, file.inertia - eps * sphere};
+        const MassPacket sum = combine(built[target], toFrameOf(target, body, rest));
+        if (!passesSimbodyTest(sum.inertia)) continue;
+        built[target] = sum;
+        built[body] = MassPacket{eps * file.mass, file.com, eps * sphere};
+        changed[target] = true;
+        placed = true;
+        break;
+      }
+      if (placed) break;
+      if (!rigid[target]) {
+        const Body& t = data.bodies[static_cast<std::size_t>(target) - 1];
+        throw InputError(b.source, elementName("body", b.name),
+                         "inertia " + inertiaText(file.inertia) + " fails Simbody's inertia test, and body \"" +
+                             t.name + "\", which it is held rigid to, cannot carry the part Simbody refuses: its "
+                             "sum fails the test too (" + inertiaText(built[target].inertia) +
+                             " of its own) and its own joint moves");
+      }
+      target = parent_of[target];
+    }
+  }
+  for (std::size_t b = 1; b < n; ++b) {
+    if (!changed[b]) continue;
+    Body as_built = data.bodies[b - 1];
+    as_built.mass = built[b].mass;
+    as_built.mass_center = built[b].com;
+    matter.updMobilizedBody(body_mobods[b]).setDefaultMassProperties(toMassProperties(as_built, built[b].inertia));
+  }
+  num_constraint_equations = 0;
+  realizeAndIndex();
+  computeDefaults();
 }
 
 // Mass distribution and scratch sizes.

@@ -39,6 +39,7 @@ struct Skeleton::Impl {
   void addPrescriptions(const std::vector<CoordinatePrescription>& prescriptions);
   void realizeAndIndex();
   void computeDefaults();
+  void carryRefusedInertias();
   void setUpMassAndScratch();
   void setWorkingStateToDefaults();
 
@@ -56,6 +57,10 @@ struct Skeleton::Impl {
   std::vector<SimTK::Force> passive_elements;
 
   std::vector<SimTK::MobilizedBodyIndex> body_mobods;  ///< model body index -> mobod
+  /// Bodies whose inertia Simbody refuses (allow_nonphysical_inertia on a rigid joint): model
+  /// body index, and the part of the inertia (about the COM, body axes, kg m^2) that the body's
+  /// Simbody body leaves out for its parent to carry (carryRefusedInertias).
+  std::vector<std::pair<int, Eigen::Matrix3d>> carried_inertias;
   std::vector<CoordinateSlot> coordinates;             ///< model coordinate order
   std::vector<SimTK::Constraint> constraints;          ///< all position-level constraints
   int num_q = 0, num_u = 0, num_constraint_equations = 0;

@@ -248,14 +248,11 @@ struct LenientModel {
   const char* file;  // under ../shared/models/
   const char* reason;
 };
-const LenientModel kLenientModels[] = {
-    {"opensim/Arnold2010/Arnold2010_pelvisFixed.osim",
-     "6 Thelen2003Muscles' Vmax0 and damping left out, the toes' non-physical inertias replaced by spheres "
-     "(its 90 Schutte1993Muscles are exact)"},
-    {"opensim/ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim",
-     "the radius's inertia is not physical and fails Simbody's own inertia test, which Debian's Simbody enforces "
-     "(replaced by OpenSim's fallback sphere); the clavicle's and scapula's pass it and are used as given"},
-};
+// none today: Arnold2010 and the thoracoscapular shoulder convert strictly since their
+// inertias that Simbody refuses, on locked joints, are carried by the parents
+// (docs/convert-osim.md), and Arnold2010's Thelen2003Muscles' Vmax0 and damping are ignored,
+// as OpenSim 4.6 ignores them
+const std::vector<LenientModel> kLenientModels = {};
 // models that cannot be simulated, with the reason
 const LenientModel kNotSimulated[] = {
     {"simm/bothlegs/BothLegs.osim", "every body is massless in the file: the mass matrix is singular"},
@@ -300,7 +297,7 @@ TEST_CASE("every shared .osim converts strictly (or is listed lenient) and simul
     CHECK(std::find(files.begin(), files.end(), m.file) != files.end());
   for (const std::string& file : files) {
     INFO(file);
-    const LenientModel* lenient_entry = findEntry(std::begin(kLenientModels), std::end(kLenientModels), file);
+    const LenientModel* lenient_entry = findEntry(kLenientModels.data(), kLenientModels.data() + kLenientModels.size(), file);
     const std::string path = test::sharedPath("models/" + file);
     if (lenient_entry == nullptr) {
       CHECK_NOTHROW(convertOsim(path));  // strict

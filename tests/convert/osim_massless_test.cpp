@@ -20,19 +20,13 @@ namespace {
 
 constexpr const char* kArnold = "models/opensim/Arnold2010/Arnold2010_pelvisFixed.osim";
 
-ConvertOptions lenient() {
-  ConvertOptions o;
-  o.lenient = true;  // its Thelen2003Muscle_Deprecated damping, the toes (warned; the Schutte1993Muscles are exact)
-  return o;
-}
-
 }  // namespace
 
 TEST_CASE("Arnold2010_pelvisFixed.osim converts with its massless walker-knee bodies and wrapping",
           "[convert][massless]") {
   MYO_REQUIRE_SHARED(kArnold);
   ConversionReport report;
-  const Model model(convertOsim(test::sharedPath(kArnold), lenient(), &report));
+  const Model model(convertOsim(test::sharedPath(kArnold), ConvertOptions{}, &report));  // strict
   for (const char* side : {"r", "l"}) {
     INFO(side);
     const std::string s = side;
@@ -67,4 +61,11 @@ TEST_CASE("Arnold2010_pelvisFixed.osim converts with its massless walker-knee bo
   skeleton.calcAccelerations(VectorX::Zero(skeleton.nu()), {}, udot);
   CHECK(udot.allFinite());
   CHECK(skeleton.totalMass() == Approx(65.9).epsilon(1e-3));
+  // the toes' inertias (diagonal failing the triangle inequality; OpenSim 4.6 simulates them
+  // as they are) are used as given on their locked mtp joints
+  for (const char* toes : {"toes_r", "toes_l"}) {
+    const Body& b = model.bodies()[static_cast<size_t>(model.findBodyIndex(toes)) - 1];
+    CHECK(b.allow_nonphysical_inertia);
+    CHECK(b.inertia_moments == Vec3(0.00008849, 0.00017698, 0.00088488));
+  }
 }

@@ -24,12 +24,6 @@ using Catch::Matchers::Contains;
 
 const char* const kShoulder = "models/opensim/ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim";
 
-ConvertOptions lenient() {
-  ConvertOptions o;
-  o.lenient = true;
-  return o;
-}
-
 const Joint& findJoint(const ModelData& data, const std::string& name) {
   for (const Joint& j : data.joints)
     if (j.name == name) return j;
@@ -76,8 +70,11 @@ std::string oneJointOsim(const std::string& properties, const std::string& rotat
 TEST_CASE("the shoulder model's scapula poses match OpenSim 4.6", "[convert][scapulothoracic]") {
   MYO_REQUIRE_SHARED(kShoulder);
   ConversionReport report;
-  ModelData data = convertOsim(test::sharedPath(kShoulder), lenient(), &report);
-  for (const std::string& w : report.warnings) UNSCOPED_INFO("lenient warning: " << w);
+  ModelData data = convertOsim(test::sharedPath(kShoulder), ConvertOptions{}, &report);  // strict
+  CHECK(report.warnings.empty());
+  // the radius's inertia fails Simbody's test; on its locked radioulnar joint it is used as given
+  for (const Body& b : data.bodies)
+    if (b.name == "radius") CHECK(b.allow_nonphysical_inertia);
   const Joint& st = findJoint(data, "scapulothoracic");
   REQUIRE(st.kind == JointKind::Scapulothoracic);
   REQUIRE(st.coordinates.size() == 4);

@@ -53,8 +53,7 @@ TEST_CASE("Schutte1993's force-velocity law is what calcFiberVelocity inverts") 
 
 TEST_CASE("Schutte1993 muscles of Arnold2010 agree with OpenSim 4.6 (fibre velocity, tendon force, activation rate)") {
   MYO_REQUIRE_SHARED(kArnold);
-  ConvertOptions options;
-  options.lenient = true;  // for Arnold2010's other contents (its Thelen2003Muscles' Vmax0, the toes)
+  const ConvertOptions options;  // strict
   ConversionReport report;
   const ModelData data = convertOsim(test::sharedPath(kArnold), options, &report);
   for (const std::string& w : report.warnings) CHECK(w.find("Schutte") == std::string::npos);

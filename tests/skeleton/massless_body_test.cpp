@@ -409,3 +409,128 @@ TEST_CASE("a simulation that meets a singular mass matrix names the time and the
   CHECK(t >= 0.3 - 1e-9);
   CHECK(t < 0.31);
 }
+
+// A body whose inertia Simbody refuses (allow_nonphysical_inertia: diagonal failing the
+// triangle inequality, as Arnold2010's toes) on a locked pin moves rigidly with its parent;
+// the skeleton carries the refused part on the parent. Independent computation: the pair
+// lumped here into one rigid body (mass, centre of mass and inertia by the parallel-axis
+// theorem at the locked pose, X_AB = X_PF Rz(q0) X_BM^-1 from Eigen rotations, not the
+// library), on the same ball joint.
+namespace {
+
+Eigen::Matrix3d bodyFixedXYZ(const Vec3& o) {
+  return (Eigen::AngleAxisd(o[0], Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(o[1], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(o[2], Eigen::Vector3d::UnitZ()))
+      .toRotationMatrix();
+}
+
+Eigen::Matrix3d inertiaOf(const Body& b) {
+  const Vec3& m = b.inertia_moments;
+  const Vec3& p = b.inertia_products;
+  Eigen::Matrix3d I;
+  I << m[0], p[0], p[1], p[0], m[1], p[2], p[1], p[2], m[2];
+  return I;
+}
+
+Eigen::Matrix3d parallelAxis(double mass, const Vec3& d) {
+  return mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+}
+
+}  // namespace
+
+namespace {
+
+// the carried pair against the lumped body, for a parent `upper`
+void requireCarriedPairIsRigid(const Body& upper) {
+  Body toes = makeBody("toes", 0.5, Vec3(0.05, -0.01, 0.02), Vec3(1e-4, 2e-4, 9e-4));
+  toes.allow_nonphysical_inertia = true;
+  REQUIRE_FALSE(isSimbodyValidInertia(toes.inertia_moments, toes.inertia_products));
+  std::vector<Coordinate> ball{makeCoordinate("rx"), makeCoordinate("ry"), makeCoordinate("rz")};
+  ball[0].default_value = 0.4;
+  ball[1].default_value = -0.3;
+  ball[2].default_value = 0.9;
+  Coordinate mtp = makeCoordinate("mtp");
+  mtp.default_value = 0.7;
+  mtp.locked = true;
+  const FrameOffset in_parent = frame(Vec3(0.2, 0.0, 0.0), Vec3(0.3, -0.4, 0.5));
+  const FrameOffset in_child = frame(Vec3(0.01, 0.02, 0.03), Vec3(0.1, 0.0, 0.2));
+
+  ModelData pair;
+  pair.name = "pair";
+  pair.gravity = Vec3(0, -kGravity, 0);
+  pair.bodies = {upper, toes};
+  pair.joints = {makeJoint("shoulder", JointKind::Ball, "ground", "upper", frame(Vec3(0, 1, 0)), ball),
+                 makeJoint("mtp", JointKind::Pin, "upper", "toes", in_parent, {mtp}, in_child)};
+
+  // X_AB = X_PF Rz(q0) X_BM^-1
+  const Eigen::Matrix3d R_PF = bodyFixedXYZ(in_parent.orientation), R_BM = bodyFixedXYZ(in_child.orientation);
+  const Eigen::Matrix3d R_AB = R_PF * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                               R_BM.transpose();
+  const Vec3 p_AB = in_parent.position - R_AB * in_child.position;
+  const Vec3 toes_com = p_AB + R_AB * toes.mass_center;
+  const double mass = upper.mass + toes.mass;
+  const Vec3 com = (upper.mass * upper.mass_center + toes.mass * toes_com) / mass;
+  const Eigen::Matrix3d I = inertiaOf(upper) + parallelAxis(upper.mass, upper.mass_center - com) +
+                            R_AB * inertiaOf(toes) * R_AB.transpose() + parallelAxis(toes.mass, toes_com - com);
+  ModelData lumped;
+  lumped.name = "lumped";
+  lumped.gravity = pair.gravity;
+  lumped.bodies = {makeBody("upper", mass, com, Vec3(I(0, 0), I(1, 1), I(2, 2)), Vec3(I(0, 1), I(0, 2), I(1, 2)))};
+  lumped.joints = {pair.joints[0]};
+  lumped.bodies[0].allow_nonphysical_inertia = true;  // the sum of a physical and a non-physical inertia
+
+  Skeleton carried{Model(pair)};
+  Skeleton rigid{Model(lumped)};
+  REQUIRE(carried.nu() == 4);
+  REQUIRE(rigid.nu() == 3);
+  VectorX u = VectorX::Zero(4);
+  u[carried.coordinateUIndex(0)] = 0.3;
+  u[carried.coordinateUIndex(1)] = -0.2;
+  u[carried.coordinateUIndex(2)] = 0.5;
+  const Dynamics x = dynamicsAt(carried, carried.defaultQ(), u, VectorX::Zero(4));
+  const Dynamics y = dynamicsAt(rigid, rigid.defaultQ(), Eigen::Vector3d(0.3, -0.2, 0.5), VectorX::Zero(3));
+  const int mtp_u = carried.coordinateUIndex(3);
+  std::vector<int> ball_u{carried.coordinateUIndex(0), carried.coordinateUIndex(1), carried.coordinateUIndex(2)};
+  MatrixX A_ball(3, 3);
+  VectorX udot_ball(3);
+  for (int r = 0; r < 3; ++r) {
+    udot_ball[r] = x.udot[ball_u[r]];
+    for (int c = 0; c < 3; ++c) A_ball(r, c) = x.A(ball_u[r], ball_u[c]);
+  }
+  CHECK(relativeDifference(A_ball, y.A) < kTolerance);
+  CHECK(relativeDifference(udot_ball, y.udot) < kTolerance);
+  CHECK(std::abs(x.udot[mtp_u]) < kTolerance);  // the lock holds
+  // the sphere alone (what a lenient import did) is a different body: the check above can fail
+  const double diag = toes.inertia_moments.norm() / std::sqrt(3.0);
+  CHECK((inertiaOf(toes) - diag * Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-4);
+  CHECK((carried.calcCenterOfMass() - rigid.calcCenterOfMass()).norm() < 1e-14);
+}
+
+}  // namespace
+
+TEST_CASE("an inertia Simbody refuses on a locked joint is carried by the parent: the rigid pair's dynamics",
+          "[skeleton][inertia]") {
+  SECTION("a heavy parent takes the refused inertia alone") {
+    requireCarriedPairIsRigid(
+        makeBody("upper", 2.0, Vec3(0.1, 0.02, 0.0), Vec3(0.02, 0.03, 0.04), Vec3(0.001, 0.0, 0.002)));
+  }
+  SECTION("a light parent, whose inertia alone cannot take it, takes most of the child's mass with it") {
+    // 2e-4 + 3e-4 + (the refused part's -3.5e-4 .. -4.3e-4 on two axes) fails the test: the
+    // parent needs the parallel-axis inertia of the moved mass (0.5 kg about 0.2 m away)
+    requireCarriedPairIsRigid(makeBody("upper", 0.3, Vec3(0.1, 0.0, 0.0), Vec3(2e-4, 3e-4, 4e-4)));
+  }
+}
+
+TEST_CASE("an inertia Simbody refuses is refused on a joint that moves", "[model][inertia]") {
+  Body toes = makeBody("toes", 0.5, Vec3(0.05, 0, 0), Vec3(1e-4, 2e-4, 9e-4));
+  toes.allow_nonphysical_inertia = true;
+  ModelData data;
+  data.name = "m";
+  data.bodies = {makeBody("upper", 1.0, Vec3(0.1, 0, 0), Vec3(0.01, 0.01, 0.01)), toes};
+  data.joints = {makeJoint("hip", JointKind::Pin, "ground", "upper", frame(Vec3::Zero()), {makeCoordinate("hip")}),
+                 makeJoint("mtp", JointKind::Pin, "upper", "toes", frame(Vec3(0.2, 0, 0)), {makeCoordinate("mtp")})};
+  REQUIRE_THROWS_WITH(Model(data), Contains("<body name=\"toes\">") && Contains("fail Simbody's inertia test") &&
+                                       Contains("held rigid to its parent") && Contains("\"mtp\""));
+  data.joints[1].coordinates[0].locked = true;
+  CHECK_NOTHROW(Model(data));
+}

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <validation_case version="1" title="Arnold2010 lengths and moment arms with wrapping (4 cylinders, 30 ellipsoids) against OpenSim 4.6"
-    description="OpenSim's Arnold2010 lower limb (pelvis fixed; massless walker-knee bodies; 96 muscles), converted leniently (its Schutte1993 muscles become Thelen 2003 ones, which paths do not depend on; two toe inertias that violate the triangle inequality get spheres, as OpenSim does): every wrapped muscle over each coordinate it crosses (9 values over the range), at OpenSim's assembled poses, where at most one of the path's surfaces is in contact; moment arms along the constrained motion (the knee couplers). Rows where OpenSim's moment arm is NaN (two coincident path points) are skipped and counted in the notes.">
-  <computation kind="moment_arm_sweep" model_file="../shared/models/opensim/Arnold2010/Arnold2010_pelvisFixed.osim" lenient="true"
+    description="OpenSim's Arnold2010 lower limb (pelvis fixed; massless walker-knee bodies; 96 muscles), converted strictly: every wrapped muscle over each coordinate it crosses (9 values over the range), at OpenSim's assembled poses, where at most one of the path's surfaces is in contact; moment arms along the constrained motion (the knee couplers). Rows where OpenSim's moment arm is NaN (two coincident path points) are skipped and counted in the notes.">
+  <computation kind="moment_arm_sweep" model_file="../shared/models/opensim/Arnold2010/Arnold2010_pelvisFixed.osim"
       states="validation/reference/opensim46_moment_arms_arnold2010_states.csv" max_wrapping_surfaces="1"/>
   <reference label="OpenSim 4.6" file="validation/reference/opensim46_moment_arms_arnold2010.csv"
       source="OpenSim 4.6 (PyPI opensim==4.6): validation/reference/generate_osim_moment_arms.py, GeometryPath length and Muscle.computeMomentArm at assembled poses"

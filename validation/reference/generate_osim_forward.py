@@ -51,11 +51,10 @@ Further runs, same settings unless said:
                        the model the importer builds: the clavicle, scapula and radius
                        inertias are not physical (principal moments fail the triangle
                        inequality; the radius's smallest is -4.5e-6 kg m^2) and OpenSim 4.6
-                       uses them as they are; so does the importer for the clavicle and the
-                       scapula, which pass Simbody's own inertia test, while Debian's Simbody
-                       refuses the radius's, which the importer (--lenient) replaces by the
-                       sphere of OpenSim's own fallback rule, and so it is given here (see
-                       SPHERE_INERTIAS); the second
+                       uses them as they are; so does the importer (the clavicle's and the
+                       scapula's pass Simbody's own inertia test; the radius's, which Debian's
+                       Simbody refuses, sits on locked joints, so the skeleton carries what
+                       Simbody refuses on the parent, exactly); the second
                        wrap of each two-wrap path removed (wrap objects Tmajscapula,
                        hheadInfra, hhead, hheadsupraTminor: TeresMajor, Infraspinatus_I/S,
                        Subscapularis_S/M/I, Supraspinatus_A keep one wrap, so no path has two
@@ -82,10 +81,9 @@ Further runs, same settings unless said:
                        file's forces, lengths, pennation and max_contraction_velocity and
                        Thelen2003Muscle's defaults for the rest (its Schutte-only properties
                        removed from the file text): the muscles the importer builds from
-                       them with --lenient, and the toes' inertias (not physical; OpenSim uses
-                       them as they are) the importer's spheres, so that both runs are of one
-                       model (the importer reads the rewritten file, --lenient, as the same
-                       native model as the original). Coordinates only.
+                       them, so that both runs are of one model (the importer reads the
+                       rewritten file as the same native model as the original, but for the
+                       muscles). Coordinates only.
     arnold2010_schutte as arnold2010_exact, but with the file's own 90 Schutte1993Muscles
                        (OpenSim 4.6's Schutte1993Muscle_Deprecated; the importer's exact
                        schutte1993 family): coordinates, activations and fibre lengths.
@@ -152,18 +150,12 @@ LOCKED = {"rajagopal2016_exact": ("knee_angle_r", "knee_angle_l"),
           "arnold2010_schutte": ("knee_angle_r", "knee_angle_l")}
 # muscles removed from the model (with their paths)
 DROPPED_MUSCLES = {"thoracoscapular_exact": ("LatissimusDorsi_S", "LatissimusDorsi_M", "LatissimusDorsi_I")}
-# bodies whose inertia in the file is not physical (principal moments that fail the
-# triangle inequality, or negative). OpenSim 4.6 (the PyPI build) simulates them as they
-# are: Body::getInertia returns the file's values (measured: toes_r (8.849e-5, 1.7698e-4,
-# 8.8488e-4) kg m^2, whose diagonal alone fails the inequality), so its fallback for an
-# inertia SimTK::Inertia rejects, a sphere with diag = |(Ixx, Iyy, Izz)| / sqrt(3) and no
-# products, does not happen. The importer uses the file's inertia where it passes
-# Simbody's own test (SimTK::Inertia::isValidInertiaMatrix, which Debian's Simbody enforces:
-# moments, products and the triangle inequality in the body frame), as OpenSim does, and
-# OpenSim's sphere (--lenient) where it does not; these runs give OpenSim the same sphere
-# for the latter, so that both simulate one model.
-SPHERE_INERTIAS = {"thoracoscapular_exact": ("radius",),
-                   "arnold2010_exact": ("toes_r", "toes_l"), "arnold2010_schutte": ("toes_r", "toes_l")}
+# Bodies whose inertia in the file is not physical (principal moments that fail the
+# triangle inequality, or negative) are simulated as they are by OpenSim 4.6 (the PyPI
+# build: Body::getInertia returns the file's values, e.g. Arnold2010's toes_r (8.849e-5,
+# 1.7698e-4, 8.8488e-4) kg m^2) and by the importer (allow_nonphysical_inertia; where
+# Simbody's own test refuses one, the body is on locked joints and the skeleton carries the
+# refused part on the parent), so these runs leave them as they are.
 # runs whose Schutte1993Muscles become Thelen2003Muscles (see the docstring)
 SCHUTTE_AS_THELEN = ("arnold2010_exact",)
 EXCITATION = 0.5
@@ -236,11 +228,6 @@ def load_model(name, relative):
 
 def run(name, relative, with_muscles):
     model = load_model(name, relative)
-    for body_name in SPHERE_INERTIAS.get(name, ()):
-        body = model.updBodySet().get(body_name)
-        moments = body.get_inertia()
-        diag = math.sqrt(sum(moments.get(i) ** 2 for i in range(3))) / math.sqrt(3.0)
-        body.set_inertia(osim.Vec6(diag, diag, diag, 0.0, 0.0, 0.0))
     for muscle_name in DROPPED_MUSCLES.get(name, ()):
         forces = model.updForceSet()
         forces.remove(forces.getIndex(muscle_name))

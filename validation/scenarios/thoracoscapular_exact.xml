@@ -1,15 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- OpenSim's ThoracoscapularShoulderModel (thorax rotations free; its translations, the
      elbow and pro_sup locked, as in the file) with every muscle excited at 0.3 for 0.3 s
-     from OpenSim's default state. Lenient: the file's radius inertia fails Simbody's own
-     inertia test and becomes OpenSim's fallback sphere (the reference run gives OpenSim the
-     same sphere: OpenSim 4.6 would simulate the file's as it is); the clavicle's and
-     scapula's, not physical but passing that test, are used as given. The validation case
-     also removes the second wrap of each two-wrap path and the three latissimus dorsi, as
-     validation/reference/generate_osim_forward.py thoracoscapular_exact does: there OpenSim
-     4.6 is not exact (see that script). -->
+     from OpenSim's default state. Strict: the clavicle's, scapula's and radius's inertias
+     are not physical and are used as given, as OpenSim 4.6 uses them (the radius's fails
+     Simbody's own test too; on its locked joint the skeleton carries the refused part on
+     the parent). The validation case also removes the second wrap of each two-wrap path
+     and the three latissimus dorsi, as validation/reference/generate_osim_forward.py
+     thoracoscapular_exact does: there OpenSim 4.6 is not exact (see that script). -->
 <scenario name="thoracoscapular_exact" version="1">
-  <model file="../../../shared/models/opensim/ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim" lenient="true"/>
+  <model file="../../../shared/models/opensim/ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim"/>
   <time start="0" end="0.3"/>
   <integrator relative_tolerance="1e-8" absolute_tolerance="1e-8" max_step="0.01"/>
   <output rate="100"/>

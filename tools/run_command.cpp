@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "common/error.h"
-#include "io/opensim_names.h"
+#include "io/output_format.h"
 #include "io/scenario_xml.h"
 #include "io/trajectory.h"
 #include "sim/simulation.h"
@@ -43,24 +43,20 @@ void drawProgress(double t, double t0, double t_end, double wall) {
   std::fflush(stderr);
 }
 
-bool endsWith(const std::string& s, const char* suffix) {
-  const std::string x(suffix);
-  return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
-}
-
-// The output format: --format, else the output file's extension (.sto or .csv), else the
-// scenario's. A file whose extension names the other format is refused.
+// The output format: --format, else the output file's extension (io/output_format.h), else
+// the scenario's. A file whose extension names another format is refused.
 void chooseFormat(const RunOptions& options, Scenario& scenario) {
   const std::string& file = scenario.output.file;
-  const char* by_extension = endsWith(file, ".sto") ? "sto" : endsWith(file, ".csv") ? "csv" : nullptr;
+  const OutputFormat* by_extension = outputFormatForFile(file);
   if (!options.format.empty())
     scenario.output.format = options.format;
   else if (by_extension && !options.output.empty())
-    scenario.output.format = by_extension;
-  if (by_extension && scenario.output.format != by_extension)
-    throw InputError("output file \"" + file + "\" has the extension of " + by_extension + " but the format is " +
-                     scenario.output.format + " (give --format " + by_extension + ", or a ." + scenario.output.format +
-                     " file)");
+    scenario.output.format = by_extension->word;
+  if (by_extension && scenario.output.format != by_extension->word)
+    throw InputError("output file \"" + file + "\" has the extension of " + by_extension->word + " but the format is " +
+                     scenario.output.format + " (give --format " + by_extension->word + ", or a file ending " +
+                     (findOutputFormat(scenario.output.format) ? findOutputFormat(scenario.output.format)->extension
+                                                               : std::string("in its format's extension")) + ")");
 }
 
 int runScenario(const RunOptions& options) {
@@ -68,9 +64,12 @@ int runScenario(const RunOptions& options) {
   if (options.output_given) refuseOutputOntoInputs(options.output, {}, "-o");
   if (!options.output.empty()) scenario.output.file = options.output;
   chooseFormat(options, scenario);
+  const OutputFormat* format = findOutputFormat(scenario.output.format);
+  if (!format)
+    throw InputError("output format \"" + scenario.output.format + "\" is not one of " + outputFormatList());
   const std::vector<std::string> inputs = scenarioInputs(options.scenario_path, scenario);
-  refuseOutputOntoInputs(scenario.output.file, inputs, "output");
-  if (scenario.output.format == "sto") refuseOutputOntoInputs(openSimOutputsPath(scenario.output.file), inputs, "outputs file");
+  const std::vector<std::string> files = outputFilesOf(*format, scenario.output.file);
+  for (size_t i = 0; i < files.size(); ++i) refuseOutputOntoInputs(files[i], inputs, i == 0 ? "output" : "output's companion file");
   const Model model = loadScenarioModel(scenario, options.ignore_wrapping);
   Simulation simulation(model, scenario);
 
@@ -93,20 +92,15 @@ int runScenario(const RunOptions& options) {
                    wall > 0 ? (t - scenario.start_time) / wall : 0.0);
     };
   }
-  // .sto is for OpenSim: a states file and an outputs file with its names (docs/cli.md);
-  // CSV keeps ours. The writers are made before the run (an unwritable directory fails
-  // now, not after it) and get each row as it is computed.
-  const bool sto = scenario.output.format == "sto";
-  const std::string outputs_file = sto ? openSimOutputsPath(scenario.output.file) : std::string();
-  std::unique_ptr<TrajectorySink> writer;
-  if (sto)
-    writer = std::make_unique<OpenSimStoWriter>(model, scenario.output.file, outputs_file, scenario.name);
-  else
-    writer = makeTrajectoryWriter(scenario.output.file, scenario.output.format, scenario.name);
+  // the format's sink (io/output_format.h; .sto for OpenSim: a states file and an outputs
+  // file with its names, docs/cli.md), made before the run (an unwritable directory fails
+  // now, not after it); it gets each row as it is computed
+  const std::unique_ptr<TrajectorySink> writer =
+      format->make_sink(OutputTarget{scenario.output.file, scenario.name, &model});
   const RunOutcome outcome = simulation.run(*writer, progress);
   if (terminal) std::fprintf(stderr, "\n");
-  const std::string written = sto ? scenario.output.file + " (states) and " + outputs_file + " (outputs)"
-                                  : scenario.output.file;
+  std::string written = files[0];
+  for (size_t i = 1; i < files.size(); ++i) written += (i + 1 == files.size() ? " and " : ", ") + files[i];
   if (!outcome.complete) {
     std::fprintf(stderr, "myospace: simulation failed: %s\nmyospace: the rows up to the failure are in %s (marked incomplete)\n",
                  outcome.failure.c_str(), written.c_str());
@@ -130,11 +124,12 @@ void registerRunCommand(CLI::App& app, std::function<int()>& action) {
                   "Output file (default: the scenario's <output file>, else <scenario>.csv); never one of "
                   "the run's inputs")
       ->each([options](const std::string&) { options->output_given = true; });
+  std::string formats;
+  for (const std::string& word : outputFormatWords())
+    formats += (formats.empty() ? "" : "; ") + word + " (" + findOutputFormat(word)->description + ")";
   cmd->add_option("--format", options->format,
-                  "Output format: csv or sto (OpenSim storage with OpenSim 4 column names: the "
-                  "states in the -o file, the other columns in <name>_outputs.sto beside it); "
-                  "default: from the -o file's extension, else the scenario's (csv)")
-      ->check(CLI::IsMember({"csv", "sto"}));
+                  "Output format: " + formats + "; default: from the -o file's extension, else the scenario's (csv)")
+      ->check(CLI::IsMember(outputFormatWords()));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary line");
   cmd->add_option("--progress-interval", options->progress_interval,
                   "When stderr is not a terminal: seconds of wall time between progress lines (default 5)")

@@ -1,1 +1,1 @@
-myospace_module(control SOURCES activation_solver.cpp excitation_synthesis.cpp task.cpp operational_space.cpp task_servo.cpp posture.cpp muscle_actuation.cpp controller.cpp DEPS myospace_skeleton)
+myospace_module(control SOURCES activation_solver.cpp excitation_synthesis.cpp task.cpp task_kinds.cpp operational_space.cpp task_servo.cpp posture.cpp muscle_actuation.cpp controller.cpp DEPS myospace_skeleton)

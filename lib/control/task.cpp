@@ -55,6 +55,23 @@ void Task::calcError(const VectorX& x, const VectorX& x_desired, Eigen::Ref<Vect
 
 VectorX Task::compose(const VectorX& x, const VectorX& delta) const { return x + delta; }
 
+std::vector<std::string> Task::getCoordinateNames() const {
+  std::vector<std::string> names;
+  for (int i = 1; i <= getDimension(); ++i) names.push_back(std::to_string(i));
+  return names;
+}
+
+namespace {
+std::vector<std::string> axisNames(const std::vector<int>& axes) {
+  std::vector<std::string> names;
+  for (int axis : axes) names.push_back(axis == 0 ? "x" : axis == 1 ? "y" : "z");
+  return names;
+}
+}  // namespace
+
+std::vector<std::string> StationTask::getCoordinateNames() const { return axisNames(m_axes); }
+std::vector<std::string> CenterOfMassTask::getCoordinateNames() const { return axisNames(m_axes); }
+
 Eigen::Matrix3d rotationFromVector(const Vec3& v) {
   const double angle = v.norm();
   if (angle == 0) return Eigen::Matrix3d::Identity();

@@ -56,6 +56,9 @@ class Task {
   /// x (+) delta: the point reached from x along delta (x + delta for vector tasks); the
   /// inverse of calcError: calcError(compose(x_d, e), x_d) = e.
   virtual VectorX compose(const VectorX& x, const VectorX& delta) const;
+  /// A short name per task coordinate, for output columns (<task>.actual_<name>): "x", "y",
+  /// "z" for ground axes; the default is "1" .. "m".
+  virtual std::vector<std::string> getCoordinateNames() const;
 
  protected:
   explicit Task(std::string name) : m_name(std::move(name)) {}
@@ -80,6 +83,7 @@ class StationTask : public Task {
                                                   std::vector<int> axes = {0, 1, 2});
   int getDimension() const override { return static_cast<int>(m_axes.size()); }
   void calcKinematics(const Skeleton& skeleton, TaskKinematics& kin) const override;
+  std::vector<std::string> getCoordinateNames() const override;
 
  private:
   int m_body;
@@ -98,6 +102,7 @@ class OrientationTask : public Task {
   void calcError(const VectorX& x, const VectorX& x_desired, Eigen::Ref<VectorX> e) const override;
   /// log(exp(delta) R(x)).
   VectorX compose(const VectorX& x, const VectorX& delta) const override;
+  std::vector<std::string> getCoordinateNames() const override { return {"rx", "ry", "rz"}; }
 
  private:
   int m_body;
@@ -110,6 +115,7 @@ class CenterOfMassTask : public Task {
   CenterOfMassTask(std::string name, std::vector<int> axes = {0, 1, 2});
   int getDimension() const override { return static_cast<int>(m_axes.size()); }
   void calcKinematics(const Skeleton& skeleton, TaskKinematics& kin) const override;
+  std::vector<std::string> getCoordinateNames() const override;
 
  private:
   std::vector<int> m_axes;
@@ -123,6 +129,7 @@ class CoordinateTask : public Task {
   CoordinateTask(std::string name, const Skeleton& skeleton, int coordinate);
   int getDimension() const override { return 1; }
   void calcKinematics(const Skeleton& skeleton, TaskKinematics& kin) const override;
+  std::vector<std::string> getCoordinateNames() const override { return {"value"}; }
 
  private:
   int m_coordinate;

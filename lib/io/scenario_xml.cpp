@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "io/output_format.h"
 #include "io/table.h"
 #include "io/xml_reader.h"
 
@@ -153,94 +154,38 @@ void readForces(const xml::Element& e, Scenario& scenario) {
   }
 }
 
-std::vector<int> readAxes(const xml::Element& e) {
-  const std::string text = e.string("axes", "x y z");
-  std::vector<int> axes;
-  std::string word;
-  for (size_t i = 0; i <= text.size(); ++i) {
-    if (i < text.size() && text[i] != ' ') {
-      word += text[i];
-      continue;
-    }
-    if (word.empty()) continue;
-    const int axis = word == "x" ? 0 : word == "y" ? 1 : word == "z" ? 2 : -1;
-    if (axis < 0) e.fail("axes = \"" + text + "\": \"" + word + "\" is not an axis; allowed: x, y, z");
-    for (int a : axes)
-      if (a == axis) e.fail("axes = \"" + text + "\": axis " + word + " given twice");
-    axes.push_back(axis);
-    word.clear();
-  }
-  if (axes.empty()) e.fail("axes is empty; give 1 to 3 of x, y, z");
-  return axes;
-}
-
-std::vector<double> readGain(const xml::Element& e, const char* attribute, double default_value, size_t dimension) {
+// one number, or one per task coordinate (the controller checks the count against the task)
+std::vector<double> readGain(const xml::Element& e, const char* attribute, double default_value) {
   if (!e.has(attribute)) return {default_value};
   std::vector<double> gain = e.requireNumbers(attribute);
-  if (gain.size() != 1 && gain.size() != dimension)
-    e.fail(std::string(attribute) + " has " + std::to_string(gain.size()) + " numbers; give 1 or " +
-           std::to_string(dimension) + " (one per task coordinate)");
   for (double g : gain)
     if (g < 0) e.fail(std::string(attribute) + " = " + detail::formatNumber(g) + "; gains must be >= 0");
   return gain;
 }
 
+// A task: name, kind, priority, gains and targets here; the kind's own attributes are kept
+// as written for the kind to read (control/task_kinds.h), when the simulation is built.
 void readTask(const xml::Element& e, ControllerSpec& controller) {
-  e.allowAttributes({"name", "kind", "station", "body", "point", "axes", "coordinate", "priority", "kx", "kv"});
   TaskSpec t;
   t.source = e.where();
   t.name = e.requireString("name");
   for (const TaskSpec& other : controller.tasks)
     if (other.name == t.name) e.fail("name = \"" + t.name + "\": another task has this name");
-  t.kind = e.requireWord<TaskSpec::Kind>("kind", "a task kind",
-                                         {{"station", TaskSpec::Kind::Station},
-                                          {"orientation", TaskSpec::Kind::Orientation},
-                                          {"center_of_mass", TaskSpec::Kind::CenterOfMass},
-                                          {"coordinate", TaskSpec::Kind::Coordinate}});
-  size_t dimension = 3;
-  switch (t.kind) {
-    case TaskSpec::Kind::Station:
-      t.station = e.string("station", "");
-      t.body = e.string("body", "");
-      if (t.station.empty() == t.body.empty()) e.fail("a station task names exactly one of station or body");
-      if (!t.station.empty() && e.has("point")) e.fail("point goes with body, not station");
-      t.point = e.vec3("point", Vec3::Zero());
-      t.axes = readAxes(e);
-      dimension = t.axes.size();
-      break;
-    case TaskSpec::Kind::Orientation:
-      t.body = e.requireString("body");
-      t.axes = {0, 1, 2};
-      break;
-    case TaskSpec::Kind::CenterOfMass:
-      t.axes = readAxes(e);
-      dimension = t.axes.size();
-      break;
-    case TaskSpec::Kind::Coordinate:
-      t.coordinate = e.requireString("coordinate");
-      dimension = 1;
-      break;
-  }
-  for (const char* attribute : {"station", "body", "point", "axes", "coordinate"}) {
-    const bool allowed = (t.kind == TaskSpec::Kind::Station && std::string(attribute) != "coordinate") ||
-                         (t.kind == TaskSpec::Kind::Orientation && std::string(attribute) == "body") ||
-                         (t.kind == TaskSpec::Kind::CenterOfMass && std::string(attribute) == "axes") ||
-                         (t.kind == TaskSpec::Kind::Coordinate && std::string(attribute) == "coordinate");
-    if (e.has(attribute) && !allowed)
-      e.fail(std::string(attribute) + " does not apply to a task of kind " + e.requireString("kind"));
-  }
+  t.kind = e.requireString("kind");
+  for (const auto& [name, value] : e.attributes())
+    if (name != "name" && name != "kind" && name != "priority" && name != "kx" && name != "kv") t.attributes[name] = value;
   const double priority = e.number("priority", 0);
   if (priority < 0 || priority != std::floor(priority))
     e.fail("priority = " + detail::formatNumber(priority) + "; must be a whole number >= 0 (0 is the highest)");
   t.priority = static_cast<int>(priority);
-  t.kx = readGain(e, "kx", 100.0, dimension);
-  t.kv = readGain(e, "kv", 20.0, dimension);
+  t.kx = readGain(e, "kx", 100.0);
+  t.kv = readGain(e, "kv", 20.0);
   double previous_end = -1e300;
   for (const xml::Element& g : e.children({"target"})) {
     g.allowAttributes({"value", "start", "duration"});
     TaskSpec::Goal goal;
     goal.source = g.where();
-    goal.value = g.requireNumbers("value", static_cast<int>(dimension));
+    goal.value = g.requireNumbers("value");  // as many as the task has coordinates (checked with the task)
     goal.start = g.number("start", std::max(previous_end, 0.0));
     goal.duration = g.number("duration", 0.0);
     if (goal.duration < 0) g.fail("duration = " + detail::formatNumber(goal.duration) + "; must be >= 0");
@@ -381,8 +326,8 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
       OutputSettings& o = scenario.output;
       if (child.has("file")) o.file = resolvePath(base, child.requireString("file"));
       o.format = child.string("format", o.format);
-      if (o.format != "csv" && o.format != "sto")
-        child.fail("format = \"" + o.format + "\" is not an output format; allowed: csv, sto");
+      if (!findOutputFormat(o.format))
+        child.fail("format = \"" + o.format + "\" is not an output format; allowed: " + outputFormatList());
       o.rate = requirePositive(child, "rate", child.number("rate", o.rate));
       o.coordinates = child.boolean("coordinates", o.coordinates);
       o.muscles = child.boolean("muscles", o.muscles);

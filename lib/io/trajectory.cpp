@@ -5,6 +5,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "io/output_format.h"
 
 namespace myospace {
 
@@ -167,10 +168,10 @@ void writeTrajectorySto(const Trajectory& t, const std::string& path, const std:
 }
 
 std::unique_ptr<TrajectorySink> makeTrajectoryWriter(const std::string& path, const std::string& format,
-                                                     const std::string& name) {
-  if (format == "csv") return std::make_unique<CsvTrajectoryWriter>(path);
-  if (format == "sto") return std::make_unique<StoTrajectoryWriter>(path, name);
-  throw InputError("unknown output format \"" + format + "\"; allowed: csv, sto");
+                                                     const std::string& name, const Model* model) {
+  const OutputFormat* f = findOutputFormat(format);
+  if (!f) throw InputError("unknown output format \"" + format + "\"; allowed: " + outputFormatList());
+  return f->make_sink(OutputTarget{path, name, model});
 }
 
 void writeTrajectory(const Trajectory& t, const std::string& path, const std::string& format,

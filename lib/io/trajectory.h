@@ -11,6 +11,9 @@
 
 namespace myospace {
 
+class Model;
+
+
 struct Trajectory {
   std::vector<std::string> columns;  ///< not including "time"
   std::vector<double> times;         ///< s
@@ -103,11 +106,13 @@ void writeTrajectoryCsv(const Trajectory& trajectory, const std::string& path);
 /// the file; empty keeps them.
 void writeTrajectorySto(const Trajectory& trajectory, const std::string& path, const std::string& name,
                         const std::vector<std::string>& labels = {});
-/// By format word: "csv" or "sto".
+/// By format word (io/output_format.h: csv, sto, or a registered one), with our column names.
 void writeTrajectory(const Trajectory& trajectory, const std::string& path, const std::string& format,
                      const std::string& name);
-/// The file sink for a format word ("csv" or "sto"). @throws InputError for another word.
+/// The file sink of a format word (io/output_format.h) for `path`; `model`, when given, is
+/// the model simulated (sto then writes OpenSim's names and files). @throws InputError for
+/// a word that no format has, or a file that cannot be created.
 std::unique_ptr<TrajectorySink> makeTrajectoryWriter(const std::string& path, const std::string& format,
-                                                     const std::string& name);
+                                                     const std::string& name, const Model* model = nullptr);
 
 }  // namespace myospace

@@ -60,6 +60,12 @@ std::string Element::label() const {
 
 void Element::fail(const std::string& message) const { throw InputError(where(), label(), message); }
 
+std::vector<std::pair<std::string, std::string>> Element::attributes() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const tinyxml2::XMLAttribute* a = m_element->FirstAttribute(); a; a = a->Next()) out.emplace_back(a->Name(), a->Value());
+  return out;
+}
+
 void Element::allowAttributes(std::initializer_list<const char*> allowed) const {
   allowAttributes(std::vector<std::string>(allowed.begin(), allowed.end()));
 }

@@ -37,6 +37,8 @@ class Element {
   void allowAttributes(std::initializer_list<const char*> allowed) const;
   void allowAttributes(const std::vector<std::string>& allowed) const;
   bool has(const char* attribute) const { return m_element->Attribute(attribute) != nullptr; }
+  /// Every attribute, name and value, in document order.
+  std::vector<std::pair<std::string, std::string>> attributes() const;
 
   std::string requireString(const char* attribute) const;
   std::string string(const char* attribute, const std::string& default_value) const;

@@ -87,14 +87,11 @@ struct OutputSettings {
   bool actuators = true;        ///< <actuator>.control (not for path springs), <actuator>.force
 };
 
-/// One task of the operational-space controller (paper Sect. 4-5).
+/// One task of the operational-space controller (paper Sect. 4-5). Its kind (a word:
+/// station, orientation, center_of_mass, coordinate, or one registered through
+/// control/task_kinds.h) reads its own attributes, kept here as written; the controller
+/// checks them against the kind and the model when the simulation is built.
 struct TaskSpec {
-  enum class Kind {
-    Station,       ///< a station's position (1-3 ground axes), m
-    Orientation,   ///< a body's orientation (rotation vector in ground), rad
-    CenterOfMass,  ///< the whole-body centre of mass (1-3 ground axes), m: balance
-    Coordinate,    ///< one coordinate's value, rad or m
-  };
   /// One goal: reach `value` (task coordinates) by a minimum-jerk move that starts at
   /// `start` (s) from wherever the previous goal left off and lasts `duration` (s; 0 = a
   /// step change of the target at `start`).
@@ -104,12 +101,9 @@ struct TaskSpec {
     SourceLocation source;
   };
   std::string name;
-  Kind kind = Kind::Station;
-  std::string station;           ///< Station
-  std::string body;              ///< Orientation (or Station with `point`)
-  Vec3 point = Vec3::Zero();     ///< m, in `body`, when no station is named
-  std::vector<int> axes{0, 1, 2};  ///< Station/CenterOfMass: ground axes 0=x 1=y 2=z
-  std::string coordinate;        ///< Coordinate
+  std::string kind = "station";
+  /// The kind's own attributes (e.g. station, body, point, axes, coordinate), as written.
+  std::map<std::string, std::string> attributes;
   int priority = 0;              ///< 0 is the highest; equal priorities are stacked (Eq 20-27)
   /// K_x (1/s^2) and K_v (1/s) of Eq 30: one number (scalar gain) or one per task coordinate.
   std::vector<double> kx{100.0}, kv{20.0};

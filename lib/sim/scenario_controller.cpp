@@ -8,6 +8,7 @@
 #include "control/muscle_actuation.h"
 #include "control/posture.h"
 #include "control/task.h"
+#include "control/task_kinds.h"
 #include "control/task_servo.h"
 
 namespace myospace {
@@ -104,7 +105,6 @@ ServoGains makeGains(const TaskSpec& t, int dimension) {
   return gains;
 }
 
-const char* axisName(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
 
 // The muscles as the controller realises torques with them: an incremental model
 // around the plant's actual muscle torque,
@@ -206,42 +206,23 @@ struct ScenarioController::Impl {
     plant.skeleton().setState(q, u);
   }
 
-  std::shared_ptr<const Task> makeTask(const TaskSpec& t) {
-    const Model& model = plant.model();
-    Skeleton& skeleton = plant.skeleton();
-    switch (t.kind) {
-      case TaskSpec::Kind::Station: {
-        int body = -1;
-        Vec3 point = t.point;
-        if (!t.station.empty()) {
-          const int s = model.findStationIndex(t.station);
-          if (s < 0) throw InputError(t.source, taskElement(t), "station = \"" + t.station + "\" is not a station of the model");
-          body = model.findBodyIndex(model.stations()[s].body);
-          point = model.stations()[s].location;
-        } else {
-          body = model.findBodyIndex(t.body);
-          if (body < 0) throw InputError(t.source, taskElement(t), "body = \"" + t.body + "\" is not a body of the model");
-        }
-        return std::make_shared<StationTask>(t.name, skeleton, body, point, t.axes);
-      }
-      case TaskSpec::Kind::Orientation: {
-        const int body = model.findBodyIndex(t.body);
-        if (body <= 0)
-          throw InputError(t.source, taskElement(t), "body = \"" + t.body + "\" is not a moving body of the model");
-        return std::make_shared<OrientationTask>(t.name, skeleton, body);
-      }
-      case TaskSpec::Kind::CenterOfMass:
-        return std::make_shared<CenterOfMassTask>(t.name, t.axes);
-      case TaskSpec::Kind::Coordinate: {
-        const int c = model.findCoordinateIndex(t.coordinate);
-        if (c < 0)
-          throw InputError(t.source, taskElement(t), "coordinate = \"" + t.coordinate + "\" is not a coordinate of the model");
-        return std::make_shared<CoordinateTask>(t.name, skeleton, c);
-      }
-    }
-    return nullptr;
-  }
 };
+
+std::shared_ptr<const Task> buildTask(const TaskSpec& t, const Skeleton& skeleton) {
+  // the task's kind builds it from its attributes (control/task_kinds.h)
+  const std::shared_ptr<const Task> task = makeTask(t.kind, TaskAttributes(t.name, t.attributes, t.source), skeleton);
+  const int m = task->getDimension();
+  for (const auto* gain : {&t.kx, &t.kv})
+    if (gain->size() != 1 && static_cast<int>(gain->size()) != m)
+      throw InputError(t.source, taskElement(t),
+                       std::string(gain == &t.kx ? "kx" : "kv") + " has " + std::to_string(gain->size()) +
+                           " numbers; give 1 or " + std::to_string(m) + " (one per task coordinate)");
+  for (const TaskSpec::Goal& g : t.goals)
+    if (static_cast<int>(g.value.size()) != m)
+      throw InputError(g.source, "<target>", "value has " + std::to_string(g.value.size()) +
+                                                 " numbers; the task has " + std::to_string(m) + " coordinates");
+  return task;
+}
 
 ScenarioController::ScenarioController(const ControllerSpec& spec, MusculoskeletalPlant& plant, double start_time,
                                        const VectorX& y0)
@@ -286,12 +267,8 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
                                                    im.reserves.get());
 
   for (const TaskSpec& t : spec.tasks) {
-    const std::shared_ptr<const Task> task = im.makeTask(t);
+    const std::shared_ptr<const Task> task = buildTask(t, skeleton);
     const int m = task->getDimension();
-    for (const TaskSpec::Goal& g : t.goals)
-      if (static_cast<int>(g.value.size()) != m)
-        throw InputError(g.source, "<target>", "value has " + std::to_string(g.value.size()) +
-                                                   " numbers; the task has " + std::to_string(m) + " coordinates");
     TaskKinematics kin;
     kin.resize(m, plant.layout().nu);
     task->calcKinematics(skeleton, kin);
@@ -301,13 +278,7 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
     im.trajectories.push_back(trajectory);
     im.kinematics.push_back(kin);
     // columns: coordinates, targets, error
-    std::vector<std::string> names;
-    if (t.kind == TaskSpec::Kind::Orientation)
-      names = {"rx", "ry", "rz"};
-    else if (t.kind == TaskSpec::Kind::Coordinate)
-      names = {"value"};
-    else
-      for (int axis : t.axes) names.push_back(axisName(axis));
+    const std::vector<std::string> names = task->getCoordinateNames();
     // the task's own values are T.actual_<n> (T.<n> could be a station's column)
     for (const std::string& n : names) m_columns.push_back(t.name + ".actual_" + n);
     for (const std::string& n : names) m_columns.push_back(t.name + ".target_" + n);

@@ -23,6 +23,12 @@
 
 namespace myospace {
 
+class Task;
+
+/// The Task of a scenario task: built by its kind (control/task_kinds.h) on `skeleton`, its
+/// gains and targets checked against its dimension. @throws InputError at the task element.
+std::shared_ptr<const Task> buildTask(const TaskSpec& task, const Skeleton& skeleton);
+
 class ScenarioController {
  public:
   /// @param y0 the initial plant state (tasks without targets hold their initial value).

@@ -181,6 +181,9 @@ struct Simulation::Impl {
 
   Impl(const Model& m, const Scenario& s) : model(m), scenario(s), plant(model, prescriptionsOf(model, scenario)) {
     checkScenarioAgainstModel(model, scenario);
+    // each task's kind, attributes and names, gains and targets, before anything runs
+    if (scenario.controller.enabled)
+      for (const TaskSpec& t : scenario.controller.tasks) buildTask(t, plant.skeleton());
     if (scenario.controller.enabled && scenario.controller.actuation == ControllerSpec::Actuation::Muscles &&
         !scenario.excitations.empty())
       throw InputError(scenario.controller.source, "<controller>",

@@ -56,8 +56,12 @@ ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::
   const double step = a.number("step", 0.05) * kDegree;
   if (!(end_time > base.start_time) || !(step > 0)) a.fail("need end_time > the scenario's start and step > 0");
   const std::string effort_x = a.has("effort_x") ? a.requireWord("effort_x", {"deviation", "angle"}) : "deviation";
-  if (!base.controller.enabled || base.controller.tasks.size() != 1 || base.controller.tasks[0].station.empty() ||
-      base.controller.tasks[0].axes != std::vector<int>{0, 1} || base.controller.tasks[0].goals.empty())
+  auto attribute = [&](const char* name) {
+    const auto& a = base.controller.tasks[0].attributes;
+    return a.count(name) ? a.at(name) : std::string();
+  };
+  if (!base.controller.enabled || base.controller.tasks.size() != 1 || base.controller.tasks[0].kind != "station" ||
+      attribute("station").empty() || attribute("axes") != "x y" || base.controller.tasks[0].goals.empty())
     a.fail("scenario: needs a controller with one station task on axes x y with a target");
   const TaskSpec& task = base.controller.tasks[0];
   const std::vector<double>& target = task.goals.back().value;
@@ -93,7 +97,7 @@ ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::
     StiffTendonActuation muscles(skeleton);
     const PosturePotential effort = makeMuscleEffortPotential(skeleton, muscles, MuscleEffortMeasure::MuscleEffort);
     SelfMotionSpec spec;
-    const int station = model.findStationIndex(task.station);
+    const int station = model.findStationIndex(task.attributes.at("station"));
     spec.body = model.findBodyIndex(model.stations()[station].body);
     spec.point = model.stations()[station].location;
     spec.target_x = target[0];

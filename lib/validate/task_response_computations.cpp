@@ -80,8 +80,11 @@ ComputationResult computeTaskErrorResponse(const ValidationCase& c, const std::s
   s.controller.rate = 0;                                         // continuous, inside the right-hand side
   TaskSpec task;
   task.name = station;
-  task.station = station;
-  task.axes = axes;
+  task.kind = "station";
+  task.attributes["station"] = station;
+  std::string axes_text;
+  for (int axis : axes) axes_text += std::string(axes_text.empty() ? "" : " ") + "xyz"[axis];
+  task.attributes["axes"] = axes_text;
   task.kx = {kx};
   task.kv = {kv};
   TaskSpec::Goal goal;

@@ -5,3 +5,5 @@ myospace_test(test_feedforward_limits SOURCES feedforward_limits_test.cpp DEPS m
 # 200 random runs (fixed seed) on the planar arm and gait10dof18musc: no crash, no
 # non-finite output, every failure named.
 myospace_test(test_stress SOURCES stress_test.cpp DEPS myospace_sim myospace_convert)
+# The extension seams: an output format and a task kind added in test code only.
+myospace_test(test_extension_seams SOURCES extension_seams_test.cpp DEPS myospace_sim myospace_io)

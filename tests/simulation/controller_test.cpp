@@ -41,8 +41,8 @@ TEST_CASE("In ideal-torque mode the task error follows e'' + K_v e' + K_x e = 0 
   s.controller.rate = 0;  // continuous, inside the right-hand side
   TaskSpec hand;
   hand.name = "hand";
-  hand.station = "hand";
-  hand.axes = {0, 1};
+  hand.kind = "station";
+  hand.attributes = {{"station", "hand"}, {"axes", "x y"}};
   hand.kx = {100.0};
   hand.kv = {20.0};
   TaskSpec::Goal goal;

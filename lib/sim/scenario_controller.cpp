@@ -183,6 +183,10 @@ class PlantReserves : public ReserveActuation {
 
 struct ScenarioController::Impl {
   MusculoskeletalPlant& plant;
+  /// The controller's own working state on the plant's skeleton system (Skeleton::newWorkspace):
+  /// everything the controller computes (tasks, opspace terms, the posture potential and its
+  /// gradient by perturbed states) happens here, never in the plant's working state.
+  std::unique_ptr<Skeleton> workspace;
   ControllerSpec spec;
   std::unique_ptr<StiffTendonActuation> actuation;  // posture potentials (the paper's model)
   std::unique_ptr<IncrementalActuation> realisation; // torques to activations
@@ -196,14 +200,14 @@ struct ScenarioController::Impl {
   VectorX q, u, activation, excitation, x_desired, xdot_desired, xddot_desired, error;
   double period = 0;
 
-  Impl(const ControllerSpec& s, MusculoskeletalPlant& p) : plant(p), spec(s) {}
+  Impl(const ControllerSpec& s, MusculoskeletalPlant& p) : plant(p), workspace(p.skeleton().newWorkspace()), spec(s) {}
 
   void setState(double t, const VectorX& y) {
     const PlantLayout& L = plant.layout();
     q = y.segment(L.q_begin(), L.nq);
     u = y.segment(L.u_begin(), L.nu);
-    plant.skeleton().setTime(t);
-    plant.skeleton().setState(q, u);
+    workspace->setTime(t);
+    workspace->setState(q, u);
   }
 
 };
@@ -229,7 +233,7 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
     : m_impl(std::make_unique<Impl>(spec, plant)) {
   Impl& im = *m_impl;
   const Model& model = plant.model();
-  Skeleton& skeleton = plant.skeleton();
+  Skeleton& skeleton = *im.workspace;
   const bool muscles = spec.actuation == ControllerSpec::Actuation::Muscles;
   const bool muscle_potential = spec.posture.potential == PostureSpec::Potential::GravityBounds ||
                                 spec.posture.potential == PostureSpec::Potential::GravityEffort;
@@ -310,8 +314,15 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
   // torque mode checks the control law alone: the muscles produce no force
   if (!muscles) plant.setMuscleForcesEnabled(false);
   if (spec.rate == 0)
-    plant.setTorqueFunction([this](double t, const Skeleton&, VectorX& torque) {
-      torque = m_impl->controller->compute(t).torque;
+    plant.setTorqueFunction([this](double t, const Skeleton& plant_skeleton, VectorX& torque) {
+      // continuous control inside the plant's right-hand side: the controller's workspace
+      // follows the plant's state (read, not written)
+      Impl& im = *m_impl;
+      im.q = plant_skeleton.q();
+      im.u = plant_skeleton.u();
+      im.workspace->setTime(t);
+      im.workspace->setState(im.q, im.u);
+      torque = im.controller->compute(t).torque;
     });
 }
 
@@ -354,7 +365,7 @@ void ScenarioController::appendOutputs(double t, const VectorX& y, std::vector<d
   im.setState(t, y);
   for (size_t k = 0; k < im.tasks.size(); ++k) {
     TaskKinematics& kin = im.kinematics[k];
-    im.tasks[k]->calcKinematics(im.plant.skeleton(), kin);
+    im.tasks[k]->calcKinematics(*im.workspace, kin);
     im.trajectories[k]->evaluate(t, im.x_desired, im.xdot_desired, im.xddot_desired);
     im.error.resize(kin.x.size());
     im.tasks[k]->calcError(kin.x, im.x_desired, im.error);

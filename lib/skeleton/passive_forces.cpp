@@ -207,7 +207,7 @@ SimTK::ContactGeometry contactGeometry(const ContactSurface& s) {
 
 }  // namespace
 
-void Skeleton::Impl::addForceElements() {
+void SkeletonSystem::addForceElements() {
   const ForceElements& f = model.data().forces;
   // the coordinate's mobilizer and its q, u index there (the Model checked it is scalar)
   auto slotOf = [&](const std::string& coordinate, const SourceLocation& where, const std::string& element)

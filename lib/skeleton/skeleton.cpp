@@ -32,13 +32,21 @@ SimTK::Vec3 toSimTK(const Vec3& v) { return SimTK::Vec3(v[0], v[1], v[2]); }
 // ---- construction and state ----
 
 Skeleton::Skeleton(const Model& model, const std::vector<CoordinatePrescription>& prescriptions)
-    : m_impl(std::make_unique<Impl>(model, prescriptions)) {
+    : m_impl(std::make_unique<Impl>(std::make_shared<const SkeletonSystem>(model, prescriptions))) {
   // massless bodies are allowed where A stays positive definite; refuse the model before
   // any integration when it is not (Simbody would return non-finite accelerations)
   if (const std::optional<MassMatrixSingularity> singular = findMassMatrixSingularity())
     throw massMatrixInputError(m_impl->model, *singular);
 }
+Skeleton::Skeleton(std::unique_ptr<Impl> impl) : m_impl(std::move(impl)) {}
 Skeleton::~Skeleton() = default;
+
+std::unique_ptr<Skeleton> Skeleton::newWorkspace() const {
+  std::unique_ptr<Skeleton> copy(new Skeleton(std::make_unique<Impl>(m_impl->shared)));
+  copy->setTime(time());
+  copy->setState(m_impl->q, m_impl->u);
+  return copy;
+}
 
 const Model& Skeleton::model() const { return m_impl->model; }
 int Skeleton::nq() const { return m_impl->num_q; }
@@ -346,7 +354,7 @@ VectorX Skeleton::calcConstraintErrors() const {
   const SimTK::State& state = impl.realize(SimTK::Stage::Position);
   VectorX errors(impl.num_constraint_equations);
   int row = 0;
-  for (const SimTK::Constraint& constraint : impl.constraints) {
+  for (const SimTK::Constraint& constraint : impl.shared->constraints) {
     const SimTK::Vector perr = constraint.getPositionErrorsAsVector(state);
     for (int i = 0; i < perr.size(); ++i) errors[row++] = perr[i];
   }

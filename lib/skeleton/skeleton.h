@@ -117,6 +117,12 @@ class Skeleton {
   ///   the first) and coordinates; see findMassMatrixSingularity().
   explicit Skeleton(const Model& model, const std::vector<CoordinatePrescription>& prescriptions = {});
   ~Skeleton();
+  /// Another skeleton on this one's Simbody system (built once, shared, never changed) with
+  /// a working state of its own, set to this one's time, q and u: for a component that
+  /// computes at states of its own (the controller, its gradients) without writing anyone
+  /// else's working state, or for one thread each (Simbody's System and State, Pinocchio's
+  /// Model and Data). Cheap: no system is built.
+  std::unique_ptr<Skeleton> newWorkspace() const;
   Skeleton(const Skeleton&) = delete;
   Skeleton& operator=(const Skeleton&) = delete;
 
@@ -219,6 +225,7 @@ class Skeleton {
  private:
   friend class SkeletonSimbodyAccess;  // skeleton_simbody.h: Simbody access for sim/, tests
   struct Impl;
+  explicit Skeleton(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> m_impl;
 };
 

@@ -154,7 +154,7 @@ SimTK::MobilizedBodyIndex addScapulothoracicMobilizer(SimTK::SimbodyMatterSubsys
 
 }  // namespace
 
-Skeleton::Impl::Impl(const Model& model_in, const std::vector<CoordinatePrescription>& prescriptions)
+SkeletonSystem::SkeletonSystem(const Model& model_in, const std::vector<CoordinatePrescription>& prescriptions)
     : model(model_in), matter(system), forces(system), applied_forces(forces, matter) {
   const ModelData& data = model.data();
   SimTK::Force::Gravity(forces, matter, toSimTK(data.gravity));
@@ -166,11 +166,10 @@ Skeleton::Impl::Impl(const Model& model_in, const std::vector<CoordinatePrescrip
   realizeAndIndex();
   computeDefaults();
   carryRefusedInertias();
-  setUpMassAndScratch();
-  setWorkingStateToDefaults();
+  setUpMass();
 }
 
-SimTK::MobilizedBodyIndex Skeleton::Impl::addMobilizer(const Joint& joint,
+SimTK::MobilizedBodyIndex SkeletonSystem::addMobilizer(const Joint& joint,
                                                        SimTK::MobilizedBodyIndex parent,
                                                        const Body& body) {
   SimTK::MobilizedBody& parent_mobod = matter.updMobilizedBody(parent);
@@ -236,7 +235,7 @@ SimTK::MobilizedBodyIndex Skeleton::Impl::addMobilizer(const Joint& joint,
 }
 
 // Bodies and mobilizers, parent before child.
-void Skeleton::Impl::addMobilizers() {
+void SkeletonSystem::addMobilizers() {
   const ModelData& data = model.data();
   body_mobods.assign(data.bodies.size() + 1, SimTK::MobilizedBodyIndex());
   body_mobods[0] = SimTK::GroundIndex;
@@ -265,7 +264,7 @@ void Skeleton::Impl::addMobilizers() {
 }
 
 // Coordinate slots (the q, u indices follow after realizeModel).
-void Skeleton::Impl::addCoordinateSlots() {
+void SkeletonSystem::addCoordinateSlots() {
   const ModelData& data = model.data();
   for (int j = 0; j < static_cast<int>(data.joints.size()); ++j) {
     const Joint& joint = data.joints[j];
@@ -284,7 +283,7 @@ void Skeleton::Impl::addCoordinateSlots() {
 }
 
 // Couplers, welds, points and locks.
-void Skeleton::Impl::addConstraints() {
+void SkeletonSystem::addConstraints() {
   const ModelData& data = model.data();
   auto scalarSlot = [&](const std::string& name, const SourceLocation& where,
                         const std::string& element) -> const CoordinateSlot& {
@@ -388,7 +387,7 @@ class OffsetSinusoid : public SimTK::Function {
 
 }  // namespace
 
-void Skeleton::Impl::addPrescriptions(const std::vector<CoordinatePrescription>& prescriptions) {
+void SkeletonSystem::addPrescriptions(const std::vector<CoordinatePrescription>& prescriptions) {
   for (const CoordinatePrescription& p : prescriptions) {
     MYO_DEMAND(p.coordinate >= 0 && p.coordinate < model.numCoordinates(), "prescription coordinate");
     const Coordinate& coordinate = model.coordinate(p.coordinate);
@@ -414,7 +413,7 @@ void Skeleton::Impl::addPrescriptions(const std::vector<CoordinatePrescription>&
 }
 
 // Topology, the working state, the coordinates' q and u indices.
-void Skeleton::Impl::realizeAndIndex() {
+void SkeletonSystem::realizeAndIndex() {
   const ModelData& data = model.data();
   try {
     system.realizeTopology();
@@ -447,7 +446,7 @@ void Skeleton::Impl::realizeAndIndex() {
 }
 
 // q and u from the coordinates' defaults.
-void Skeleton::Impl::computeDefaults() {
+void SkeletonSystem::computeDefaults() {
   const ModelData& data = model.data();
   default_q.resize(num_q);
   default_u.resize(num_u);
@@ -526,7 +525,7 @@ std::string inertiaText(const Eigen::Matrix3d& I) {
 // the rest goes one body further up. A body rigid to ground does not move: its rest is
 // dropped. Then the system is built again with the new mass properties. Everything that
 // uses the model's masses (centre of mass, total mass) is unchanged.
-void Skeleton::Impl::carryRefusedInertias() {
+void SkeletonSystem::carryRefusedInertias() {
   if (carried_inertias.empty()) return;
   const ModelData& data = model.data();
   SimTK::State pose = system.getDefaultState();
@@ -607,8 +606,8 @@ void Skeleton::Impl::carryRefusedInertias() {
   computeDefaults();
 }
 
-// Mass distribution and scratch sizes.
-void Skeleton::Impl::setUpMassAndScratch() {
+// Mass distribution.
+void SkeletonSystem::setUpMass() {
   const ModelData& data = model.data();
   for (std::size_t b = 0; b < data.bodies.size(); ++b) {
     if (data.bodies[b].mass <= 0) continue;
@@ -617,6 +616,29 @@ void Skeleton::Impl::setUpMassAndScratch() {
     body_masses.push_back(data.bodies[b].mass);
     total_mass += data.bodies[b].mass;
   }
+}
+
+// A working state of the shared system: a copy of its default state, the applied forces
+// zero, the scratch sized, q and u at the defaults.
+Skeleton::Impl::Impl(std::shared_ptr<const SkeletonSystem> system_in)
+    : shared(std::move(system_in)),
+      model(shared->model),
+      system(shared->system),
+      matter(shared->matter),
+      applied_forces(shared->applied_forces),
+      passive_elements(shared->passive_elements),
+      body_mobods(shared->body_mobods),
+      coordinates(shared->coordinates),
+      num_q(shared->num_q),
+      num_u(shared->num_u),
+      num_constraint_equations(shared->num_constraint_equations),
+      default_q(shared->default_q),
+      default_u(shared->default_u),
+      mass_bodies(shared->mass_bodies),
+      mass_centers(shared->mass_centers),
+      body_masses(shared->body_masses),
+      total_mass(shared->total_mass),
+      state(shared->state) {
   const int num_bodies = matter.getNumBodies();
   mobility_scratch.resize(num_u);
   u_scratch.resize(num_u);
@@ -635,10 +657,6 @@ void Skeleton::Impl::setUpMassAndScratch() {
   body_scratch.setToZero();
   applied_forces.setAllMobilityForces(state, mobility_scratch);
   applied_forces.setAllBodyForces(state, body_scratch);
-}
-
-// The working state at the defaults.
-void Skeleton::Impl::setWorkingStateToDefaults() {
   SimTK::Vector& state_q = state.updQ();
   for (int i = 0; i < num_q; ++i) state_q[i] = default_q[i];
   SimTK::Vector& state_u = state.updU();

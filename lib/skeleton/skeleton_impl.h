@@ -26,8 +26,14 @@ struct CoordinateSlot {
   int rotation_axis = -1;          ///< ball/free rotations: 0, 1, 2 = x, y, z of F
 };
 
-struct Skeleton::Impl {
-  Impl(const Model& model, const std::vector<CoordinatePrescription>& prescriptions);
+/// The Simbody system of a Model: built once (skeleton_build.cpp) and never changed
+/// afterwards, so that every Skeleton made from it (Skeleton::newWorkspace()) shares it,
+/// each with a working state of its own (Simbody's System and State; Pinocchio's Model
+/// and Data). Nothing here is written after construction.
+struct SkeletonSystem {
+  SkeletonSystem(const Model& model, const std::vector<CoordinatePrescription>& prescriptions);
+  SkeletonSystem(const SkeletonSystem&) = delete;
+  SkeletonSystem& operator=(const SkeletonSystem&) = delete;
 
   // construction steps (skeleton_build.cpp), in this order
   void addMobilizers();
@@ -40,8 +46,7 @@ struct Skeleton::Impl {
   void realizeAndIndex();
   void computeDefaults();
   void carryRefusedInertias();
-  void setUpMassAndScratch();
-  void setWorkingStateToDefaults();
+  void setUpMass();
 
   Model model;
   SimTK::MultibodySystem system;
@@ -72,6 +77,38 @@ struct Skeleton::Impl {
   std::vector<double> body_masses;
   double total_mass = 0;
 
+  /// The system's default state, realized to Stage::Instance: each workspace starts from a copy.
+  SimTK::State state;
+};
+
+/// A Skeleton: the shared system and this skeleton's own working state and scratch.
+struct Skeleton::Impl {
+  explicit Impl(std::shared_ptr<const SkeletonSystem> system);
+
+  /// The mobilized body of a model body (0 = ground).
+  const SimTK::MobilizedBody& mobilizedBody(int body) const {
+    MYO_DEMAND(body >= 0 && body < static_cast<int>(body_mobods.size()),
+               "body index out of range");
+    return matter.getMobilizedBody(body_mobods[body]);
+  }
+
+  std::shared_ptr<const SkeletonSystem> shared;
+  // the shared system's parts, read-only (the names the queries use)
+  const Model& model;
+  const SimTK::MultibodySystem& system;
+  const SimTK::SimbodyMatterSubsystem& matter;
+  const SimTK::Force::DiscreteForces& applied_forces;
+  const std::vector<SimTK::Force>& passive_elements;
+  const std::vector<SimTK::MobilizedBodyIndex>& body_mobods;
+  const std::vector<CoordinateSlot>& coordinates;
+  const int num_q, num_u, num_constraint_equations;
+  const VectorX& default_q;
+  const VectorX& default_u;
+  const SimTK::Array_<SimTK::MobilizedBodyIndex>& mass_bodies;
+  const SimTK::Array_<SimTK::Vec3>& mass_centers;
+  const std::vector<double>& body_masses;
+  const double total_mass;
+
   // the working state; its q and u mirrored in Eigen for q() and u()
   mutable SimTK::State state;
   VectorX q, u;
@@ -91,13 +128,6 @@ struct Skeleton::Impl {
   const SimTK::State& realize(SimTK::Stage stage) const {
     if (state.getSystemStage() < stage) system.realize(state, stage);
     return state;
-  }
-
-  /// The mobilized body of a model body (0 = ground).
-  const SimTK::MobilizedBody& mobilizedBody(int body) const {
-    MYO_DEMAND(body >= 0 && body < static_cast<int>(body_mobods.size()),
-               "body index out of range");
-    return matter.getMobilizedBody(body_mobods[body]);
   }
 
   /// body_scratch = the point forces as spatial forces at the body origins, in ground.

@@ -934,3 +934,44 @@ TEST_CASE("custom joint bias terms are exact for any assignment of coordinates t
     CHECK((b - b_expected).norm() < kBiasTolerance);
   }
 }
+
+// Skeleton::newWorkspace: one Simbody system, two working states. Independent computation:
+// the closed-form A(q) of the planar chain at each skeleton's own q, and a Skeleton built
+// afresh at the workspace's state.
+TEST_CASE("a workspace shares the skeleton's system but not its working state", "[skeleton][workspace]") {
+  const PlanarChain chain{{0.3, 0.25, 0.2}, {2.0, 1.5, 0.6}, {0.15, 0.12, 0.08}, {0.02, 0.015, 0.004}};
+  const Model model = buildPlanarChain(chain);
+  Skeleton plant(model);
+  const VectorX q_plant = (VectorX(3) << 0.3, -0.5, 0.9).finished();
+  const VectorX u_plant = (VectorX(3) << 0.4, 0.1, -0.2).finished();
+  plant.setState(q_plant, u_plant);
+  VectorX udot_before;
+  plant.calcAccelerations(VectorX::Zero(3), {}, udot_before);
+
+  const std::unique_ptr<Skeleton> controller = plant.newWorkspace();
+  CHECK(controller->q() == q_plant);  // starts at the skeleton's state
+  CHECK(controller->u() == u_plant);
+  // the controller perturbs its own state and applies its own forces
+  const VectorX q_other = (VectorX(3) << -1.1, 1.4, 0.2).finished();
+  controller->setState(q_other, VectorX::Zero(3));
+  VectorX udot_other;
+  controller->calcAccelerations((VectorX(3) << 5.0, -2.0, 1.0).finished(), {}, udot_other);
+  MatrixX A_other, A_plant;
+  controller->calcMassMatrix(A_other);
+  plant.calcMassMatrix(A_plant);
+  CHECK((A_other - closedFormMassMatrix(chain, q_other)).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK((A_plant - closedFormMassMatrix(chain, q_plant)).cwiseAbs().maxCoeff() < 1e-12);
+  // the plant's working state is untouched: its q, u, the applied forces it holds (none),
+  // and so its accelerations, bit for bit
+  CHECK(plant.q() == q_plant);
+  CHECK(SkeletonSimbodyAccess::getState(plant).getQ()[1] == q_plant[1]);
+  VectorX udot_after;
+  plant.calcAccelerations(VectorX::Zero(3), {}, udot_after);
+  CHECK(udot_after == udot_before);
+  // the workspace computes what a skeleton of its own computes
+  Skeleton fresh(model);
+  fresh.setState(q_other, VectorX::Zero(3));
+  VectorX udot_fresh;
+  fresh.calcAccelerations((VectorX(3) << 5.0, -2.0, 1.0).finished(), {}, udot_fresh);
+  CHECK(udot_other == udot_fresh);
+}

@@ -11,7 +11,7 @@ endif()
 
 # Debian's Simbody is built without NDEBUG; code that includes Simbody headers with
 # -DNDEBUG sees a different header layout and crashes in realizeTopology() on large
-# trees (DESIGN.md). So no NDEBUG anywhere: optimise, but keep assertions' layout.
+# trees (docs/architecture.md). So no NDEBUG anywhere: optimise, but keep assertions' layout.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 set(CMAKE_C_FLAGS_RELEASE "-O2")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
@@ -96,6 +96,8 @@ if(MYOSPACE_FUZZ)
   add_subdirectory(fuzz)
   return()  # a fuzzing build is the libraries and the fuzz targets only
 endif()
+# the validation suite (validation/src): above the engine, linked by the CLI and the tests
+add_subdirectory(validation/src/validate)
 add_subdirectory(tools)
 
 option(MYOSPACE_BUILD_BENCH "Build the benchmark programs under bench/" ON)

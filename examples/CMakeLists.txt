@@ -18,7 +18,7 @@ endif()
 
 add_executable(example_embed_simulation embed_simulation.cpp)
 target_compile_definitions(example_embed_simulation PRIVATE MYOSPACE_SOURCE_ROOT="${MYOSPACE_SOURCE_ROOT}")
-# myospace::myospace: every module in link order, with the SUNDIALS link rule (DESIGN.md)
+# myospace::myospace: every module in link order, with the SUNDIALS link rule (docs/architecture.md)
 target_link_libraries(example_embed_simulation PRIVATE myospace::myospace ${example_warnings})
 if(BUILD_TESTING AND NOT CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   add_test(NAME example_embed_simulation COMMAND example_embed_simulation)

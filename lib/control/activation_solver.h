@@ -15,7 +15,7 @@
 /// y* is the reachable torque nearest to t in the least-squares sense (unique, because the
 /// objective is strictly convex in K a) and the shortfall |K a - t| is reported.
 ///
-/// Algorithms (all written here; DESIGN.md: no Debian QP package fits):
+/// Algorithms (all written here; docs/architecture.md: no Debian QP package fits):
 /// - Phase 1 is Stark & Parker's bounded-variable least squares (BVLS), an active-set
 ///   method that keeps the free columns linearly independent. The free columns' QR
 ///   factorisation K_F = Q R is updated by Givens rotations as columns enter and leave.

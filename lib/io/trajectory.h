@@ -1,7 +1,7 @@
 #pragma once
 /// @file trajectory.h
 /// A simulated trajectory in memory (time plus named columns), the sink interface that
-/// receives one row by row, and the file writers: CSV (DESIGN.md: header row, `time` then
+/// receives one row by row, and the file writers: CSV (docs/architecture.md: header row, `time` then
 /// `<element>.<quantity>`, SI units) and OpenSim storage (.sto). Files are written
 /// atomically: complete or absent.
 

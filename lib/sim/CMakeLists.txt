@@ -1,4 +1,4 @@
-# CVODE appears only in this module. Link order matters (DESIGN.md): Simbody 3.7's
+# CVODE appears only in this module. Link order matters (docs/architecture.md): Simbody 3.7's
 # libSimTKmath exports an old copy of SUNDIALS' C API under the same symbol names, so the
 # static SUNDIALS archives come first on every link line that involves myospace_sim
 # (before any SimTK library, which arrives later through myospace_skeleton), and their

@@ -292,7 +292,7 @@ void CvodeIntegrator::Impl::setUpLinearSolver() {
     matrix = SUNDenseMatrix(n, n, context);
     MYO_DEMAND(matrix, "SUNDenseMatrix failed");
     linear_solver = SUNLinSol_Dense(y_vector, matrix, context);
-    MYO_DEMAND(linear_solver, "SUNLinSol_Dense failed (a shared SUNDIALS mixed in? DESIGN.md)");
+    MYO_DEMAND(linear_solver, "SUNLinSol_Dense failed (a shared SUNDIALS mixed in? docs/architecture.md)");
   }
   check(CVodeSetLinearSolver(cvode, linear_solver, matrix), "CVodeSetLinearSolver");
   if (settings.jacobian != JacobianMethod::CvodeDifferenceQuotient)

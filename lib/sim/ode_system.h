@@ -4,7 +4,7 @@
 /// of fixed size, with optional constraint projection, per-component absolute
 /// tolerances, a Jacobian sparsity pattern and an analytic Jacobian.
 ///
-/// The plant (y = [q | u | a | l_M], DESIGN.md) implements OdeSystem; the integrator
+/// The plant (y = [q | u | a | l_M], docs/architecture.md) implements OdeSystem; the integrator
 /// knows nothing of muscles or Simbody. No SUNDIALS type appears here.
 ///
 /// References:

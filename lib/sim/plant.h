@@ -3,7 +3,7 @@
 /// The musculoskeletal plant: the coupled skeleton + muscle ODE of the paper's Fig 3
 /// (feed-forward path), as an OdeSystem for CVODE.
 ///
-/// State y = [q | u | a | l_M] (DESIGN.md): Simbody's generalized coordinates q (nq) and
+/// State y = [q | u | a | l_M] (docs/architecture.md): Simbody's generalized coordinates q (nq) and
 /// speeds u (nu), one activation a per muscle (r), and one fibre length l_M per
 /// elastic-tendon muscle (r_e <= r; stiff-tendon muscles have none). The right-hand side
 ///   q' = N(q) u,

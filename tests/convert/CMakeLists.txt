@@ -1,5 +1,5 @@
 # Converter tests. One myospace_test() per test program; keep this a simple list.
-# myospace_sim first (DESIGN.md link order: static CVODE before anything pulling Simbody).
+# myospace_sim first (docs/architecture.md link order: static CVODE before anything pulling Simbody).
 myospace_test(test_convert_osim SOURCES osim_convert_test.cpp DEPS myospace_sim myospace_convert)
 myospace_test(test_convert_scapulothoracic SOURCES osim_scapulothoracic_test.cpp
               DEPS myospace_sim myospace_convert)

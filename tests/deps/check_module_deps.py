@@ -19,8 +19,9 @@ import sys
 
 DEPS_ENTRY = re.compile(r"^myospace_(\w+)$")
 INCLUDE = re.compile(r'^\s*#\s*include\s*["<]([A-Za-z0-9_]+)/[^">]*[">]')
-# directories above every module: lib/ must never include them
-ABOVE_ALL = ("tools", "python")
+# directories above every module: lib/ must never include them (the CLI, the Python
+# module, and the validation suite, validation/src/validate, which is not part of the engine)
+ABOVE_ALL = ("tools", "python", "validate")
 
 
 def strip_comments(cmake_text):

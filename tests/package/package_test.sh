@@ -27,9 +27,12 @@ for f in include/myospace/common/error.h include/myospace/sim/simulation.h inclu
   [ -f "$prefix/$f" ] || fail "not installed: $f"
 done
 # one header directory per module, none outside them, no sources
-for m in common muscle model io convert skeleton control sim validate; do
+for m in common muscle model io convert skeleton control sim; do
   [ -d "$prefix/include/myospace/$m" ] || fail "no include/myospace/$m/"
 done
+# the validation suite is not part of the engine's package (docs/architecture.md)
+[ ! -e "$prefix/include/myospace/validate" ] && [ ! -e "$prefix/lib/libmyospace_validate.a" ] ||
+  fail "the validation suite was installed"
 [ -z "$(find "$prefix/include" -name '*.cpp')" ] || fail "sources installed"
 # private headers stay private (the module's own .cpp files include them)
 for f in include/myospace/skeleton/skeleton_impl.h include/myospace/convert/osim_reader.h \

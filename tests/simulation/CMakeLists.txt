@@ -1,4 +1,4 @@
-# myospace_sim first: it puts the static SUNDIALS archives ahead of SimTK (DESIGN.md).
+# myospace_sim first: it puts the static SUNDIALS archives ahead of SimTK (docs/architecture.md).
 myospace_test(test_simulation SOURCES simulation_test.cpp controller_test.cpp scenario_inputs_test.cpp actuator_scenario_test.cpp reserve_actuator_test.cpp robustness_test.cpp DEPS myospace_sim myospace_io)
 # The feed-forward example stays within its joint ranges (coordinate limit forces).
 myospace_test(test_feedforward_limits SOURCES feedforward_limits_test.cpp DEPS myospace_sim myospace_io)

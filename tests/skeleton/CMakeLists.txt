@@ -3,7 +3,7 @@ myospace_test(skeleton_test SOURCES skeleton_test.cpp DEPS myospace_skeleton)
 # The scapulothoracic mobilizer: differences, energy, OpenSim's Ellipsoid-Pin-Weld chain.
 myospace_test(test_scapulothoracic SOURCES scapulothoracic_test.cpp DEPS myospace_skeleton)
 
-# CVODE and Simbody in one binary. The link rule of DESIGN.md: Simbody's libSimTKmath
+# CVODE and Simbody in one binary. The link rule of docs/architecture.md: Simbody's libSimTKmath
 # exports an old copy of SUNDIALS' C API under the same names, so the static CVODE comes
 # first and no static library's symbols are re-exported from the executable.
 myospace_test(cvode_simbody_link_test SOURCES cvode_simbody_link_test.cpp
@@ -11,7 +11,7 @@ myospace_test(cvode_simbody_link_test SOURCES cvode_simbody_link_test.cpp
 target_link_options(cvode_simbody_link_test PRIVATE "LINKER:--exclude-libs,ALL")
 
 # Muscle paths, the muscle Jacobian and muscle torques (helpers: path test models, an
-# allocation counter; arm26 from ../shared/ CSVs comes from lib/validate/arm26_model.h, the
+# allocation counter; arm26 from ../shared/ CSVs comes from validation/src/validate/arm26_model.h, the
 # builder the validation suite uses; myospace_validate brings myospace_sim's link order).
 myospace_test(test_muscle_path SOURCES muscle_path_test.cpp path_test_models.cpp
               ../support/allocation_counter.cpp DEPS myospace_validate myospace_skeleton)

@@ -1,6 +1,6 @@
 // CVODE (SUNDIALS 6) and Simbody (with its bundled CPodes, an old copy of SUNDIALS'
 // C API under the same symbol names) work in one binary when linked by the rule of
-// DESIGN.md: SUNDIALS::cvode_static before the SimTK libraries and
+// docs/architecture.md: SUNDIALS::cvode_static before the SimTK libraries and
 // LINKER:--exclude-libs,ALL (see tests/skeleton/CMakeLists.txt). Linked the other way,
 // SUNLinSol_Dense returns NULL or CPodes aborts; these tests then fail or crash.
 

@@ -747,7 +747,7 @@ TEST_CASE("every joint kind builds and maps its coordinates as documented", "[sk
 
 TEST_CASE("a 34-dof tree builds, realizes and gives a finite symmetric positive definite A",
           "[skeleton]") {
-  // the NDEBUG header-layout crash (DESIGN.md) hit realizeTopology() on a 34-DOF tree
+  // the NDEBUG header-layout crash (docs/architecture.md) hit realizeTopology() on a 34-DOF tree
   ModelData data;
   data.name = "tree34";
   using M = MotionType;

@@ -1,4 +1,4 @@
-// Tests of the validation metrics (lib/validate/metric.h) on hand-made series.
+// Tests of the validation metrics (validation/src/validate/metric.h) on hand-made series.
 
 #include "validate/metric.h"
 

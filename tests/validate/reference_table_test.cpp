@@ -1,4 +1,4 @@
-// Tests of the reference file reader (lib/validate/reference_table.h).
+// Tests of the reference file reader (validation/src/validate/reference_table.h).
 
 #include "validate/reference_table.h"
 

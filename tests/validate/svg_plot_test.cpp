@@ -1,4 +1,4 @@
-// Tests of the inline SVG plots (lib/validate/svg_plot.h).
+// Tests of the inline SVG plots (validation/src/validate/svg_plot.h).
 
 #include "validate/svg_plot.h"
 

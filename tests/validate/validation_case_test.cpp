@@ -1,4 +1,4 @@
-// Tests of the case file reader (lib/validate/validation_case.h): strict, with file:line.
+// Tests of the case file reader (validation/src/validate/validation_case.h): strict, with file:line.
 
 #include "validate/validation_case.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file computation_kinds.h
-/// Internal to lib/validate: the function behind each computation kind (computations.h).
+/// Internal to validation/src/validate: the function behind each computation kind (computations.h).
 
 #include <string>
 

@@ -24,7 +24,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// the unit of a trajectory column "<element>.<quantity>" (DESIGN.md output names)
+// the unit of a trajectory column "<element>.<quantity>" (docs/architecture.md output names)
 std::string columnUnit(const Model& model, const std::string& column) {
   const size_t dot = column.rfind('.');
   const std::string element = dot == std::string::npos ? column : column.substr(0, dot);

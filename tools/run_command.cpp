@@ -108,7 +108,7 @@ int runScenario(const RunOptions& options) {
   }
   if (!options.quiet)
     std::fprintf(stderr, "myospace: wrote %s (%zu rows, %zu columns); %s\n", written.c_str(), outcome.rows,
-                 outcome.columns.size() + 1, simulation.statistics().summary().c_str());
+                 outcome.columns.size() + 1, (simulation.statistics().summary() + "; " + simulation.statistics().profile()).c_str());
   return 0;
 }
 

@@ -578,24 +578,36 @@ void CvodeIntegrator::advanceTo(double t_stop, const std::vector<double>& output
     return;
   }
 
+  // One internal step at a time toward t_stop, and the outputs that fall in each step from
+  // CVODE's dense output (CVodeGetDky) without stopping there: the steps CVODE takes depend
+  // on t_stop (a boundary or the end) and the tolerances only, never on the output times
+  // (CV_NORMAL toward each output would let the first output bound CVODE's initial step).
+  // CVODE reads tout only on its first call after a (re)start, to bound its initial step:
+  // the step limit (else the stop time) gives it a scale that does not depend on outputs
   impl.check(CVodeSetStopTime(impl.cvode, t_stop), "CVodeSetStopTime");
-  bool reached_stop = false;
+  const realtype tout = impl.settings.max_step > 0 ? std::min(t_stop, impl.t + impl.settings.max_step) : t_stop;
   realtype t_returned = impl.t;
-  // outputs strictly before the stop time, by dense output
-  for (; it != end && *it < t_stop - roundoff; ++it) {
-    const int flag = CVode(impl.cvode, *it, impl.y_vector, &t_returned, CV_NORMAL);
+  long steps_since_output = 0;
+  for (;;) {
+    const int flag = CVode(impl.cvode, tout, impl.y_vector, &t_returned, CV_ONE_STEP);
     if (flag < 0) impl.fail(flag, t_returned);
     impl.t = t_returned;
-    if (flag == CV_TSTOP_RETURN) {
-      reached_stop = true;
-      break;
+    const bool at_stop = flag == CV_TSTOP_RETURN || t_returned >= t_stop - roundoff;
+    bool emitted = false;
+    for (; it != end && *it < t_stop - roundoff && *it <= t_returned; ++it) {
+      impl.check(CVodeGetDky(impl.cvode, *it, 0, impl.y_vector), "CVodeGetDky");
+      impl.emit(*it, on_output);
+      emitted = true;
     }
-    impl.emit(*it, on_output);
+    if (at_stop) break;
+    steps_since_output = emitted ? 0 : steps_since_output + 1;
+    if (steps_since_output > impl.settings.max_steps) {
+      impl.check(CVodeGetDky(impl.cvode, t_returned, 0, impl.y_vector), "CVodeGetDky");
+      impl.fail(CV_TOO_MUCH_WORK, t_returned);
+    }
   }
-  if (!reached_stop) {
-    const int flag = CVode(impl.cvode, t_stop, impl.y_vector, &t_returned, CV_NORMAL);
-    if (flag < 0) impl.fail(flag, t_returned);
-  }
+  // the state at the stop time itself (the outputs above overwrote y_vector)
+  impl.check(CVodeGetDky(impl.cvode, t_stop, 0, impl.y_vector), "CVodeGetDky");
   impl.t = t_stop;
   impl.deliverOutputs(it, end, t_stop + roundoff, on_output);
 }

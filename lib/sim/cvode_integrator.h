@@ -157,7 +157,9 @@ class CvodeIntegrator {
   /// Integrates from getTime() to exactly t_stop without stepping past it (CVODE stop
   /// time), keeping CVODE's history (no restart). Calls on_output for every time of
   /// output_times (sorted ascending) in (getTime(), t_stop], with y from CVODE's dense
-  /// output (independent of the internal steps).
+  /// output: CVODE takes one step at a time toward t_stop (CV_ONE_STEP) and the outputs
+  /// inside each step are interpolated (CVodeGetDky), so the steps do not depend on the
+  /// output times. settings.max_steps bounds the steps between two outputs.
   /// @pre reinitialize() was called, t_stop >= getTime().
   /// @throws SimulationError on CVODE failure; the state and time stay at the last
   ///   successful step and outputs already delivered stand. Call reinitialize() before

@@ -1,5 +1,7 @@
 #include "sim/plant.h"
 
+#include <chrono>
+
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -203,19 +205,42 @@ void MusculoskeletalPlant::computeExcitations(double t) {
     m_excitation = m_held_excitation;
 }
 
+class MusculoskeletalPlant::StageTimer {
+ public:
+  StageTimer(const MusculoskeletalPlant& plant, double& stage)
+      : m_stage(plant.m_in_jacobian ? nullptr : &stage), m_start(std::chrono::steady_clock::now()) {}
+  ~StageTimer() {
+    if (m_stage) *m_stage += std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+  }
+
+ private:
+  double* m_stage;
+  std::chrono::steady_clock::time_point m_start;
+};
+
 void MusculoskeletalPlant::evaluate(double t, const ConstVectorRef& y) {
   const PlantLayout& L = m_layout;
   // skeleton state and muscle paths: l(q), l_dot, L(q) (Eq 2)
   m_q = y.segment(L.q_begin(), L.nq);
   m_u = y.segment(L.u_begin(), L.nu);
-  m_skeleton->setTime(t);
-  m_skeleton->setState(m_q, m_u);
-  m_paths->update();
+  {
+    const StageTimer timer(*this, m_profile.skeleton);
+    m_skeleton->setTime(t);
+    m_skeleton->setState(m_q, m_u);
+  }
+  {
+    const StageTimer timer(*this, m_profile.paths);
+    m_paths->update();
+  }
   // neural inputs and muscle dynamics (Eq 4-10)
   computeExcitations(t);
   for (int k = 0; k < L.num_elastic; ++k) m_fiber_length[elasticMuscles()[k]] = y[L.lm_begin() + k];
-  m_muscles->calcDynamics(y.segment(L.a_begin(), L.num_muscles), m_excitation, m_paths->getLengths(),
-                          m_paths->getLengtheningSpeeds(), m_fiber_length, m_out);
+  {
+    const StageTimer timer(*this, m_profile.muscles);
+    m_muscles->calcDynamics(y.segment(L.a_begin(), L.num_muscles), m_excitation, m_paths->getLengths(),
+                            m_paths->getLengtheningSpeeds(), m_fiber_length, m_out);
+  }
+  const StageTimer timer(*this, m_profile.skeleton);
   computeTorques(t);
   // external forces active in [start, end), their signals at this t
   m_point_forces.clear();
@@ -278,8 +303,11 @@ void MusculoskeletalPlant::computeColumnDerivative(double t, const ConstVectorRe
 void MusculoskeletalPlant::finishDerivative(VectorRef ydot) {
   const PlantLayout& L = m_layout;
   // skeletal dynamics (Eq 1/18) with constraint forces
-  m_skeleton->calcAccelerations(m_tau, m_point_forces, m_udot);
-  m_skeleton->calcQDot(m_qdot);
+  {
+    const StageTimer timer(*this, m_profile.skeleton);
+    m_skeleton->calcAccelerations(m_tau, m_point_forces, m_udot);
+    m_skeleton->calcQDot(m_qdot);
+  }
   ydot.segment(L.q_begin(), L.nq) = m_qdot;
   ydot.segment(L.u_begin(), L.nu) = m_udot;
   ydot.segment(L.a_begin(), L.num_muscles) = m_out.activation_rate;
@@ -419,6 +447,12 @@ JacobianPattern MusculoskeletalPlant::getJacobianPattern() const {
 OdeStatus MusculoskeletalPlant::calcJacobian(double t, const ConstVectorRef& y, const ConstVectorRef& fy,
                                              MatrixRef jacobian) {
   const PlantLayout& L = m_layout;
+  const StageTimer timer(*this, m_profile.jacobian);
+  m_in_jacobian = true;  // the stages inside count as the Jacobian's
+  struct Leave {
+    bool& flag;
+    ~Leave() { flag = false; }
+  } leave{m_in_jacobian};
   // skeleton columns: forward differences of the right-hand side; a column re-evaluates
   // only the muscles crossing its coordinate, and u columns only the speeds
   computeDerivative(t, y, m_f_perturbed);  // the base state

@@ -142,7 +142,21 @@ class MusculoskeletalPlant : public OdeSystem {
   /// Right-hand sides evaluated inside calcJacobian() so far (the integrator does not see them).
   long jacobianRhsEvaluations() const { return m_jacobian_rhs_evaluations; }
 
+  /// Wall time spent so far, s, by stage: in right-hand sides outside Jacobians (skeleton:
+  /// state, torques, forward dynamics, q'; paths: lengths, speeds, L(q) with wrapping;
+  /// muscles: activation and contraction dynamics) and in calcJacobian() as a whole.
+  struct Profile {
+    double skeleton = 0, paths = 0, muscles = 0, jacobian = 0;
+  };
+  const Profile& profile() const { return m_profile; }
+
  private:
+  // adds the wall time of a scope to one stage of m_profile (not inside a Jacobian, whose
+  // time is counted as a whole)
+  class StageTimer;
+  Profile m_profile;
+  bool m_in_jacobian = false;
+
   void computeExcitations(double t);
   void computeDerivative(double t, const ConstVectorRef& y, VectorRef ydot);
   // ydot at a state that differs from the last computeDerivative() only in q_j (full

@@ -27,6 +27,18 @@ std::string RunStatistics::summary() const {
   return line;
 }
 
+std::string RunStatistics::profile() const {
+  const double total = wall_seconds > 0 ? wall_seconds : 1;
+  const double rest = wall_seconds - skeleton_seconds - paths_seconds - muscles_seconds - jacobian_seconds - output_seconds;
+  char line[300];
+  std::snprintf(line, sizeof line,
+                "time: skeleton %.0f%%, paths %.0f%%, muscles %.0f%%, Jacobians %.0f%%, output %.0f%%, "
+                "integrator and linear solves %.0f%%",
+                100 * skeleton_seconds / total, 100 * paths_seconds / total, 100 * muscles_seconds / total,
+                100 * jacobian_seconds / total, 100 * output_seconds / total, 100 * std::max(rest, 0.0) / total);
+  return line;
+}
+
 namespace {
 
 std::string element(const char* tag, const char* attribute, const std::string& value) {
@@ -433,12 +445,33 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
   sink.begin(outcome.columns);
   std::vector<double> row;  // reused: one row's values at a time
   double last_time = s.start_time;
+  // the output rows' time, and the plant stages they used (not the integration's)
+  struct OutputTime {
+    double seconds = 0;
+    MusculoskeletalPlant::Profile stages;
+  } output_time;
+  struct OutputClock {
+    const MusculoskeletalPlant& plant;
+    OutputTime& total;
+    MusculoskeletalPlant::Profile before;
+    std::chrono::steady_clock::time_point start;
+    OutputClock(const MusculoskeletalPlant& p, OutputTime& t)
+        : plant(p), total(t), before(p.profile()), start(std::chrono::steady_clock::now()) {}
+    ~OutputClock() {
+      total.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const MusculoskeletalPlant::Profile& after = plant.profile();
+      total.stages.skeleton += after.skeleton - before.skeleton;
+      total.stages.paths += after.paths - before.paths;
+      total.stages.muscles += after.muscles - before.muscles;
+    }
+  };
   std::unique_ptr<CvodeIntegrator> integrator;
   try {
     if (im.controller) im.controller->update(s.start_time, y0);
     integrator = std::make_unique<CvodeIntegrator>(im.plant, im.settings());
     integrator->integrate(s.start_time, y0, s.end_time, output_times, boundaries,
                           [&](double t, const VectorX& y) {
+                            const OutputClock clock(im.plant, output_time);
                             im.calcRow(t, y, row);
                             requireFiniteRow(outcome.columns, t, row, [&] {
                               // one right-hand side names the first non-finite value
@@ -468,6 +501,12 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
   r.restarts = c.reinitializations;
   r.wall_seconds = c.wall_time;
   r.simulated_seconds = last_time - s.start_time;
+  const MusculoskeletalPlant::Profile& p = im.plant.profile();
+  r.skeleton_seconds = p.skeleton - output_time.stages.skeleton;
+  r.paths_seconds = p.paths - output_time.stages.paths;
+  r.muscles_seconds = p.muscles - output_time.stages.muscles;
+  r.jacobian_seconds = p.jacobian;
+  r.output_seconds = output_time.seconds;
   sink.end(outcome.complete, outcome.failure);
   return outcome;
 }

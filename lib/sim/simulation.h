@@ -41,9 +41,16 @@ struct RunStatistics {
   long restarts = 0;                     ///< integration boundaries (restarts), the first included
   double wall_seconds = 0;               ///< wall time of the integration
   double simulated_seconds = 0;          ///< end - start reached
+  /// Where the wall time went, s: right-hand sides (outside Jacobians) in the skeleton
+  /// (state, torques, forward dynamics), the muscle paths (with wrapping) and the muscles;
+  /// the Jacobians as a whole; the output rows (evaluation and the sink). The rest of
+  /// wall_seconds is the integrator itself (the linear solves, Newton, error control).
+  double skeleton_seconds = 0, paths_seconds = 0, muscles_seconds = 0, jacobian_seconds = 0, output_seconds = 0;
 
   /// One line for people: "steps 812, rhs 1650 (+ 240 for 12 Jacobians), ...".
   std::string summary() const;
+  /// One line of time shares: "time: skeleton 31%, paths 22%, ...".
+  std::string profile() const;
 };
 
 /// How a run handed to a sink ended.

@@ -7,3 +7,5 @@ myospace_test(test_feedforward_limits SOURCES feedforward_limits_test.cpp DEPS m
 myospace_test(test_stress SOURCES stress_test.cpp DEPS myospace_sim myospace_convert)
 # The extension seams: an output format and a task kind added in test code only.
 myospace_test(test_extension_seams SOURCES extension_seams_test.cpp DEPS myospace_sim myospace_io)
+# Output-rate independence of the rows (gait10dof18musc from ../shared/).
+myospace_test(test_output_rate SOURCES output_rate_test.cpp DEPS myospace_sim myospace_convert)

@@ -194,14 +194,22 @@ ComputationResult computeForwardSimulation(const ValidationCase& c, const std::s
 
 ComputationResult computeConvergence(const ValidationCase& c, const std::string& root) {
   const Attributes& a = c.computation;
-  a.allow({"kind", "scenario", "ignore_wrapping", "relative_tolerances", "reference_tolerance", "columns", "error_scale"});
+  a.allow({"kind", "scenario", "ignore_wrapping", "drop_wrap_objects", "drop_muscles", "relative_tolerances",
+           "reference_tolerance", "columns", "error_scale", "against"});
   const LoadedScenario loaded = loadScenario(a, root);
   const std::vector<double> tolerances = a.requireNumbers("relative_tolerances");
-  const double reference_tolerance = a.requireNumber("reference_tolerance");
+  // against="self": the same scenario at reference_tolerance; against="reference": the
+  // case's reference trajectory (e.g. OpenSim at accuracy 1e-8), ours interpolated to its times
+  const std::string against = a.has("against") ? a.requireWord("against", {"self", "reference"}) : "self";
+  const bool external = against == "reference";
+  const double reference_tolerance = external ? a.number("reference_tolerance", 0.0) : a.requireNumber("reference_tolerance");
   const double error_scale = a.number("error_scale", 1.0);
-  for (double t : tolerances)
-    if (!(t > reference_tolerance)) a.fail("relative_tolerances: " + detail::formatNumber(t) + " must exceed reference_tolerance");
-  if (!(reference_tolerance > 0) || !(error_scale > 0)) a.fail("reference_tolerance and error_scale must be > 0");
+  if (!external)
+    for (double t : tolerances)
+      if (!(t > reference_tolerance)) a.fail("relative_tolerances: " + detail::formatNumber(t) + " must exceed reference_tolerance");
+  if ((!external && !(reference_tolerance > 0)) || !(error_scale > 0)) a.fail("reference_tolerance and error_scale must be > 0");
+  for (size_t k = 1; k < tolerances.size(); ++k)
+    if (!(tolerances[k] < tolerances[k - 1])) a.fail("relative_tolerances must decrease (loosest first)");
 
   auto run_at = [&](double rtol, RunStatistics* statistics) {
     Scenario scenario = loaded.scenario;
@@ -210,14 +218,31 @@ ComputationResult computeConvergence(const ValidationCase& c, const std::string&
     return runToCompletion(loaded.model, scenario, statistics);
   };
   RunStatistics reference_statistics;
-  const Trajectory reference = run_at(reference_tolerance, &reference_statistics);
+  Trajectory reference;
+  if (external) {
+    // the case's reference file as a trajectory (its columns by name, "time" first)
+    const Table table = readTable(requireReferenceFile(c));
+    const int time_col = table.findColumn("time");
+    if (time_col < 0) throw InputError(table.file + ": reference trajectory has no \"time\" column");
+    reference.times = table.data[static_cast<size_t>(time_col)];
+    std::vector<int> kept;
+    for (size_t k = 0; k < table.columns.size(); ++k)
+      if (static_cast<int>(k) != time_col) {
+        reference.columns.push_back(table.columns[k]);
+        kept.push_back(static_cast<int>(k));
+      }
+    for (size_t row = 0; row < reference.times.size(); ++row)
+      for (int k : kept) reference.values.push_back(table.data[static_cast<size_t>(k)][row]);
+  } else {
+    reference = run_at(reference_tolerance, &reference_statistics);
+  }
   std::vector<std::string> columns = a.words("columns", {});
   if (columns.empty())
     for (const std::string& name : reference.columns)
       if (endsWith(name, ".q")) columns.push_back(name);
   std::string unit;
   for (const std::string& name : columns) {
-    if (reference.findColumn(name) < 0) a.fail("columns: \"" + name + "\" is not a column of the trajectory");
+    if (reference.findColumn(name) < 0) a.fail("columns: \"" + name + "\" is not a column of the reference");
     const std::string u = columnUnit(loaded.model, name);
     if (!unit.empty() && u != unit) a.fail("columns mix units (" + unit + ", " + u + "); the error is a max over them");
     unit = u;
@@ -231,23 +256,47 @@ ComputationResult computeConvergence(const ValidationCase& c, const std::string&
   r.reference_label = "rtol x " + detail::formatNumber(error_scale) + " " + unit;
   r.computed_label = "measured global error";
   r.columns = {{"global_error", "max |q - q_ref| over time and coordinates", unit}};
+  // against a reference: how the error changes from one tolerance to the next, tenfold
+  // tighter (error at this rtol over the error at the previous one: > 1 means it grew)
+  if (external) r.columns.push_back({"error_growth", "error at rtol over the error at the previous, looser rtol", "1"});
   Series s;
   s.group = "error against tolerance";
   s.name = loaded.scenario.name;
   s.column = "global_error";
+  Series growth;
+  growth.group = "error growth from the previous tolerance";
+  growth.name = loaded.scenario.name;
+  growth.column = "error_growth";
   std::ostringstream work;
+  double previous_error = -1;
   for (double rtol : tolerances) {
     RunStatistics statistics;
     const Trajectory run = run_at(rtol, &statistics);
-    if (run.numRows() != reference.numRows())
+    if (!external && run.numRows() != reference.numRows())
       throw SimulationError("convergence: run at rtol " + detail::formatNumber(rtol) + " has " +
                             std::to_string(run.numRows()) + " rows, the reference " + std::to_string(reference.numRows()));
     double error = 0;
     for (const std::string& name : columns) {
       const int i = run.findColumn(name), j = reference.findColumn(name);
-      for (size_t row = 0; row < run.numRows(); ++row)
-        error = std::max(error, std::fabs(run.at(row, static_cast<size_t>(i)) - reference.at(row, static_cast<size_t>(j))));
+      if (i < 0) a.fail("columns: \"" + name + "\" is not a column of our trajectory");
+      if (external) {
+        const std::vector<double> ours = run.column(name);
+        for (size_t row = 0; row < reference.numRows(); ++row) {
+          const double t = reference.times[row];
+          if (t < run.times.front() - 1e-12 || t > run.times.back() + 1e-12) continue;
+          error = std::max(error, std::fabs(interpolate(run.times, ours, t) - reference.at(row, static_cast<size_t>(j))));
+        }
+      } else {
+        for (size_t row = 0; row < run.numRows(); ++row)
+          error = std::max(error, std::fabs(run.at(row, static_cast<size_t>(i)) - reference.at(row, static_cast<size_t>(j))));
+      }
     }
+    if (external && previous_error >= 0) {
+      growth.x.push_back(rtol);
+      growth.computed.push_back(error);
+      growth.reference.push_back(previous_error);
+    }
+    previous_error = error;
     s.x.push_back(rtol);
     s.computed.push_back(error);
     s.reference.push_back(rtol * error_scale);
@@ -256,9 +305,18 @@ ComputationResult computeConvergence(const ValidationCase& c, const std::string&
          << detail::formatNumber(std::round(statistics.wall_seconds * 1000) / 1000) << " s; ";
   }
   r.series.push_back(std::move(s));
-  r.notes.push_back("reference: the same scenario at rtol = atol = " + detail::formatNumber(reference_tolerance) + " (" +
-                    std::to_string(reference_statistics.steps) + " steps); columns: " + std::to_string(columns.size()) +
-                    " coordinates");
+  if (external) {
+    r.series.push_back(std::move(growth));
+    r.notes.push_back("reference: " + requireReferenceFile(c) + " (ours interpolated linearly to its times); columns: " +
+                      std::to_string(columns.size()) + " coordinates");
+    if (loaded.osim_activations > 0)
+      r.notes.push_back(std::to_string(loaded.osim_activations) +
+                        " initial activations from the .osim file's default_activation (OpenSim's default state)");
+  } else {
+    r.notes.push_back("reference: the same scenario at rtol = atol = " + detail::formatNumber(reference_tolerance) + " (" +
+                      std::to_string(reference_statistics.steps) + " steps); columns: " + std::to_string(columns.size()) +
+                      " coordinates");
+  }
   r.notes.push_back(work.str());
   return r;
 }

@@ -114,16 +114,6 @@ const char* motionWord(MotionType motion) {
   return "?";
 }
 
-const char* familyWord(MuscleFamily family) {
-  switch (family) {
-    case MuscleFamily::Thelen2003: return "thelen2003";
-    case MuscleFamily::Millard2012: return "millard2012";
-    case MuscleFamily::DeGrooteFregly2016: return "degroote_fregly2016";
-    case MuscleFamily::Schutte1993: return "schutte1993";
-  }
-  return "?";
-}
-
 ConvertOptions convertOptions(bool lenient, bool ignore_wrapping) {
   ConvertOptions options;
   options.lenient = lenient;
@@ -323,7 +313,7 @@ PYBIND11_MODULE(_myospace, m) {
 
   py::class_<Muscle>(m, "Muscle", "A muscle: parameters (SI units) and path.")
       .def_property_readonly("name", [](const Muscle& x) { return x.name; })
-      .def_property_readonly("family", [](const Muscle& x) { return familyWord(x.parameters.family); })
+      .def_property_readonly("family", [](const Muscle& x) { return std::string(x.parameters.family.word()); })
       .def_property_readonly("tendon", [](const Muscle& x) {
         return x.parameters.tendon == TendonModel::Elastic ? "elastic" : "stiff";
       })
@@ -345,7 +335,7 @@ PYBIND11_MODULE(_myospace, m) {
       })
       .def_property_readonly("source", [](const Muscle& x) { return x.source; })
       .def("__repr__", [](const Muscle& x) {
-        return "<Muscle " + x.name + " " + familyWord(x.parameters.family) + " F_iso " +
+        return "<Muscle " + x.name + " " + std::string(x.parameters.family.word()) + " F_iso " +
                numberText(x.parameters.max_isometric_force) + " N>";
       });
 

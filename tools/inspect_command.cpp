@@ -13,6 +13,7 @@
 
 #include "common/error.h"
 #include "model/model.h"
+#include "muscle/muscle_family.h"
 #include "tools/commands.h"
 #include "tools/output_guard.h"
 #include "tools/model_loading.h"
@@ -67,16 +68,6 @@ std::string describeWrap(const ModelData& d, const PathWrap& w) {
   return s;
 }
 
-const char* familyName(MuscleFamily family) {
-  switch (family) {
-    case MuscleFamily::Thelen2003: return "thelen2003";
-    case MuscleFamily::Millard2012: return "millard2012";
-    case MuscleFamily::DeGrooteFregly2016: return "degroote_fregly2016";
-    case MuscleFamily::Schutte1993: return "schutte1993";
-  }
-  return "?";
-}
-
 std::string formatRange(const Coordinate& c) {
   std::ostringstream s;
   s << "[" << num(c.range_min) << ", " << num(c.range_max) << "]";
@@ -126,7 +117,7 @@ void printSummary(const Model& model, std::ostream& out) {
   out << "\nmuscles: " << d.muscles.size() << "\n";
   for (const Muscle& m : d.muscles) {
     const MuscleParameters& p = m.parameters;
-    out << "  " << m.name << "  " << familyName(p.family) << "  "
+    out << "  " << m.name << "  " << p.family.word() << "  "
         << (p.tendon == TendonModel::Elastic ? "elastic" : "stiff") << " tendon  F_iso "
         << num(p.max_isometric_force) << " N  l_opt "
         << num(p.optimal_fiber_length) << " m  l_ts "
@@ -136,10 +127,7 @@ void printSummary(const Model& model, std::ostream& out) {
         << " (" << (m.path.interpolation == PathInterpolation::Straight ? "straight" : "catmull_rom") << ")";
     for (size_t w = 0; w < m.path.wraps.size(); ++w)
       out << (w == 0 ? ", wraps " : ", ") << describeWrap(d, m.path.wraps[w]);
-    if (p.family == MuscleFamily::Schutte1993)
-      out << "  (time_scale " << num(p.schutte.time_scale) << " s, activation1 " << num(p.schutte.activation1)
-          << ", activation2 " << num(p.schutte.activation2) << ", damping " << num(p.schutte.damping)
-          << (p.schutte.passive_curve_given ? "" : ", exponential passive force") << ")";
+    out << muscleFamilyDefinition(p.family).describe(p, num);  // e.g. Schutte1993's constants
     if (!m.applies_force) out << "  (applies no force)";
     out << "\n";
   }

@@ -1,7 +1,9 @@
 /// @file model_xml.cpp
 /// Native XML model format: reader (strict, line numbers kept) and writer (round-trip
 /// numbers). The format is documented element by element in docs/model-format.md; the
-/// mapping tables below are the single place where XML names meet struct fields.
+/// mapping tables below are the single place where XML names meet struct fields, except a
+/// muscle family's parameter element, which its family reads and writes
+/// (muscle/muscle_family.h; lib/muscle/families/).
 
 #include "io/model_xml.h"
 
@@ -13,6 +15,7 @@
 #include "io/probe_xml.h"
 #include "io/wrap_xml.h"
 #include "io/xml_reader.h"
+#include "muscle/muscle_family.h"
 
 namespace myospace {
 namespace {
@@ -30,9 +33,6 @@ const std::vector<std::pair<const char*, JointKind>> kJointKinds = {
 const std::vector<std::pair<const char*, MotionType>> kMotions = {
     {"rotational", MotionType::Rotational}, {"translational", MotionType::Translational},
     {"coupled", MotionType::Coupled}};
-const std::vector<std::pair<const char*, MuscleFamily>> kFamilies = {
-    {"thelen2003", MuscleFamily::Thelen2003}, {"millard2012", MuscleFamily::Millard2012},
-    {"degroote_fregly2016", MuscleFamily::DeGrooteFregly2016}, {"schutte1993", MuscleFamily::Schutte1993}};
 const std::vector<std::pair<const char*, ActivationLaw>> kActivationLaws = {
     {"thelen2003", ActivationLaw::Thelen2003}, {"paper2005", ActivationLaw::Paper2005},
     {"schutte1993", ActivationLaw::Schutte1993}};
@@ -68,57 +68,6 @@ const std::vector<NumberField<MuscleParameters>> kMuscleFields = {
     {"max_pennation_angle", &MuscleParameters::max_pennation_angle}};
 const char* const kRequiredMuscleFields[] = {"max_isometric_force", "optimal_fiber_length",
                                              "tendon_slack_length"};
-
-// <thelen> attributes
-const std::vector<NumberField<ThelenCurveParameters>> kThelenFields = {
-    {"tendon_strain_at_max_force", &ThelenCurveParameters::tendon_strain_at_max_force},
-    {"fiber_strain_at_max_passive", &ThelenCurveParameters::fiber_strain_at_max_passive},
-    {"active_force_length_width", &ThelenCurveParameters::active_force_length_width},
-    {"passive_force_length_shape", &ThelenCurveParameters::passive_force_length_shape},
-    {"force_velocity_shape", &ThelenCurveParameters::force_velocity_shape},
-    {"max_lengthening_force", &ThelenCurveParameters::max_lengthening_force},
-    {"fv_linear_extrapolation_threshold", &ThelenCurveParameters::fv_linear_extrapolation_threshold}};
-
-// <millard> attributes
-const std::vector<NumberField<MillardCurveParameters>> kMillardFields = {
-    {"active_min_norm_fiber_length", &MillardCurveParameters::active_min_norm_fiber_length},
-    {"active_transition_norm_fiber_length", &MillardCurveParameters::active_transition_norm_fiber_length},
-    {"active_max_norm_fiber_length", &MillardCurveParameters::active_max_norm_fiber_length},
-    {"active_shallow_ascending_slope", &MillardCurveParameters::active_shallow_ascending_slope},
-    {"active_minimum_value", &MillardCurveParameters::active_minimum_value},
-    {"passive_strain_at_zero_force", &MillardCurveParameters::passive_strain_at_zero_force},
-    {"passive_strain_at_one_norm_force", &MillardCurveParameters::passive_strain_at_one_norm_force},
-    {"passive_stiffness_at_low_force", &MillardCurveParameters::passive_stiffness_at_low_force},
-    {"passive_stiffness_at_one_norm_force", &MillardCurveParameters::passive_stiffness_at_one_norm_force},
-    {"passive_curviness", &MillardCurveParameters::passive_curviness},
-    {"fv_concentric_slope_at_vmax", &MillardCurveParameters::fv_concentric_slope_at_vmax},
-    {"fv_concentric_slope_near_vmax", &MillardCurveParameters::fv_concentric_slope_near_vmax},
-    {"fv_isometric_slope", &MillardCurveParameters::fv_isometric_slope},
-    {"fv_eccentric_slope_at_vmax", &MillardCurveParameters::fv_eccentric_slope_at_vmax},
-    {"fv_eccentric_slope_near_vmax", &MillardCurveParameters::fv_eccentric_slope_near_vmax},
-    {"fv_max_eccentric_force", &MillardCurveParameters::fv_max_eccentric_force},
-    {"fv_concentric_curviness", &MillardCurveParameters::fv_concentric_curviness},
-    {"fv_eccentric_curviness", &MillardCurveParameters::fv_eccentric_curviness},
-    {"tendon_strain_at_one_norm_force", &MillardCurveParameters::tendon_strain_at_one_norm_force},
-    {"tendon_stiffness_at_one_norm_force", &MillardCurveParameters::tendon_stiffness_at_one_norm_force},
-    {"tendon_norm_force_at_toe_end", &MillardCurveParameters::tendon_norm_force_at_toe_end},
-    {"tendon_curviness", &MillardCurveParameters::tendon_curviness},
-    {"fiber_damping", &MillardCurveParameters::fiber_damping}};
-
-// <degroote> attributes
-const std::vector<NumberField<DeGrooteFreglyCurveParameters>> kDeGrooteFields = {
-    {"active_force_width_scale", &DeGrooteFreglyCurveParameters::active_force_width_scale},
-    {"passive_fiber_strain_at_one_norm_force", &DeGrooteFreglyCurveParameters::passive_fiber_strain_at_one_norm_force},
-    {"tendon_strain_at_one_norm_force", &DeGrooteFreglyCurveParameters::tendon_strain_at_one_norm_force},
-    {"fiber_damping", &DeGrooteFreglyCurveParameters::fiber_damping}};
-
-// <schutte1993> attributes (OpenSim Schutte1993Muscle_Deprecated property names); its
-// curves are the children <tendon_force_length>, <active_force_length>, <passive_force_length>
-const std::vector<NumberField<Schutte1993Parameters>> kSchutteFields = {
-    {"time_scale", &Schutte1993Parameters::time_scale},
-    {"activation1", &Schutte1993Parameters::activation1},
-    {"activation2", &Schutte1993Parameters::activation2},
-    {"damping", &Schutte1993Parameters::damping}};
 
 const char* const kAxisTags[6] = {"rotation1", "rotation2", "rotation3",
                                   "translation1", "translation2", "translation3"};
@@ -442,53 +391,63 @@ std::vector<std::string> attributeNames(const std::vector<NumberField<Struct>>& 
   return names;
 }
 
+// a muscle family's parameter element, as the family reads it (muscle/muscle_family.h)
+class ElementParameterSource final : public ParameterSource {
+ public:
+  explicit ElementParameterSource(const Element& e) : m_e(e) {}
+  bool has(const char* attribute) const override { return m_e.has(attribute); }
+  double number(const char* attribute) const override { return m_e.requireNumber(attribute); }
+  bool hasFunction(const char* child) const override { return m_e.optionalChild(child).has_value(); }
+  Function function(const char* child) const override {
+    const std::optional<Element> c = m_e.optionalChild(child);
+    if (!c) m_e.fail(std::string("missing element <") + child + ">");
+    c->allowAttributes({});
+    return readFunctionChild(*c, std::nullopt);
+  }
+  [[noreturn]] void fail(const std::string& message) const override { m_e.fail(message); }
+
+ private:
+  const Element& m_e;
+};
+
+// the registered families, by their XML word
+std::vector<std::pair<const char*, MuscleFamily>> familyWords() {
+  std::vector<std::pair<const char*, MuscleFamily>> words;
+  for (const MuscleFamilyDefinition* f : muscleFamilies()) words.emplace_back(f->family().word(), f->family());
+  return words;
+}
+
 Muscle readMuscle(const Element& e) {
+  const std::vector<const MuscleFamilyDefinition*> families = muscleFamilies();
+  std::vector<std::string> children;
+  for (const MuscleFamilyDefinition* f : families)
+    if (f->parameterElement()) children.push_back(f->parameterElement());
+  children.push_back("path");
   e.allowAttributes(attributeNames(kMuscleFields, {"name", "family", "activation_law", "tendon", "applies_force"}));
-  e.children({"thelen", "millard", "degroote", "schutte1993", "path"});
+  e.children(children);
   Muscle m;
   m.source = e.where();
   m.name = e.requireString("name");
   MuscleParameters& p = m.parameters;
-  p.family = e.word("family", "a muscle family", kFamilies, p.family);
+  p.family = e.word("family", "a muscle family", familyWords(), p.family);
   p.activation_law = e.word("activation_law", "an activation law", kActivationLaws, p.activation_law);
   p.tendon = e.word("tendon", "a tendon model", kTendons, p.tendon);
   for (const char* required : kRequiredMuscleFields) e.requireString(required);
   readNumberFields(e, kMuscleFields, p);
   m.applies_force = e.boolean("applies_force", true);
-  if (const std::optional<Element> thelen = e.optionalChild("thelen")) {
-    thelen->allowAttributes(attributeNames(kThelenFields));
-    thelen->children({});
-    readNumberFields(*thelen, kThelenFields, p.thelen);
-  }
-  if (const std::optional<Element> millard = e.optionalChild("millard")) {
-    millard->allowAttributes(attributeNames(kMillardFields));
-    millard->children({});
-    readNumberFields(*millard, kMillardFields, p.millard);
-  }
-  if (const std::optional<Element> degroote = e.optionalChild("degroote")) {
-    degroote->allowAttributes(attributeNames(kDeGrooteFields));
-    degroote->children({});
-    readNumberFields(*degroote, kDeGrooteFields, p.degroote);
-  }
-  if (const std::optional<Element> schutte = e.optionalChild("schutte1993")) {
-    // absent curves: OpenSim's defaults; an absent passive curve: OpenSim's exponential
-    schutte->allowAttributes(attributeNames(kSchutteFields));
-    schutte->children({"tendon_force_length", "active_force_length", "passive_force_length"});
-    readNumberFields(*schutte, kSchutteFields, p.schutte);
-    Schutte1993Parameters& sc = p.schutte;
-    if (const std::optional<Element> c = schutte->optionalChild("tendon_force_length")) {
-      c->allowAttributes({});
-      sc.tendon_force_length = readFunctionChild(*c, std::nullopt);
-    }
-    if (const std::optional<Element> c = schutte->optionalChild("active_force_length")) {
-      c->allowAttributes({});
-      sc.active_force_length = readFunctionChild(*c, std::nullopt);
-    }
-    if (const std::optional<Element> c = schutte->optionalChild("passive_force_length")) {
-      c->allowAttributes({});
-      sc.passive_force_length = readFunctionChild(*c, std::nullopt);
-      sc.passive_curve_given = true;
-    }
+  // each family's element, read by the family
+  for (const MuscleFamilyDefinition* f : families) {
+    if (!f->parameterElement()) continue;
+    const std::optional<Element> block = e.optionalChild(f->parameterElement());
+    if (!block) continue;
+    block->allowAttributes(f->parameterAttributes());
+    block->children(f->parameterFunctions());
+    const std::shared_ptr<const FamilyParameters> before = p.family_parameters;
+    f->readParameters(ElementParameterSource(*block), p);
+    // a type-erased block belongs to the muscle's own family
+    if (p.family_parameters != before && !(f->family() == p.family))
+      block->fail(std::string("<") + f->parameterElement() + "> belongs to family " + f->family().word() +
+                  ", but this muscle has family = " + p.family.word());
   }
   const std::optional<Element> path = e.optionalChild("path");
   if (!path) e.fail("missing required element <path>");
@@ -645,47 +604,51 @@ class Writer {
     close();
   }
 
-  template <typename Struct>
-  void changedFields(const char* tag, const Struct& values, const std::vector<NumberField<Struct>>& fields) {
-    const Struct defaults;
-    bool any = false;
-    for (const NumberField<Struct>& f : fields) any = any || !(values.*(f.member) == defaults.*(f.member));
-    if (!any) return;
-    open(tag);
-    for (const NumberField<Struct>& f : fields)
-      if (!(values.*(f.member) == defaults.*(f.member))) attribute(f.attribute, values.*(f.member));
-    close();
-  }
+  // a family's parameter element: opened at the first value, numbers before functions
+  class FamilyElementSink final : public ParameterSink {
+   public:
+    FamilyElementSink(Writer& writer, const char* tag) : m_writer(writer), m_tag(tag) {}
+    void number(const char* attribute, double value) override {
+      MYO_DEMAND(!m_functions, "a muscle family wrote a number after a function");
+      open();
+      m_writer.attribute(attribute, value);
+    }
+    void function(const char* child, const Function& f) override {
+      open();
+      m_functions = true;
+      m_writer.open(child);
+      m_writer.function(f);
+      m_writer.close();
+    }
+    void finish() {
+      if (m_open) m_writer.close();
+    }
+
+   private:
+    void open() {
+      if (!m_open) m_writer.open(m_tag);
+      m_open = true;
+    }
+    Writer& m_writer;
+    const char* m_tag;
+    bool m_open = false, m_functions = false;
+  };
 
   void muscle(const Muscle& m) {
     const MuscleParameters& p = m.parameters;
     open("muscle");
     attribute("name", m.name);
-    attribute("family", std::string(wordOf(kFamilies, p.family)));
+    attribute("family", std::string(p.family.word()));
     attribute("activation_law", std::string(wordOf(kActivationLaws, p.activation_law)));
     attribute("tendon", std::string(wordOf(kTendons, p.tendon)));
     for (const NumberField<MuscleParameters>& f : kMuscleFields) attribute(f.attribute, p.*(f.member));
     if (!m.applies_force) attribute("applies_force", false);  // attributes before any child
-    changedFields("thelen", p.thelen, kThelenFields);
-    changedFields("millard", p.millard, kMillardFields);
-    changedFields("degroote", p.degroote, kDeGrooteFields);
-    if (p.family == MuscleFamily::Schutte1993 || p.activation_law == ActivationLaw::Schutte1993) {
-      // every number and curve written out: the block is self-contained
-      const Schutte1993Parameters& sc = p.schutte;
-      open("schutte1993");
-      for (const NumberField<Schutte1993Parameters>& f : kSchutteFields) attribute(f.attribute, sc.*(f.member));
-      open("tendon_force_length");
-      function(sc.tendon_force_length);
-      close();
-      open("active_force_length");
-      function(sc.active_force_length);
-      close();
-      if (sc.passive_curve_given) {
-        open("passive_force_length");
-        function(sc.passive_force_length);
-        close();
-      }
-      close();
+    // each family's element, written by the family (none when it writes nothing)
+    for (const MuscleFamilyDefinition* f : muscleFamilies()) {
+      if (!f->parameterElement()) continue;
+      FamilyElementSink sink(*this, f->parameterElement());
+      f->writeParameters(p, sink);
+      sink.finish();
     }
     path(m.path);
     close();

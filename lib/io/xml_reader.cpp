@@ -16,9 +16,9 @@
 namespace myospace::xml {
 namespace {
 
-std::string joinTags(std::initializer_list<const char*> tags, bool brackets) {
+std::string joinTags(const std::vector<std::string>& tags, bool brackets) {
   std::string out;
-  for (const char* tag : tags) {
+  for (const std::string& tag : tags) {
     if (!out.empty()) out += ", ";
     out += brackets ? std::string("<") + tag + ">" : std::string(tag);
   }
@@ -132,10 +132,14 @@ bool Element::boolean(const char* attribute, bool default_value) const {
 }
 
 std::vector<Element> Element::children(std::initializer_list<const char*> allowed) const {
+  return children(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+std::vector<Element> Element::children(const std::vector<std::string>& allowed) const {
   std::vector<Element> out;
   for (const tinyxml2::XMLElement* c = m_element->FirstChildElement(); c; c = c->NextSiblingElement()) {
     bool known = false;
-    for (const char* tag : allowed) known = known || std::strcmp(tag, c->Name()) == 0;
+    for (const std::string& tag : allowed) known = known || tag == c->Name();
     Element child(c, m_file);
     if (!known)
       throw InputError(child.where(), label(),

@@ -71,6 +71,7 @@ class Element {
 
   /// All child elements, in order; a tag not in `allowed` is an error naming the allowed tags.
   std::vector<Element> children(std::initializer_list<const char*> allowed) const;
+  std::vector<Element> children(const std::vector<std::string>& allowed) const;
   /// The child with this tag if present; more than one is an error.
   std::optional<Element> optionalChild(const char* tag) const;
 

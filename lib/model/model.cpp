@@ -67,13 +67,6 @@ void requireInRange(const SourceLocation& w, const std::string& e, const char* f
   if (!ok) fail(w, e, std::string(field) + " = " + num(v) + unit + "; must be in " + range_text);
 }
 
-void requireGreater(const SourceLocation& w, const std::string& e, const char* field, double v,
-                    double bound, const std::string& bound_text) {
-  requireFinite(w, e, field, v);
-  if (!(v > bound))
-    fail(w, e, std::string(field) + " = " + num(v) + "; must be > " + bound_text + " = " + num(bound));
-}
-
 // Plausibility ranges (docs/model-format.md): beyond them a value is a typing or unit
 // error, and left in it would overflow or stall a run rather than be refused here.
 constexpr double kMaxExtent = 1e3;         // m: positions, mass centres, path points
@@ -296,55 +289,16 @@ void checkScapulothoracic(const Joint& joint, const std::string& e) {
   requireFinite(w, e, "winging_axis_direction", p.winging_axis_direction, " rad");
 }
 
-const char* familyName(MuscleFamily f) {
-  switch (f) {
-    case MuscleFamily::Thelen2003: return "thelen2003";
-    case MuscleFamily::Millard2012: return "millard2012";
-    case MuscleFamily::DeGrooteFregly2016: return "degroote_fregly2016";
-    case MuscleFamily::Schutte1993: return "schutte1993";
-  }
-  return "unknown";
-}
+// a muscle family's parameter checks report at the muscle's file, line and element
+class MuscleParameterReport final : public ParameterReport {
+ public:
+  MuscleParameterReport(const SourceLocation& where, const std::string& element) : m_where(where), m_element(element) {}
+  [[noreturn]] void fail(const std::string& message) const override { myospace::fail(m_where, m_element, message); }
 
-void requireUnitInterval(const SourceLocation& w, const std::string& e, const char* field, double v) {
-  requireInRange(w, e, field, v, 0.0, 1.0, true, "", "[0, 1]");
-}
-
-void requireOpenUnitInterval(const SourceLocation& w, const std::string& e, const char* field, double v) {
-  requireFinite(w, e, field, v);
-  if (!(v > 0 && v < 1)) fail(w, e, std::string(field) + " = " + num(v) + "; must be in (0, 1)");
-}
-
-// which undamped formulation makes a muscle invert its force-velocity curve, and the
-// damping that would avoid it ("" for Thelen, which always inverts)
-std::string undampedClause(const MuscleParameters& p) {
-  switch (p.family) {
-    case MuscleFamily::Thelen2003:
-      return "";
-    case MuscleFamily::Millard2012:
-      return " with fiber_damping = " + num(p.millard.fiber_damping) + " (below " + num(kMillardMinimumDamping) +
-             ": classic Hill)";
-    case MuscleFamily::DeGrooteFregly2016:
-      return " with fiber_damping = 0";
-    case MuscleFamily::Schutte1993:
-      return "";
-  }
-  return "";
-}
-
-std::string dampingRemedy(const MuscleParameters& p) {
-  switch (p.family) {
-    case MuscleFamily::Thelen2003:
-      return "";
-    case MuscleFamily::Millard2012:
-      return " (or give fiber_damping >= " + num(kMillardMinimumDamping) + ")";
-    case MuscleFamily::DeGrooteFregly2016:
-      return " (or give fiber_damping > 0)";
-    case MuscleFamily::Schutte1993:
-      return "";
-  }
-  return "";
-}
+ private:
+  const SourceLocation& m_where;
+  const std::string& m_element;
+};
 
 void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, const std::string& e) {
   requirePositive(w, e, "max_isometric_force", p.max_isometric_force, " N");
@@ -378,115 +332,20 @@ void checkMuscleParameters(const MuscleParameters& p, const SourceLocation& w, c
     fail(w, e, "max_pennation_angle = " + num(p.max_pennation_angle) +
                    " rad; must be > pennation_angle_at_optimal = " + num(p.pennation_angle_at_optimal) + " rad");
   // the one rule on a_min the muscle numerics rely on (muscle/musculotendon.h)
+  const MuscleFamilyDefinition* family = findMuscleFamily(p.family.word());
+  if (!family)
+    fail(w, e, "family = " + quote(p.family.word()) + " is not a registered muscle family; allowed: " +
+                   muscleFamilyWords());
   if (invertsForceVelocity(p) && !(p.minimum_activation >= kMinimumActivationWithoutDamping))
-    fail(w, e, "minimum_activation = " + num(p.minimum_activation) + "; an elastic-tendon " + familyName(p.family) +
-                   " muscle" + undampedClause(p) + " needs >= " + num(kMinimumActivationWithoutDamping) +
+    fail(w, e, "minimum_activation = " + num(p.minimum_activation) + "; an elastic-tendon " + p.family.word() +
+                   " muscle" + family->undampedClause(p) + " needs >= " + num(kMinimumActivationWithoutDamping) +
                    ": its fibre velocity inverts the force-velocity curve, which is singular at zero activation" +
-                   dampingRemedy(p));
+                   family->dampingRemedy(p));
 
-  // Thelen (2003) curves (OpenSim Thelen2003Muscle property checks)
-  const ThelenCurveParameters& t = p.thelen;
-  requirePositive(w, e, "thelen tendon_strain_at_max_force", t.tendon_strain_at_max_force, "");
-  requirePositive(w, e, "thelen fiber_strain_at_max_passive", t.fiber_strain_at_max_passive, "");
-  requirePositive(w, e, "thelen active_force_length_width", t.active_force_length_width, "");
-  requirePositive(w, e, "thelen passive_force_length_shape", t.passive_force_length_shape, "");
-  requirePositive(w, e, "thelen force_velocity_shape", t.force_velocity_shape, "");
-  requireGreater(w, e, "thelen max_lengthening_force", t.max_lengthening_force, 1.0, "1");
-  // the curve is extended linearly above threshold * Flen, which must lie above isometric (1)
-  requireGreater(w, e, "thelen fv_linear_extrapolation_threshold", t.fv_linear_extrapolation_threshold,
-                 1.0 / t.max_lengthening_force, "1 / max_lengthening_force");
-  if (!(t.fv_linear_extrapolation_threshold < 1))
-    fail(w, e, "thelen fv_linear_extrapolation_threshold = " + num(t.fv_linear_extrapolation_threshold) +
-                   "; must be < 1");
+  // each family's parameter element (every muscle may carry any; muscle_family.h)
+  const MuscleParameterReport report(w, e);
+  for (const MuscleFamilyDefinition* f : muscleFamilies()) f->validate(p, report);
 
-  // Millard (2012) curves (OpenSim curve classes' property checks)
-  const MillardCurveParameters& m = p.millard;
-  // curve preconditions as in OpenSim's SmoothSegmentedFunctionFactory
-  requireNonNegative(w, e, "millard active_min_norm_fiber_length", m.active_min_norm_fiber_length, "");
-  requireGreater(w, e, "millard active_transition_norm_fiber_length", m.active_transition_norm_fiber_length,
-                 m.active_min_norm_fiber_length, "active_min_norm_fiber_length");
-  if (!(m.active_transition_norm_fiber_length < 1))
-    fail(w, e, "millard active_transition_norm_fiber_length = " + num(m.active_transition_norm_fiber_length) +
-                   "; must be < 1");
-  requireGreater(w, e, "millard active_max_norm_fiber_length", m.active_max_norm_fiber_length, 1.0, "1");
-  requireNonNegative(w, e, "millard active_shallow_ascending_slope", m.active_shallow_ascending_slope, "");
-  if (!(m.active_shallow_ascending_slope < 1.0 / (1.0 - m.active_transition_norm_fiber_length)))
-    fail(w, e, "millard active_shallow_ascending_slope = " + num(m.active_shallow_ascending_slope) +
-                   "; must be < 1 / (1 - active_transition_norm_fiber_length) = " +
-                   num(1.0 / (1.0 - m.active_transition_norm_fiber_length)));
-  requireInRange(w, e, "millard active_minimum_value", m.active_minimum_value, 0.0, 1.0, false, "", "[0, 1)");
-  requireFinite(w, e, "millard passive_strain_at_zero_force", m.passive_strain_at_zero_force);
-  requireGreater(w, e, "millard passive_strain_at_one_norm_force", m.passive_strain_at_one_norm_force,
-                 m.passive_strain_at_zero_force, "passive_strain_at_zero_force");
-  const double passive_span = m.passive_strain_at_one_norm_force - m.passive_strain_at_zero_force;
-  requireGreater(w, e, "millard passive_stiffness_at_one_norm_force", m.passive_stiffness_at_one_norm_force,
-                 1.0 / passive_span, "1 / (strain_at_one_norm_force - strain_at_zero_force)");
-  requireNonNegative(w, e, "millard passive_stiffness_at_low_force", m.passive_stiffness_at_low_force, "");
-  if (!(m.passive_stiffness_at_low_force < m.passive_stiffness_at_one_norm_force))
-    fail(w, e, "millard passive_stiffness_at_low_force = " + num(m.passive_stiffness_at_low_force) +
-                   "; must be < passive_stiffness_at_one_norm_force = " + num(m.passive_stiffness_at_one_norm_force));
-  requireUnitInterval(w, e, "millard passive_curviness", m.passive_curviness);
-  requireNonNegative(w, e, "millard fv_concentric_slope_at_vmax", m.fv_concentric_slope_at_vmax, "");
-  requireGreater(w, e, "millard fv_concentric_slope_near_vmax", m.fv_concentric_slope_near_vmax,
-                 m.fv_concentric_slope_at_vmax, "fv_concentric_slope_at_vmax");
-  if (!(m.fv_concentric_slope_near_vmax < 1))
-    fail(w, e, "millard fv_concentric_slope_near_vmax = " + num(m.fv_concentric_slope_near_vmax) + "; must be < 1");
-  requireGreater(w, e, "millard fv_isometric_slope", m.fv_isometric_slope, 1.0, "1");
-  requireGreater(w, e, "millard fv_max_eccentric_force", m.fv_max_eccentric_force, 1.0, "1");
-  requireNonNegative(w, e, "millard fv_eccentric_slope_at_vmax", m.fv_eccentric_slope_at_vmax, "");
-  requireGreater(w, e, "millard fv_eccentric_slope_near_vmax", m.fv_eccentric_slope_near_vmax,
-                 m.fv_eccentric_slope_at_vmax, "fv_eccentric_slope_at_vmax");
-  if (!(m.fv_eccentric_slope_near_vmax < m.fv_max_eccentric_force - 1))
-    fail(w, e, "millard fv_eccentric_slope_near_vmax = " + num(m.fv_eccentric_slope_near_vmax) +
-                   "; must be < fv_max_eccentric_force - 1 = " + num(m.fv_max_eccentric_force - 1));
-  requireUnitInterval(w, e, "millard fv_concentric_curviness", m.fv_concentric_curviness);
-  requireUnitInterval(w, e, "millard fv_eccentric_curviness", m.fv_eccentric_curviness);
-  requirePositive(w, e, "millard tendon_strain_at_one_norm_force", m.tendon_strain_at_one_norm_force, "");
-  requireGreater(w, e, "millard tendon_stiffness_at_one_norm_force", m.tendon_stiffness_at_one_norm_force,
-                 1.0 / m.tendon_strain_at_one_norm_force, "1 / tendon_strain_at_one_norm_force");
-  requireOpenUnitInterval(w, e, "millard tendon_norm_force_at_toe_end", m.tendon_norm_force_at_toe_end);
-  requireUnitInterval(w, e, "millard tendon_curviness", m.tendon_curviness);
-  requireNonNegative(w, e, "millard fiber_damping", m.fiber_damping, "");
-
-  // De Groote et al. (2016) curves (OpenSim DeGrooteFregly2016Muscle property checks)
-  const DeGrooteFreglyCurveParameters& g = p.degroote;
-  requireFinite(w, e, "degroote active_force_width_scale", g.active_force_width_scale);
-  if (!(g.active_force_width_scale >= 1))
-    fail(w, e, "degroote active_force_width_scale = " + num(g.active_force_width_scale) + "; must be >= 1");
-  requirePositive(w, e, "degroote passive_fiber_strain_at_one_norm_force", g.passive_fiber_strain_at_one_norm_force, "");
-  requirePositive(w, e, "degroote tendon_strain_at_one_norm_force", g.tendon_strain_at_one_norm_force, "");
-  requireNonNegative(w, e, "degroote fiber_damping", g.fiber_damping, "");
-
-  // Schutte (1993) (OpenSim Schutte1993Muscle_Deprecated): calcFiberVelocity divides by
-  // damping, the rates by time_scale; activation1 = activation2 = 0 freezes activation
-  // (Arnold2010's patellar ligaments), as in OpenSim
-  const Schutte1993Parameters& sc = p.schutte;
-  requirePositive(w, e, "schutte1993 time_scale", sc.time_scale, " s");
-  if (sc.time_scale > 0 && (sc.time_scale < kMinTimeConstant || sc.time_scale > kMaxTimeConstant))
-    fail(w, e, "schutte1993 time_scale = " + num(sc.time_scale) + " s: implausible (outside [1e-4, 10] s)");
-  requireNonNegative(w, e, "schutte1993 activation1", sc.activation1, "");
-  requireNonNegative(w, e, "schutte1993 activation2", sc.activation2, "");
-  requirePositive(w, e, "schutte1993 damping", sc.damping, "");
-  // the curves' knots: the right-hand side stays finite for any finite state (the splines
-  // extrapolate linearly); |x|, |y| <= 1e6 bounds them (OpenSim's own curves reach 345)
-  const std::pair<const char*, const Function*> curves[] = {{"tendon_force_length", &sc.tendon_force_length},
-                                                            {"active_force_length", &sc.active_force_length},
-                                                            {"passive_force_length", &sc.passive_force_length}};
-  for (const auto& [curve, f] : curves) {
-    std::vector<double> values = f->x();
-    values.insert(values.end(), f->y().begin(), f->y().end());
-    values.insert(values.end(), f->coefficients().begin(), f->coefficients().end());
-    for (double v : values)
-      if (!(std::abs(v) <= 1e6))
-        fail(w, e, std::string("schutte1993 ") + curve + ": value " + num(v) + "; its knots and coefficients must lie in [-1e6, 1e6]");
-  }
-  if (p.family == MuscleFamily::Schutte1993 && p.activation_law != ActivationLaw::Schutte1993)
-    fail(w, e, "family = schutte1993 needs activation_law = schutte1993 (OpenSim's class has only that law)");
-  if (p.family == MuscleFamily::Schutte1993 && p.tendon != TendonModel::Elastic)
-    fail(w, e, "family = schutte1993 needs tendon = elastic (OpenSim's class always has a compliant tendon)");
-  if (p.family == MuscleFamily::Schutte1993 && p.minimum_activation != 0)
-    fail(w, e, "minimum_activation = " + num(p.minimum_activation) +
-                   "; family = schutte1993 has none (OpenSim's class does not bound activation): give 0");
 }
 
 

@@ -69,7 +69,7 @@ std::string item(const char* list, size_t i, const std::string& name) {
 }
 
 void compareParameters(Comparer& c, const std::string& w, const MuscleParameters& a, const MuscleParameters& b) {
-  c.enumField(w + ".family", a.family, b.family);
+  c.field(w + ".family", std::string(a.family.word()), std::string(b.family.word()));
   c.enumField(w + ".activation_law", a.activation_law, b.activation_law);
   c.enumField(w + ".tendon", a.tendon, b.tendon);
   c.field(w + ".max_isometric_force", a.max_isometric_force, b.max_isometric_force);
@@ -136,6 +136,12 @@ void compareParameters(Comparer& c, const std::string& w, const MuscleParameters
   c.function(s + "active_force_length", sa.active_force_length, sb.active_force_length);
   c.field(s + "passive_curve_given", sa.passive_curve_given, sb.passive_curve_given);
   c.function(s + "passive_force_length", sa.passive_force_length, sb.passive_force_length);
+  // the block of a family registered outside the library (its own type: equals() decides)
+  const FamilyParameters *fa = a.family_parameters.get(), *fb = b.family_parameters.get();
+  if (!c.different() && (fa != nullptr) != (fb != nullptr))
+    c.field(w + ".family_parameters", std::string(fa ? "given" : "absent"), std::string(fb ? "given" : "absent"));
+  if (!c.different() && fa && fb && !fa->equals(*fb))
+    c.field(w + ".family_parameters", std::string("one block"), std::string("a different block"));
 }
 
 // point-on-line and constant-distance constraints, and the passive force elements

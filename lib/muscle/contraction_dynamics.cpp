@@ -1,5 +1,4 @@
 #include "muscle/contraction_dynamics.h"
-#include "muscle/schutte1993.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +7,6 @@ namespace myospace {
 
 namespace {
 
-// a f_L below this is treated as this (Thelen, classic Millard): it only matters when the
-// Gaussian f_L underflows at absurd fibre lengths, and keeps the velocity finite there
-constexpr double kMinActiveForceLengthScale = 1e-12;
 // normalised fibre velocities this small are rounding (curve values at knots are exact only
 // to ~1e-30): they count as "not lengthening" in the minimum-length clamp
 constexpr double kRoundingVelocity = 1e-12;
@@ -18,33 +14,6 @@ constexpr double kRoundingVelocity = 1e-12;
 // f(v~) = a f_L f_V(v~) + beta v~ - target along the linear extension x -> y0 + s (x - x0)
 double solveLinearPiece(double afl, double beta, double target, double x0, double y0, double s) {
   return x0 + (target - afl * y0 - beta * x0) / (afl * s + beta);
-}
-
-// De Groote damped velocity: a f_L f_V(v~) + beta v~ = target with the closed-form f_V, by a
-// Newton iteration safeguarded by a bracket that is widened until it holds the root
-DampedVelocity solveDeGrooteDampedVelocity(const DeGrooteFregly2016Curves& curves, double afl,
-                                           double beta, double target) {
-  auto residual = [&](double v, double* slope) {
-    const CurveValue fv = curves.calcForceVelocity(v);
-    *slope = afl * fv.slope + beta;
-    return afl * fv.value + beta * v - target;
-  };
-  double slope;
-  double lo = -1, hi = 1;
-  for (int k = 0; k < 200 && residual(lo, &slope) > 0; ++k) lo *= 2;
-  for (int k = 0; k < 200 && residual(hi, &slope) < 0; ++k) hi *= 2;
-  double v = 0.5 * (lo + hi);
-  for (int it = 0; it < 100; ++it) {
-    const double g = residual(v, &slope);
-    if (g == 0) break;
-    (g < 0 ? lo : hi) = v;
-    double next = slope > 0 ? v - g / slope : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const bool done = std::abs(next - v) <= 1e-15 * (1 + std::abs(v));
-    v = next;
-    if (done) break;
-  }
-  return {v, curves.calcForceVelocity(v).value};
 }
 
 }  // namespace
@@ -98,8 +67,11 @@ DampedVelocity solveDampedNormFiberVelocity(const QuinticBezierCurve& fv, double
 ContractionInfo calcElasticTendonContraction(const Musculotendon& muscle, double activation,
                                              double musculotendon_length,
                                              double musculotendon_speed, double fiber_length) {
-  if (muscle.getFamily() == MuscleFamily::Schutte1993)  // OpenSim's own computeActuation
-    return calcSchutte1993Contraction(muscle, activation, musculotendon_length, musculotendon_speed, fiber_length);
+  const MuscleCurves& curves = muscle.getCurves();
+  ContractionInfo own;  // a family's own contraction (Schutte1993: OpenSim's computeActuation)
+  if (curves.calcOwnElasticTendonContraction(muscle, activation, musculotendon_length, musculotendon_speed,
+                                             fiber_length, &own))
+    return own;
   const MuscleParameters& p = muscle.getParameters();
   const double f_iso = p.max_isometric_force;
   ContractionInfo out;
@@ -125,25 +97,9 @@ ContractionInfo calcElasticTendonContraction(const Musculotendon& muscle, double
   // fibre velocity from the force balance f_T = (f_A + f_P) cos(alpha) (paper Eq 7-8)
   const double target = fse / pen.cos - fpe;  // normalised active (+ damping) force
   const double beta = muscle.getFiberDamping();
-  double v_norm = 0, fv = 1;
-  if (beta > 0) {
-    // Millard (2013) Eq 8: damped equilibrium, defined at zero activation
-    const DampedVelocity solution =
-        p.family == MuscleFamily::Millard2012
-            ? solveDampedNormFiberVelocity(muscle.getMillardCurves().getForceVelocity(), a * fal, beta, target)
-            : solveDeGrooteDampedVelocity(muscle.getDeGrooteCurves(), a * fal, beta, target);
-    v_norm = solution.norm_fiber_velocity;
-    fv = solution.force_velocity;
-  } else {
-    // Thelen (2003) Eq 6-7 / Millard (2013) Eq 6: invert the force-velocity relation
-    fv = target / std::max(a * fal, kMinActiveForceLengthScale);
-    if (p.family == MuscleFamily::Millard2012)
-      v_norm = muscle.getMillardCurves().getForceVelocityInverse().calcValue(fv);
-    else if (p.family == MuscleFamily::DeGrooteFregly2016)
-      v_norm = muscle.getDeGrooteCurves().calcForceVelocityInverse(fv).value;
-    else
-      v_norm = muscle.getThelenCurves().calcNormFiberVelocity(fv, a).value;
-  }
+  // damped (Millard 2013 Eq 8) or inverted (Thelen 2003 Eq 6-7, Millard 2013 Eq 6), per family
+  const DampedVelocity solution = curves.solveNormFiberVelocity(a, fal, target);
+  double v_norm = solution.norm_fiber_velocity, fv = solution.force_velocity;
   // fibre at its minimum length and shortening: held there (OpenSim's clamp)
   out.fiber_clamped = fiber_length <= muscle.getMinimumFiberLength() && v_norm <= kRoundingVelocity;
   if (out.fiber_clamped) {

@@ -7,7 +7,9 @@
 ///   l = l_M cos(alpha) + l_T,   sin(alpha) = h / l_M                    paper Eq 6
 ///   f_T = F_iso f_T(l_T / l_T^s) = (f_A + f_P) cos(alpha)                   paper Eq 7
 ///   dl_M/dt = v_M solves Eq 7 for the fibre velocity                        paper Eq 8
-/// How v_M is found for each family is documented in musculotendon.h.
+/// How v_M is found for each family is documented in musculotendon.h; the family's
+/// MuscleCurves::solveNormFiberVelocity finds it (muscle_family.h), and a family may compute
+/// the whole contraction itself (MuscleCurves::calcOwnElasticTendonContraction: Schutte1993).
 ///
 /// Fibre-length clamp (as OpenSim): l_M below the minimum fibre length is evaluated at the
 /// minimum; if the fibre is there and would shorten, dl_M/dt = 0, f_V = 1 and the fibre
@@ -62,12 +64,6 @@ struct ContractionInfo {
 ContractionInfo calcElasticTendonContraction(const Musculotendon& muscle, double activation,
                                              double musculotendon_length,
                                              double musculotendon_speed, double fiber_length);
-
-/// Result of the damped fibre-velocity solve.
-struct DampedVelocity {
-  double norm_fiber_velocity = 0;  ///< v~
-  double force_velocity = 1;       ///< f_V(v~)
-};
 
 /// Millard damped fibre velocity: solves a_fL f_V(v~) + beta v~ = target for v~ (Millard
 /// 2013 Eq 8 divided by F_iso cos(alpha)), directly in each Bezier segment's parameter so no

@@ -1,5 +1,4 @@
 #include "muscle/equilibrium.h"
-#include "muscle/schutte1993.h"
 
 #include <algorithm>
 #include <cmath>
@@ -128,15 +127,8 @@ EquilibriumResult calcEquilibriumFiberLength(const Musculotendon& muscle, double
   const MuscleParameters& p = muscle.getParameters();
   const double a = muscle.getActivationDynamics().clampActivation(activation);
   EquilibriumResult result;
-  // Schutte1993: OpenSim's own iteration (computeIsometricForce), static, 0.01 N
-  if (p.family == MuscleFamily::Schutte1993) {
-    const Schutte1993Isometric iso = calcSchutte1993IsometricForce(muscle, activation, l);
-    result.fiber_length = iso.fiber_length;
-    result.tendon_force = iso.tendon_force;
-    result.iterations = iso.iterations;
-    result.at_lower_bound = false;
-    return result;
-  }
+  // a family's own equilibrium (Schutte1993: OpenSim's computeIsometricForce)
+  if (muscle.getCurves().calcOwnEquilibrium(muscle, activation, l, &result)) return result;
   // rigid tendon: the fibre length follows from the path
   if (p.tendon == TendonModel::Stiff) {
     const ContractionInfo info = calcStiffTendonContraction(muscle, a, l, l_dot);

@@ -6,18 +6,57 @@
 /// Defaults are OpenSim 4.x's (Thelen2003Muscle, Millard2012EquilibriumMuscle), so a
 /// model file that omits a value gets what an OpenSim user expects.
 
+#include <cstring>
+#include <memory>
+#include <ostream>
+
 #include "common/function.h"
 
 namespace myospace {
 
-/// Which family of constitutive curves (force-length, force-velocity, tendon) a muscle uses.
-enum class MuscleFamily {
-  Thelen2003,          ///< Thelen (2003) closed forms, as in OpenSim's Thelen2003Muscle.
-  Millard2012,         ///< Millard et al. (2013) quintic Bezier curves, OpenSim defaults.
-  DeGrooteFregly2016,  ///< De Groote et al. (2016) smooth analytic curves.
+/// Which family of constitutive curves (force-length, force-velocity, tendon) a muscle uses:
+/// its XML word (the model file's `family` attribute). Everything a family does is behind
+/// the seam in muscle_family.h (one MuscleFamilyDefinition per family, registered by word);
+/// this type only names it. Compare with == (the words are compared).
+///
+/// The four built-in families are the constants below. A family registered outside the
+/// library (registerMuscleFamily) is named by MuscleFamily("its_word"); the word must be a
+/// string that outlives every use (a literal, or MuscleFamilyDefinition::family()).
+class MuscleFamily {
+ public:
+  constexpr explicit MuscleFamily(const char* word) : m_word(word) {}
+  /// The XML word, e.g. "thelen2003".
+  constexpr const char* word() const { return m_word; }
+  friend bool operator==(MuscleFamily a, MuscleFamily b) {
+    return a.m_word == b.m_word || std::strcmp(a.m_word, b.m_word) == 0;
+  }
+  friend bool operator!=(MuscleFamily a, MuscleFamily b) { return !(a == b); }
+  friend bool operator<(MuscleFamily a, MuscleFamily b) { return std::strcmp(a.m_word, b.m_word) < 0; }
+  friend std::ostream& operator<<(std::ostream& out, MuscleFamily f) { return out << f.m_word; }
+
+  static const MuscleFamily Thelen2003;          ///< Thelen (2003) closed forms, as in OpenSim's Thelen2003Muscle.
+  static const MuscleFamily Millard2012;         ///< Millard et al. (2013) quintic Bezier curves, OpenSim defaults.
+  static const MuscleFamily DeGrooteFregly2016;  ///< De Groote et al. (2016) smooth analytic curves.
   /// Schutte (1993) as OpenSim 4.6's Schutte1993Muscle_Deprecated: tabulated SIMM-spline
   /// curves, a closed-form damped force-velocity law, time normalised by time_scale.
-  Schutte1993,
+  static const MuscleFamily Schutte1993;
+
+ private:
+  const char* m_word;
+};
+inline constexpr MuscleFamily MuscleFamily::Thelen2003{"thelen2003"};
+inline constexpr MuscleFamily MuscleFamily::Millard2012{"millard2012"};
+inline constexpr MuscleFamily MuscleFamily::DeGrooteFregly2016{"degroote_fregly2016"};
+inline constexpr MuscleFamily MuscleFamily::Schutte1993{"schutte1993"};
+
+/// The parameter block of a family registered outside the library (muscle_family.h): its own
+/// type, held type-erased by MuscleParameters::family_parameters and immutable once made.
+class FamilyParameters {
+ public:
+  virtual ~FamilyParameters() = default;
+  /// True when `other` is the same type with the same values (model comparison, the
+  /// MuscleSet's curve sharing).
+  virtual bool equals(const FamilyParameters& other) const = 0;
 };
 
 /// Activation dynamics law (maps excitation u to activation rate).
@@ -133,6 +172,16 @@ struct MuscleParameters {
   MillardCurveParameters millard;
   DeGrooteFreglyCurveParameters degroote;
   Schutte1993Parameters schutte;
+  /// The block of a family registered outside the library (its own FamilyParameters type;
+  /// null: that family's defaults). The four built-in families keep the named blocks above.
+  /// It belongs to `family`: the model reader refuses another family's block.
+  std::shared_ptr<const FamilyParameters> family_parameters;
 };
+
+/// p.family_parameters as the family's own type T, or nullptr (absent or another type).
+template <typename T>
+const T* familyParametersAs(const MuscleParameters& p) {
+  return dynamic_cast<const T*>(p.family_parameters.get());
+}
 
 }  // namespace myospace

@@ -49,29 +49,18 @@ MuscleSet::MuscleSet(const std::vector<MuscleParameters>& parameters,
                      const std::vector<std::string>& names) {
   MYO_DEMAND(names.empty() || names.size() == parameters.size(),
              "MuscleSet needs one name per muscle (or none)");
-  // Millard curve sets shared between muscles with identical curve parameters
-  struct SharedCurves {
-    MillardCurveParameters parameters;
-    MillardFormulation formulation;
-    std::shared_ptr<const Millard2012Curves> curves;
-  };
-  std::vector<SharedCurves> pool;
+  // curve sets shared between muscles whose family says their curves are the same
+  // (MuscleFamilyDefinition::sameCurves: Millard's Bezier curves with equal parameters)
+  std::vector<const Musculotendon*> pool;
   m_muscles.reserve(parameters.size());
   for (size_t i = 0; i < parameters.size(); ++i) {
     const MuscleParameters& p = parameters[i];
-    std::shared_ptr<const Millard2012Curves> curves;
-    if (p.family == MuscleFamily::Millard2012) {
-      const MillardFormulation formulation = Musculotendon::selectMillardFormulation(p);
-      for (const SharedCurves& s : pool)
-        if (s.formulation == formulation &&
-            std::memcmp(&s.parameters, &p.millard, sizeof(MillardCurveParameters)) == 0)
-          curves = s.curves;
-      if (!curves) {
-        curves = std::make_shared<const Millard2012Curves>(p.millard, formulation);
-        pool.push_back({p.millard, formulation, curves});
-      }
-    }
+    const MuscleFamilyDefinition& family = muscleFamilyDefinition(p.family);
+    std::shared_ptr<const MuscleCurves> curves;
+    for (const Musculotendon* m : pool)
+      if (m->getFamily() == p.family && family.sameCurves(m->getParameters(), p)) curves = m->getSharedCurves();
     m_muscles.emplace_back(p, names.empty() ? "muscle " + std::to_string(i) : names[i], curves);
+    if (!curves) pool.push_back(&m_muscles.back());  // reserved: the pointer stays valid
     if (p.tendon == TendonModel::Elastic) m_elastic.push_back(static_cast<int>(i));
   }
 }

@@ -1,8 +1,8 @@
 #pragma once
 /// @file musculotendon.h
 /// One musculotendon actuator compiled for evaluation: its parameters, activation
-/// dynamics, pennation geometry and curve set (Thelen 2003 closed forms or Millard 2012
-/// Bezier curves), built once and then only read. The contraction computations that use
+/// dynamics, pennation geometry and its family's curve set (muscle_family.h: the family's
+/// MuscleFamilyDefinition makes the MuscleCurves), built once and then only read. The contraction computations that use
 /// it are in contraction_dynamics.h (elastic tendon), stiff_tendon.h and equilibrium.h.
 ///
 /// Which fibre-velocity solution each family uses (elastic tendon):
@@ -41,6 +41,7 @@
 #include "muscle/degroote_fregly2016_curves.h"
 #include "muscle/fixed_width_pennation.h"
 #include "muscle/millard2012_curves.h"
+#include "muscle/muscle_family.h"
 #include "muscle/muscle_parameters.h"
 #include "muscle/thelen2003_curves.h"
 
@@ -53,9 +54,10 @@ namespace myospace {
 constexpr double kMinimumActivationWithoutDamping = 0.01;
 
 /// True when these parameters give an elastic-tendon muscle whose fibre velocity comes from
-/// inverting f_V (file doc): Thelen2003, Millard2012 with fiber_damping below
-/// kMillardMinimumDamping, or DeGrooteFregly2016 with fiber_damping = 0. Such a muscle
-/// needs minimum_activation >= kMinimumActivationWithoutDamping.
+/// inverting f_V (file doc; the family's MuscleFamilyDefinition::invertsForceVelocity):
+/// Thelen2003, Millard2012 with fiber_damping below kMillardMinimumDamping, or
+/// DeGrooteFregly2016 with fiber_damping = 0. Such a muscle needs minimum_activation >=
+/// kMinimumActivationWithoutDamping. @pre p.family is registered.
 bool invertsForceVelocity(const MuscleParameters& parameters);
 
 /// One musculotendon actuator's numerics (immutable once built).
@@ -67,60 +69,64 @@ class Musculotendon {
   ///        imply (the Thelen force-velocity extrapolation, the De Groote curve
   ///        parameters, a_min for invertsForceVelocity()).
   /// @param name the muscle's name (diagnostics).
-  /// @param shared_millard_curves optional prebuilt Millard curves for these exact
-  ///        parameters and formulation (a MuscleSet shares one set between equal muscles).
+  /// @param shared_curves optional curves its family made for parameters that
+  ///        MuscleFamilyDefinition::sameCurves() accepts for these (a MuscleSet shares one
+  ///        set between equal muscles); null: made here.
   explicit Musculotendon(const MuscleParameters& parameters, std::string name = "",
-                         std::shared_ptr<const Millard2012Curves> shared_millard_curves = nullptr);
+                         std::shared_ptr<const MuscleCurves> shared_curves = nullptr);
 
   const std::string& getName() const { return m_name; }
   const MuscleParameters& getParameters() const { return m_p; }
   MuscleFamily getFamily() const { return m_p.family; }
+  /// Its family (muscle_family.h).
+  const MuscleFamilyDefinition& getFamilyDefinition() const { return *m_family; }
+  /// Its curves (shared with equal muscles of a MuscleSet).
+  const MuscleCurves& getCurves() const { return *m_curves; }
+  const std::shared_ptr<const MuscleCurves>& getSharedCurves() const { return m_curves; }
   TendonModel getTendonModel() const { return m_p.tendon; }
   const ActivationDynamics& getActivationDynamics() const { return m_activation; }
   const FixedWidthPennation& getPennation() const { return m_pennation; }
   /// Shortest admissible fibre, m (see file doc).
   double getMinimumFiberLength() const { return m_pennation.getMinimumFiberLength(); }
-  /// Fibre damping beta used (normalised, dimensionless); 0 for Thelen and undamped Millard.
+  /// Fibre damping beta used (normalised, dimensionless); 0 for Thelen and undamped Millard
+  /// (MuscleFamilyDefinition::fiberDamping).
   double getFiberDamping() const { return m_damping; }
-  /// Millard formulation in use (meaningful for Millard muscles only).
-  MillardFormulation getMillardFormulation() const { return m_millard_formulation; }
-  /// v_max l_M^o, m/s: the velocity normaliser.
+  /// v_max l_M^o, m/s: the velocity normaliser (l_M^o / time_scale for Schutte1993;
+  /// MuscleFamilyDefinition::maxFiberVelocity).
   double getMaxFiberVelocity() const { return m_max_fiber_velocity; }
 
   /// f_L(l~), active force-length multiplier, and its slope.
-  CurveValue calcActiveForceLength(double norm_fiber_length) const;
+  CurveValue calcActiveForceLength(double l) const { return m_curves->activeForceLength(l); }
   /// f_PE(l~), passive fibre force-length multiplier, and its slope.
-  CurveValue calcPassiveForceLength(double norm_fiber_length) const;
+  CurveValue calcPassiveForceLength(double l) const { return m_curves->passiveForceLength(l); }
   /// f_T(l~_T), tendon force-length multiplier, and its slope.
-  CurveValue calcTendonForceLength(double norm_tendon_length) const;
+  CurveValue calcTendonForceLength(double l) const { return m_curves->tendonForceLength(l); }
   /// Values only of f_L, f_PE (at l~) and f_T (at l~_T): the right-hand side's fast path.
-  double calcActiveForceLengthValue(double norm_fiber_length) const;
-  double calcPassiveForceLengthValue(double norm_fiber_length) const;
-  double calcTendonForceLengthValue(double norm_tendon_length) const;
+  double calcActiveForceLengthValue(double l) const { return m_curves->activeForceLengthValue(l); }
+  double calcPassiveForceLengthValue(double l) const { return m_curves->passiveForceLengthValue(l); }
+  double calcTendonForceLengthValue(double l) const { return m_curves->tendonForceLengthValue(l); }
   /// f_V(v~) and its slope. Millard, De Groote: the force-velocity curve. Thelen: the curve
   /// at activation a (Thelen's f_V depends on a).
-  CurveValue calcForceVelocity(double norm_fiber_velocity, double activation) const;
+  CurveValue calcForceVelocity(double v, double activation) const { return m_curves->forceVelocity(v, activation); }
 
-  const Thelen2003Curves& getThelenCurves() const { return m_thelen; }
-  const DeGrooteFregly2016Curves& getDeGrooteCurves() const { return m_degroote; }
-  /// @pre getFamily() == MuscleFamily::Millard2012.
-  const Millard2012Curves& getMillardCurves() const { return *m_millard; }
+  /// The concrete curves of three built-in families (families/built_in_curves.h), for code
+  /// that studies one family. @pre getFamily() is that family (MYO_DEMAND).
+  const Thelen2003Curves& getThelenCurves() const;
+  const DeGrooteFregly2016Curves& getDeGrooteCurves() const;
+  const Millard2012Curves& getMillardCurves() const;
+  /// Millard formulation in use (meaningful for Millard muscles only; Damped for others).
+  MillardFormulation getMillardFormulation() const;
 
   /// The Millard formulation these parameters select (see file doc).
   static MillardFormulation selectMillardFormulation(const MuscleParameters& parameters);
 
  private:
-  // Schutte1993 curves: 0 active f_L(l~), 1 passive f_PE(l~), 2 tendon f_T(l~_T)
-  CurveValue calcSchutteCurve(int which, double x) const;
-
   MuscleParameters m_p;
   std::string m_name;
+  const MuscleFamilyDefinition* m_family;
   ActivationDynamics m_activation;
   FixedWidthPennation m_pennation;
-  Thelen2003Curves m_thelen;
-  DeGrooteFregly2016Curves m_degroote;
-  std::shared_ptr<const Millard2012Curves> m_millard;
-  MillardFormulation m_millard_formulation = MillardFormulation::Damped;
+  std::shared_ptr<const MuscleCurves> m_curves;
   double m_damping = 0.0;
   double m_max_fiber_velocity = 0.0;
 };

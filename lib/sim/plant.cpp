@@ -32,26 +32,7 @@ double increment(double value, double scale) {
 
 // each family's own tendon strain at F_iso (its tendon force-length curve's parameter)
 double tendonStrainAtMaxIsometricForce(const MuscleParameters& p) {
-  switch (p.family) {
-    case MuscleFamily::Thelen2003:
-      return p.thelen.tendon_strain_at_max_force;
-    case MuscleFamily::Millard2012:
-      return p.millard.tendon_strain_at_one_norm_force;
-    case MuscleFamily::DeGrooteFregly2016:
-      return p.degroote.tendon_strain_at_one_norm_force;
-    case MuscleFamily::Schutte1993: {
-      // the tabulated curve's strain at f_T = 1 (OpenSim's default curve: 0.033), by bisection
-      // on the rising part of the curve, [0, 1]
-      double lo = 0.0, hi = 1.0;
-      if (!(p.schutte.tendon_force_length.calcValue(hi) >= 1.0)) return p.thelen.tendon_strain_at_max_force;
-      for (int i = 0; i < 60; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (p.schutte.tendon_force_length.calcValue(mid) < 1.0 ? lo : hi) = mid;
-      }
-      return hi;
-    }
-  }
-  return p.thelen.tendon_strain_at_max_force;
+  return muscleFamilyDefinition(p.family).tendonStrainAtOneNormForce(p);
 }
 
 // a sampled signal must have samples: calcValue() demands them in the right-hand side

@@ -82,22 +82,11 @@ void fillDenseCurve(Series& s, const std::function<double(double)>& f) {
 }
 
 MuscleFamily familyFromWord(const Attributes& where, const std::string& word) {
-  if (word == "thelen2003") return MuscleFamily::Thelen2003;
-  if (word == "millard2012") return MuscleFamily::Millard2012;
-  if (word == "degroote_fregly2016") return MuscleFamily::DeGrooteFregly2016;
-  if (word == "schutte1993") return MuscleFamily::Schutte1993;
-  where.fail("families: \"" + word + "\" is not a muscle family; allowed: thelen2003, millard2012, degroote_fregly2016");
+  if (const MuscleFamilyDefinition* f = findMuscleFamily(word)) return f->family();
+  where.fail("families: \"" + word + "\" is not a muscle family; allowed: " + muscleFamilyWords());
 }
 
-const char* familyTitle(MuscleFamily family) {
-  switch (family) {
-    case MuscleFamily::Thelen2003: return "Thelen 2003";
-    case MuscleFamily::Millard2012: return "Millard 2012";
-    case MuscleFamily::DeGrooteFregly2016: return "De Groote 2016";
-    case MuscleFamily::Schutte1993: return "Schutte 1993";
-  }
-  return "?";
-}
+std::string familyTitle(MuscleFamily family) { return muscleFamilyDefinition(family).title(); }
 
 // a scalar ODE y' = f(t, y) for the integrator
 class ScalarOde : public OdeSystem {
@@ -478,7 +467,7 @@ bool parseModelWords(const std::string& model, const std::string& tendon, Muscle
 }
 
 std::string modelGroup(MuscleFamily family, TendonModel tendon) {
-  return std::string(familyTitle(family)) + (tendon == TendonModel::Elastic ? ", elastic tendon" : ", rigid tendon");
+  return familyTitle(family) + (tendon == TendonModel::Elastic ? ", elastic tendon" : ", rigid tendon");
 }
 
 }  // namespace
@@ -502,7 +491,7 @@ ComputationResult computeStaticEquilibrium(const ValidationCase& c) {
   for (size_t i = 0; i < block.rows.size(); ++i) {
     const std::string& model = block.rows[i][static_cast<size_t>(model_col)];
     const std::string& tendon = block.rows[i][static_cast<size_t>(tendon_col)];
-    MuscleFamily family;
+    MuscleFamily family = MuscleFamily::Thelen2003;
     TendonModel tendon_model;
     if (!parseModelWords(model, tendon, family, tendon_model))
       throw InputError(SourceLocation{table.file, block.row_lines[i]}.prefix() + "model \"" + model + "\", tendon \"" +
@@ -605,7 +594,7 @@ ComputationResult computeSinusoidalStretch(const ValidationCase& c) {
     const size_t i0 = indices.front();
     const std::string& model = block.rows[i0][static_cast<size_t>(model_col)];
     const std::string& tendon = block.rows[i0][static_cast<size_t>(tendon_col)];
-    MuscleFamily family;
+    MuscleFamily family = MuscleFamily::Thelen2003;
     TendonModel tendon_model;
     if (!parseModelWords(model, tendon, family, tendon_model))
       throw InputError(SourceLocation{table.file, block.row_lines[i0]}.prefix() + "model \"" + model + "\", tendon \"" +

@@ -518,7 +518,7 @@ TEST_CASE("the model's muscle rules are the muscle library's: every accepted mus
           const ContractionInfo c = tendon == TendonModel::Elastic
                                         ? calcElasticTendonContraction(muscle, 0.0, 1.05 * l, 0.0, fiber_length)
                                         : calcStiffTendonContraction(muscle, 0.0, l, 0.0);
-          INFO("family " << static_cast<int>(family) << " tendon " << static_cast<int>(tendon) << " damping "
+          INFO("family " << family << " tendon " << static_cast<int>(tendon) << " damping "
                          << damping << " a_min " << minimum);
           CHECK(std::isfinite(c.fiber_velocity));
           CHECK(std::isfinite(c.tendon_force));

@@ -1,6 +1,7 @@
 #include "muscle/muscle_family.h"
 
 #include <cmath>
+#include <string>
 
 #include "common/error.h"
 
@@ -24,6 +25,12 @@ const MuscleFamilyDefinition& registerMuscleFamily(std::unique_ptr<const MuscleF
   MYO_DEMAND(family != nullptr, "registerMuscleFamily: no family given");
   MYO_DEMAND(findMuscleFamily(family->family().word()) == nullptr,
              "registerMuscleFamily: a muscle family with this word is already registered");
+  if (const char* tag = family->parameterElement()) {
+    MYO_DEMAND(std::string(tag) != "path", "registerMuscleFamily: <path> is the muscle's path, not a parameter element");
+    for (const std::unique_ptr<const MuscleFamilyDefinition>& f : registry())
+      MYO_DEMAND(!f->parameterElement() || std::string(tag) != f->parameterElement(),
+                 "registerMuscleFamily: another family already has this parameter element");
+  }
   registry().push_back(std::move(family));
   return *registry().back();
 }

@@ -187,8 +187,9 @@ class MuscleFamilyDefinition {
   virtual bool sameCurves(const MuscleParameters& /*a*/, const MuscleParameters& /*b*/) const { return false; }
 };
 
-/// Adds a family to the registry (code outside the library: tests, plug-ins). Its word must
-/// be new (MYO_DEMAND); register before any muscle of it is read or built. Not thread-safe
+/// Adds a family to the registry (code outside the library: tests, plug-ins). Its word and
+/// its parameter element's tag must be new (MYO_DEMAND); register before any muscle of it is
+/// read or built. Not thread-safe
 /// against concurrent registration or lookup.
 /// @return the registered definition (owned by the registry, alive until exit).
 const MuscleFamilyDefinition& registerMuscleFamily(std::unique_ptr<const MuscleFamilyDefinition> family);

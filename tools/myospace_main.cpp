@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   myospace::tools::registerRunCommand(app, action);
   myospace::tools::registerConvertCommand(app, action);
   myospace::tools::registerValidateCommand(app, action);
+  myospace::tools::registerSweepCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -27,7 +27,7 @@ for f in include/myospace/common/error.h include/myospace/sim/simulation.h inclu
   [ -f "$prefix/$f" ] || fail "not installed: $f"
 done
 # one header directory per module, none outside them, no sources
-for m in common muscle model io convert skeleton control sim validate; do
+for m in common muscle model io convert skeleton control sim validate sweep; do
   [ -d "$prefix/include/myospace/$m" ] || fail "no include/myospace/$m/"
 done
 [ -z "$(find "$prefix/include" -name '*.cpp')" ] || fail "sources installed"

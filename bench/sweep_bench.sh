@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Sweep throughput: runs per minute of `myospace sweep` for 1 and 2 processes (--jobs 1,
+# --jobs 2, mpirun -n 2) on the planar-arm reach (data/scenarios/reach.xml, Fig 7) with
+# 64 runs (data/sweeps/reach_sensitivity.xml), and the parallel efficiency
+#   E = T(1 process) / (2 T(2 processes)).
+# Prints figures only (not a test). The load average is printed with them: on a shared
+# machine other work takes cores and lowers the 2-process figures.
+#   bash bench/sweep_bench.sh [MYOSPACE_BINARY] [SWEEP_FILE]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bin="${1:-$root/build/tools/myospace}"
+sweep="${2:-$root/data/sweeps/reach_sensitivity.xml}"
+work="$(mktemp -d "${TMPDIR:-/tmp}/myospace_sweep_bench_XXXXXX")"
+trap 'rm -rf "$work"' EXIT
+now() { date +%s.%N; }
+
+declare -A seconds
+run() {  # run LABEL COMMAND...
+  local label="$1"
+  shift
+  local t0 t1
+  echo "load average before $label: $(cut -d' ' -f1-3 /proc/loadavg)"
+  t0=$(now)
+  "$@" > "$work/$label.log" 2>&1 || { cat "$work/$label.log"; exit 1; }
+  t1=$(now)
+  seconds[$label]=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
+}
+
+run jobs1 "$bin" sweep "$sweep" -o "$work/jobs1" -q
+runs=$(($(wc -l < "$work/jobs1/summary.csv") - 1))
+run jobs2 "$bin" sweep "$sweep" -o "$work/jobs2" -j 2 -q
+cmp -s "$work/jobs1/summary.csv" "$work/jobs2/summary.csv" || { echo "--jobs 2 summary differs"; exit 1; }
+if command -v mpirun > /dev/null; then
+  run mpi2 env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader \
+    OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun --oversubscribe -n 2 "$bin" sweep "$sweep" -o "$work/mpi2" -q
+  cmp -s "$work/jobs1/summary.csv" "$work/mpi2/summary.csv" || { echo "mpirun -n 2 summary differs"; exit 1; }
+fi
+
+echo
+echo "sweep $(basename "$sweep"): $runs runs, $(nproc) cores"
+printf "%-14s %10s %12s %12s\n" "processes" "wall (s)" "runs/min" "efficiency"
+t1=${seconds[jobs1]}
+for label in jobs1 jobs2 mpi2; do
+  [ -n "${seconds[$label]:-}" ] || continue
+  n=1; [ "$label" = jobs1 ] || n=2
+  awk -v l="$label" -v t="${seconds[$label]}" -v r="$runs" -v n="$n" -v t1="$t1" \
+    'BEGIN { printf "%-14s %10.1f %12.1f %12.2f\n", l, t, r / t * 60, t1 / (n * t) }'
+done
+awk -F, 'NR > 1 { s += $2 } END { printf "sum of the runs'"'"' own wall times (--jobs 1): %.1f s\n", s }' "$work/jobs1/timing.csv"
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
 
 #include "common/error.h"
 #include "io/scenario_xml.h"
@@ -120,12 +121,16 @@ class WorkerPool {
     size_t next = 0;
     const int n = static_cast<int>(std::min<size_t>(static_cast<size_t>(m_jobs), todo.size()));
     for (int i = 0; i < n; ++i) m_workers.push_back(spawn());
+    std::vector<long> retry;  // runs whose worker died once: run again
+    std::map<long, int> deaths;
+    auto more = [&] { return (next < todo.size() || !retry.empty()) && m_error.empty(); };
     auto assign = [&](Worker& w) {
-      if (next < todo.size() && m_error.empty()) {
-        const std::int64_t index = todo[next];
+      if (more()) {
+        const std::int64_t index = retry.empty() ? todo[next] : retry.back();
         if (writeFull(w.tasks, &index, sizeof index)) {
           w.current = static_cast<long>(index);
-          ++next;
+          if (retry.empty()) ++next;
+          else retry.pop_back();
           return;
         }
       }
@@ -174,11 +179,18 @@ class WorkerPool {
         const long lost = w.current;
         const std::string why = reap(w);
         if (lost >= 0) {
-          sweep::RunResult r;
-          r.index = lost;
-          r.row = m_setup.runner->row(lost, "failed", {}, "the worker process running this run " + why);
-          record(r, journal, progress);
-          if (m_error.empty() && next < todo.size()) {
+          // killed from outside (or out of memory): the run gets a second worker; a run
+          // that takes its worker down twice is recorded as failed
+          if (deaths[lost]++ == 0) {
+            std::fprintf(stderr, "myospace: the worker process running run %ld %s; running it again\n", lost, why.c_str());
+            retry.push_back(lost);
+          } else {
+            sweep::RunResult r;
+            r.index = lost;
+            r.row = m_setup.runner->row(lost, "failed", {}, "the worker process running this run " + why + " (twice)");
+            record(r, journal, progress);
+          }
+          if (more()) {
             w = spawn();
             assign(w);
           }

@@ -283,16 +283,19 @@ std::string histogram(const std::string& id, const std::string& name, const std:
     int b = static_cast<int>((x - lo) / (hi - lo) * bins);
     count[static_cast<size_t>(std::clamp(b, 0, bins - 1))]++;
   }
+  // the outline of the bars; the plot joins points in x order, so each bar's top runs
+  // from just after its left edge to just before its right edge
   validate::PlotLine line;
   line.color = kColors[0];
-  line.x.push_back(lo);
+  const double nudge = (hi - lo) * 1e-7;
+  line.x.push_back(lo - nudge);
   line.y.push_back(0);
   for (int b = 0; b < bins; ++b) {
     const double e0 = lo + (hi - lo) * b / bins, e1 = lo + (hi - lo) * (b + 1) / bins;
-    line.x.insert(line.x.end(), {e0, e1});
+    line.x.insert(line.x.end(), {e0 + nudge, e1 - nudge});
     line.y.insert(line.y.end(), {double(count[size_t(b)]), double(count[size_t(b)])});
   }
-  line.x.push_back(hi);
+  line.x.push_back(hi + nudge);
   line.y.push_back(0);
   plot.lines.push_back(line);
   return validate::renderSvgPlot(plot);

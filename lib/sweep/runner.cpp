@@ -43,7 +43,11 @@ std::vector<Segment> splitPath(const std::string& path) {
     Segment s;
     while (i < path.size() && path[i] != '.' && path[i] != '[') s.name += path[i++];
     if (i < path.size() && path[i] == '[') {
-      const size_t close = path.find(']', i);
+      size_t close = i + 1;  // the matching ']' (the reader checked there is one)
+      for (size_t depth = 1; close < path.size(); ++close) {
+        if (path[close] == '[') ++depth;
+        if (path[close] == ']' && --depth == 0) break;
+      }
       s.selector = path.substr(i + 1, close - i - 1);
       s.has_selector = true;
       i = close + 1;

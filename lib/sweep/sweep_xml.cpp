@@ -94,7 +94,15 @@ void requirePathSyntax(const xml::Element& e, const std::string& path) {
   for (size_t i = 0; ok && i < path.size(); ++i) {
     const char c = path[i];
     if (c == '[') {
-      const size_t close = path.find(']', i);
+      // the matching ']' (a glob's own [...] may nest inside)
+      size_t close = std::string::npos;
+      for (size_t k = i + 1, depth = 1; k < path.size(); ++k) {
+        if (path[k] == '[') ++depth;
+        if (path[k] == ']' && --depth == 0) {
+          close = k;
+          break;
+        }
+      }
       if (segment_start || close == std::string::npos || close == i + 1) ok = false;
       else i = close;
       if (ok && i + 1 < path.size() && path[i + 1] != '.' && path[i + 1] != '[') ok = false;

@@ -89,7 +89,7 @@ else bad "merge of an incomplete sweep: rc $rc: $(cat "$work/part.stderr")"; fi
 
 # --- killed mid-run, resumed ---
 # more and longer runs, so that the kill lands mid-sweep
-sed -e 's/end="0.15"/end="0.4"/' -e 's/values="0.05 0.3"/values="0.05 0.1 0.2 0.3"/' "$work/study.xml" > "$work/long.xml"
+sed -e 's/end="0.15"/end="1.5"/' -e 's/values="0.05 0.3"/values="0.05 0.1 0.2 0.3"/' "$work/study.xml" > "$work/long.xml"
 "$bin" sweep "$work/long.xml" -o "$work/whole" -q 2> /dev/null
 "$bin" sweep "$work/long.xml" -o "$work/killed" -q 2> /dev/null &
 pid=$!
@@ -114,6 +114,31 @@ if [ $rc -eq 0 ] && cmp -s "$work/whole/summary.csv" "$work/killed/summary.csv" 
    cmp -s <(head -n $((before + 1)) "$work/journal.killed") <(head -n $((before + 1)) "$journal") &&
    grep -q "$before done before, $((16 - before)) to run" "$work/resume.stderr"; then ok
 else bad "resume: rc $rc, $lines journal lines: $(cat "$work/resume.stderr")"; fi
+
+# a journal whose last line was cut short by a kill: the line is dropped, its run rerun
+cp -r "$work/one" "$work/cut"
+rm "$work/cut/summary.csv"
+head -c -20 "$work/one/journal.txt" > "$work/cut/journal.txt"
+"$bin" sweep "$work/study.xml" -o "$work/cut" 2> "$work/cut.stderr"
+if cmp -s "$ref" "$work/cut/summary.csv" && [ "$(wc -l < "$work/cut/journal.txt")" -eq 9 ] &&
+   grep -q "7 done before, 1 to run" "$work/cut.stderr"; then ok; else bad "cut-short journal line: $(cat "$work/cut.stderr")"; fi
+
+# a worker process killed mid-run (--jobs 2): its run is run again, the summary is the whole's
+"$bin" sweep "$work/long.xml" -o "$work/worker" -j 2 2> "$work/worker.stderr" &
+pid=$!
+pids+=("$pid")
+journal="$work/worker/journal.txt"
+for _ in $(seq 1 600); do
+  [ -f "$journal" ] && [ "$(wc -l < "$journal")" -ge 3 ] && break
+  sleep 0.05
+done
+child=$(pgrep -P "$pid" | head -1)
+[ -n "$child" ] && kill -9 "$child"
+wait "$pid"
+rc=$?
+if [ -n "$child" ] && [ $rc -eq 0 ] && cmp -s "$work/whole/summary.csv" "$work/worker/summary.csv" &&
+   grep -q "the worker process running run [0-9]* died of signal 9 (Killed); running it again" "$work/worker.stderr"; then ok
+else bad "a killed worker: child '$child', rc $rc: $(cat "$work/worker.stderr")"; fi
 
 # --- a changed sweep file does not reuse another sweep's results ---
 sed -e 's/values="400 -1 500 650"/values="400 -1 500 700"/' "$work/study.xml" > "$work/changed.xml"

@@ -13,7 +13,7 @@
 #include "sim/simulation.h"
 #include "sweep/results.h"
 #include "sweep/sweep.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 using namespace myospace;
 using namespace myospace::sweep;
@@ -76,7 +76,7 @@ TEST_CASE("sweep reader: bad files name file, line, element and value", "[sweep]
                5, "missing nominal");
   requireError(std::string(kScenario) + "  <design kind=\"grid\"/>\n  <parameters>\n    <parameter path=\"posture.kp\" values=\"1\"/>\n  </parameters>\n"
                "  <metrics>\n    <metric kind=\"final\"/>\n  </metrics>\n",
-               8, "missing attribute");
+               8, "missing required attribute \"column\"");
   requireError(std::string(kScenario) + "  <design kind=\"grid\"/>\n  <parameters>\n    <parameter path=\"posture.kp\" values=\"1\"/>\n  </parameters>\n"
                "  <metrics>\n    <metric kind=\"final\" column=\"elbow.q\"/>\n    <metric kind=\"final\" column=\"elbow.q\"/>\n  </metrics>\n",
                9, "already a column");
@@ -125,7 +125,8 @@ TEST_CASE("sweep paths: resolved against the base model, errors name the line", 
     runner.buildRun(0, m, sc);
     for (size_t i = 0; i < model.muscles().size(); ++i) {
       const std::string& name = model.muscles()[i].name;
-      const bool elbow = name == "m3_elbow_flexor" || name == "m4_elbow_extensor";
+      // the glob m?_elbow_* : m3_elbow_flexor, m4_elbow_extensor, m9_elbow_wrist_flexor
+      const bool elbow = name == "m3_elbow_flexor" || name == "m4_elbow_extensor" || name == "m9_elbow_wrist_flexor";
       CHECK(m.muscles()[i].parameters.max_isometric_force ==
             (elbow ? 2 : 1) * model.muscles()[i].parameters.max_isometric_force);
       CHECK(m.muscles()[i].parameters.optimal_fiber_length == model.muscles()[i].parameters.optimal_fiber_length);
@@ -144,7 +145,7 @@ TEST_CASE("sweep paths: resolved against the base model, errors name the line", 
 
   SECTION("each: one parameter per matched muscle, named by it") {
     const Sweep s = parse(std::string(kScenario) + "  <design kind=\"one_at_a_time\"/>\n  <parameters>\n"
-                          "    <parameter path=\"muscle[m*_wrist_*].tendon_slack_length\" mode=\"scale\" each=\"true\" values=\"0.9 1.1\"/>\n"
+                          "    <parameter path=\"muscle[m[78]_*].tendon_slack_length\" mode=\"scale\" each=\"true\" values=\"0.9 1.1\"/>\n"
                           "  </parameters>\n");
     SweepRunner runner(s, model, base);
     CHECK(runner.header() == "run,status,m7_wrist_flexor.tendon_slack_length,m8_wrist_extensor.tendon_slack_length,failure");
@@ -232,7 +233,7 @@ TEST_CASE("sweep designs: grid, list, one at a time, random, Latin hypercube", "
   }
 }
 
-TEST_CASE("sweep runs: metrics from the streamed trajectory; impossible values recorded", "[sweep]") {
+TEST_CASE("sweep runs: metrics from the streamed trajectory, impossible values recorded", "[sweep]") {
   const Model model = readModelXml(test::repoPath("data/models/planar_arm.xml"));
   const Scenario base = feedforward(model);
   const Sweep s = parse(std::string(kScenario) + "  <design kind=\"list\"/>\n  <parameters>\n"
@@ -257,7 +258,8 @@ TEST_CASE("sweep runs: metrics from the streamed trajectory; impossible values r
   const std::vector<double> q = t.column("elbow.q"), u = t.column("elbow.u"), a = t.column("m3_elbow_flexor.activation");
   double peak = 0, mean = 0;
   for (double x : u) peak = std::max(peak, std::fabs(x));
-  for (double x : a) mean += x / double(a.size());
+  for (double x : a) mean += x;  // summed, then divided: the order the sink adds in
+  mean /= double(a.size());
   CHECK(ok.ok);
   CHECK(ok.row == "0,ok,800," + formatValue(q.back()) + "," + formatValue(peak) + "," + formatValue(mean) + "," +
                       std::to_string(sim.statistics().steps) + ",");

@@ -4,7 +4,8 @@
 # 64 runs (data/sweeps/reach_sensitivity.xml), and the parallel efficiency
 #   E = T(1 process) / (2 T(2 processes)).
 # Prints figures only (not a test). The load average is printed with them: on a shared
-# machine other work takes cores and lowers the 2-process figures.
+# machine other work takes cores and lowers the 2-process figures; the CPU seconds per run
+# (user + system of all processes) show what parallel runs cost whatever the load.
 #   bash bench/sweep_bench.sh [MYOSPACE_BINARY] [SWEEP_FILE]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,16 +15,17 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/myospace_sweep_bench_XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 now() { date +%s.%N; }
 
-declare -A seconds
+declare -A seconds cpu load
 run() {  # run LABEL COMMAND...
   local label="$1"
   shift
   local t0 t1
-  echo "load average before $label: $(cut -d' ' -f1-3 /proc/loadavg)"
+  load[$label]=$(cut -d' ' -f1 /proc/loadavg)
   t0=$(now)
-  "$@" > "$work/$label.log" 2>&1 || { cat "$work/$label.log"; exit 1; }
+  /usr/bin/time -f "%U %S" -o "$work/$label.cpu" "$@" > "$work/$label.log" 2>&1 || { cat "$work/$label.log"; exit 1; }
   t1=$(now)
   seconds[$label]=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
+  cpu[$label]=$(awk '{ printf "%.2f", $1 + $2 }' "$work/$label.cpu")
 }
 
 run jobs1 "$bin" sweep "$sweep" -o "$work/jobs1" -q
@@ -38,13 +40,15 @@ fi
 
 echo
 echo "sweep $(basename "$sweep"): $runs runs, $(nproc) cores"
-printf "%-14s %10s %12s %12s\n" "processes" "wall (s)" "runs/min" "efficiency"
+# efficiency: T1 / (n Tn) from wall times; CPU s/run: user + system seconds per run (all
+# processes), which shows the cost of parallel runs themselves, whatever the load
+printf "%-8s %10s %10s %11s %10s %12s\n" "label" "load avg" "wall (s)" "runs/min" "efficiency" "CPU s/run"
 t1=${seconds[jobs1]}
 for label in jobs1 jobs2 mpi2; do
   [ -n "${seconds[$label]:-}" ] || continue
   n=1; [ "$label" = jobs1 ] || n=2
-  awk -v l="$label" -v t="${seconds[$label]}" -v r="$runs" -v n="$n" -v t1="$t1" \
-    'BEGIN { printf "%-14s %10.1f %12.1f %12.2f\n", l, t, r / t * 60, t1 / (n * t) }'
+  awk -v l="$label" -v t="${seconds[$label]}" -v r="$runs" -v n="$n" -v t1="$t1" -v c="${cpu[$label]}" -v a="${load[$label]}" \
+    'BEGIN { printf "%-8s %10s %10.1f %11.1f %10.2f %12.3f\n", l, a, t, r / t * 60, t1 / (n * t), c / r }'
 done
 awk -F, 'NR > 1 { s += $2 } END { printf "sum of the runs'"'"' own wall times (--jobs 1): %.1f s\n", s }' "$work/jobs1/timing.csv"
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

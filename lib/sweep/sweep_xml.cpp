@@ -317,7 +317,13 @@ Sweep parseSweepXml(const std::string& text, const std::string& file, const std:
 
 Sweep readSweepXml(const std::string& path) {
   const std::string text = xml::readTextFile(path, "sweep");
-  return parseSweepXml(text, path, directoryOf(path));
+  Sweep sweep = parseSweepXml(text, path, directoryOf(path));
+  if (sweep.name.empty()) {  // the file's name without directory and .xml
+    std::string stem = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+    if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".xml") == 0) stem.resize(stem.size() - 4);
+    sweep.name = stem;
+  }
+  return sweep;
 }
 
 }  // namespace myospace::sweep

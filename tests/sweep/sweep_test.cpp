@@ -13,6 +13,7 @@
 #include "sim/simulation.h"
 #include "sweep/results.h"
 #include "sweep/sweep.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 using namespace myospace;
@@ -284,9 +285,55 @@ TEST_CASE("sweep runs: metrics from the streamed trajectory, impossible values r
   }
 }
 
-TEST_CASE("sweep results: CSV fields and the journal's fingerprint", "[sweep]") {
+TEST_CASE("sweep results: CSV fields, the journal, sensitivities of a known line", "[sweep]") {
   CHECK(csvField("plain") == "plain");
   CHECK(csvField("a, b \"c\"\nd") == "\"a, b \"\"c\"\" d\"");
   CHECK(journalName(1, 1) == "journal.txt");
   CHECK(journalName(3, 16) == "journal-shard-3-of-16.txt");
+
+  const Model model = readModelXml(test::repoPath("data/models/planar_arm.xml"));
+  const Scenario base = feedforward(model);
+  const Sweep s = parse(std::string(kScenario) + "  <design kind=\"latin_hypercube\" samples=\"20\" seed=\"3\"/>\n  <parameters>\n"
+                        "    <parameter path=\"body[hand].mass\" distribution=\"uniform\" low=\"0.2\" high=\"0.6\"/>\n"
+                        "  </parameters>\n  <metrics>\n    <metric kind=\"final\" column=\"elbow.q\"/>\n  </metrics>\n");
+  SweepRunner runner(s, model, base);
+  // made-up results on the line y = 2 x + 1 (run 4 failed): slope 2, standardised 1
+  std::map<long, JournalEntry> entries;
+  double lo = 1e9, hi = -1e9;
+  for (long i = 0; i < 20; ++i) {
+    const double x = runner.design().values(i)[0];
+    const bool ok = i != 4;
+    if (ok) lo = std::min(lo, x), hi = std::max(hi, x);
+    entries[i] = {i, 0.5, runner.row(i, ok ? "ok" : "failed", {2 * x + 1}, ok ? "" : "made up, failed")};
+  }
+  const std::vector<Sensitivity> sens = computeSensitivities(runner, entries);
+  REQUIRE(sens.size() == 1);
+  CHECK(sens[0].runs == 19);
+  CHECK(sens[0].slope == Approx(2).epsilon(1e-12));
+  CHECK(sens[0].effect == Approx(2 * (hi - lo)).epsilon(1e-12));
+  CHECK(sens[0].standardized == Approx(1).epsilon(1e-12));
+  const std::string html = renderReport(runner, entries);
+  CHECK(html.find("<svg") != std::string::npos);
+  CHECK(html.find("made up, failed") != std::string::npos);
+  // self-contained: nothing fetched (the SVG namespace URI is a name, not a fetch)
+  for (const char* fetch : {"src=\"http", "href=\"http", "url(http", "<script", "<link"}) CHECK(html.find(fetch) == std::string::npos);
+
+  SECTION("the journal: appended lines read back; another fingerprint is refused at line 1") {
+    const test::ScratchDirectory dir("sweep_journal");
+    {
+      ResultJournal journal(dir.path(), "journal.txt", runner.fingerprint(), 20);
+      RunResult r;
+      r.index = 7;
+      r.row = entries[7].row;
+      journal.append(r);
+      // a second writer of the same journal is refused while the first holds it
+      CHECK_THROWS_WITH(ResultJournal(dir.path(), "journal.txt", runner.fingerprint(), 20),
+                        Catch::Contains("another process is running this sweep"));
+    }
+    const auto read = readJournals(dir.path(), runner.fingerprint(), 20);
+    REQUIRE(read.size() == 1);
+    CHECK(read.at(7).row == entries[7].row);
+    CHECK_THROWS_WITH(readJournals(dir.path(), "0123456789abcdef", 20),
+                      Catch::Contains("journal.txt:1: the results of another sweep"));
+  }
 }

@@ -117,9 +117,10 @@ class Resolver {
     else if (head == "task") t = taskField(seg);
     else if (head == "posture") t = postureField(seg);
     else if (head == "effort_weight") t = effortWeight(seg);
+    else if (head == "integrator") t = integratorField(seg);
     else
       fail("\"" + head + "\" is not a parameter kind; allowed: muscle, body, gravity, initial, initial_activation, "
-           "excitation, control, force, task, posture, effort_weight (docs/sweep-format.md)");
+           "excitation, control, force, task, posture, effort_weight, integrator (docs/sweep-format.md)");
     return t;
   }
 
@@ -401,6 +402,20 @@ class Resolver {
     if (!kp && seg[1].name != "kd") fail("\"" + seg[1].name + "\" is not a posture gain; allowed: kp, kd");
     return {{"posture", [kp](ModelData&, Scenario& s) {
                return std::vector<double*>{kp ? &s.controller.posture.kp : &s.controller.posture.kd};
+             }}};
+  }
+
+  std::vector<Target> integratorField(const std::vector<Segment>& seg) const {
+    requireLength(seg, 2, "integrator.relative_tolerance, .absolute_tolerance or .max_step");
+    requireNoSelector(seg[0]);
+    requireNoSelector(seg[1]);
+    const std::string f = seg[1].name;
+    if (f != "relative_tolerance" && f != "absolute_tolerance" && f != "max_step")
+      fail("\"" + f + "\" is not an integrator setting; allowed: relative_tolerance, absolute_tolerance, max_step");
+    return {{"integrator", [f](ModelData&, Scenario& s) {
+               IntegratorSettings& i = s.integrator;
+               return std::vector<double*>{f == "relative_tolerance" ? &i.relative_tolerance
+                                           : f == "absolute_tolerance" ? &i.absolute_tolerance : &i.max_step};
              }}};
   }
 

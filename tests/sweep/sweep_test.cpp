@@ -116,11 +116,12 @@ TEST_CASE("sweep paths: resolved against the base model, errors name the line", 
                           "    <parameter path=\"excitation[m1_shoulder_flexor].after\" mode=\"set\" values=\"0.5\"/>\n"
                           "    <parameter path=\"excitation[m2_*].value\" mode=\"set\" values=\"0.2\"/>\n"
                           "    <parameter path=\"body[hand].mass\" mode=\"scale\" values=\"3\"/>\n"
+                          "    <parameter path=\"integrator.max_step\" mode=\"set\" values=\"0.005\"/>\n"
                           "  </parameters>\n");
     SweepRunner runner(s, model, base);
     CHECK(runner.header() ==
           "run,status,muscle[m?_elbow_*].max_isometric_force,initial[elbow].value,excitation[m1_shoulder_flexor].after,"
-          "excitation[m2_*].value,body[hand].mass,failure");
+          "excitation[m2_*].value,body[hand].mass,integrator.max_step,failure");
     Model m = model;
     Scenario sc;
     runner.buildRun(0, m, sc);
@@ -141,6 +142,8 @@ TEST_CASE("sweep paths: resolved against the base model, errors name the line", 
     CHECK(base.excitations.count("m2_shoulder_extensor") == 0);
     CHECK(m.bodies()[static_cast<size_t>(model.findBodyIndex("hand") - 1)].mass ==
           3 * model.bodies()[static_cast<size_t>(model.findBodyIndex("hand") - 1)].mass);
+    CHECK(sc.integrator.max_step == 0.005);
+    CHECK(sc.integrator.relative_tolerance == base.integrator.relative_tolerance);
     CHECK(sc.end_time == 0.05);  // the sweep's <scenario end>
   }
 

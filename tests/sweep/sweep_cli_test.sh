@@ -60,8 +60,15 @@ if grep -q '<svg' "$work/one/report.html" && ! grep -qi 'src="http\|href="http' 
 if [ -z "$(ls "$work/one" | grep -v '^\(journal.txt\|summary.csv\|timing.csv\|report.html\)$')" ]; then ok; else bad "stray files: $(ls "$work/one")"; fi
 
 # --- --jobs 2: the same bytes ---
-"$bin" sweep "$work/study.xml" -o "$work/two" -j 2 -q 2> "$work/two.stderr"
+"$bin" sweep "$work/study.xml" -o "$work/two" -j 2 -q --trajectories 2> "$work/two.stderr"
 if cmp -s "$ref" "$work/two/summary.csv"; then ok; else bad "--jobs 2 differs: $(cat "$work/two.stderr"; diff "$ref" "$work/two/summary.csv")"; fi
+# --trajectories: one CSV per run that could be built (not the invalid runs 2, 3), whose last
+# elbow.q (10 significant digits) is the summary's final elbow.q
+last=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "elbow.q") c = i } END { print $c }' "$work/two/trajectories/run-000005.csv" 2> /dev/null)
+final=$(awk -F, '$1 == 5 { print $5 }' "$ref")
+if [ "$(ls "$work/two/trajectories" | wc -l)" -eq 6 ] && [ ! -e "$work/two/trajectories/run-000002.csv" ] &&
+   awk -v a="$last" -v b="$final" 'BEGIN { exit !(a - b < 1e-9 && b - a < 1e-9) }'; then ok
+else bad "--trajectories: $(ls "$work/two/trajectories"), last elbow.q '$last' vs summary '$final'"; fi
 
 # --- mpirun -n 2: the same bytes ---
 if command -v mpirun > /dev/null; then

@@ -225,7 +225,6 @@ int work(const SweepOptions& options, SweepSetup& setup) {
 }  // namespace
 
 int runSweepMpi(const SweepOptions& options) {
-  if (options.jobs > 1) throw InputError("--jobs is for one machine; under mpirun give the processes with -n");
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SINGLE, &provided);
   int rank = 0, size = 1;
@@ -237,6 +236,7 @@ int runSweepMpi(const SweepOptions& options) {
   SweepSetup setup;
   int status = 0;
   try {
+    if (options.jobs > 1) throw InputError("--jobs is for one machine; under mpirun give the processes with -n");
     setup = loadSweep(o);
   } catch (const std::exception& e) {
     if (rank == 0) report(e);

@@ -52,3 +52,10 @@ for label in jobs1 jobs2 mpi2; do
 done
 awk -F, 'NR > 1 { s += $2 } END { printf "sum of the runs'"'"' own wall times (--jobs 1): %.1f s\n", s }' "$work/jobs1/timing.csv"
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
+# Linux's autogroup scheduling gives each session one share of the CPU: while other
+# sessions keep the cores busy, the 2 processes of one sweep (same session) share the CPU
+# time 1 process would get, and the wall-time efficiency says little; the CPU seconds per
+# run (work per run, parallel or not) then are the figure to compare.
+if [ "$(cat /proc/sys/kernel/sched_autogroup_enabled 2> /dev/null)" = 1 ]; then
+  echo "note: sched_autogroup_enabled = 1 (one CPU share per session; see the comment in this script)"
+fi

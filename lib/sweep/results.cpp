@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -94,17 +95,29 @@ ResultJournal::ResultJournal(const std::string& directory, const std::string& na
   }
   ::lseek(m_fd, 0, SEEK_END);
   ::fdatasync(m_fd);
+  m_last_sync = std::chrono::steady_clock::now();
 }
 
 ResultJournal::~ResultJournal() {
-  if (m_fd >= 0) ::close(m_fd);
+  if (m_fd >= 0) {
+    ::fdatasync(m_fd);
+    ::close(m_fd);
+  }
 }
 
 void ResultJournal::append(const RunResult& r) {
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.6f", r.wall_seconds);
+  // one write() per line: in the file (the kernel's) as soon as the run ends, so a killed
+  // process loses nothing; flushed to the disk at most once a second (an fdatasync costs
+  // milliseconds, as much as a short run), so an operating-system crash loses at most the
+  // last second's runs
   writeAll(m_fd, std::to_string(r.index) + "\t" + wall + "\t" + r.row + "\n", m_path);
-  if (::fdatasync(m_fd) != 0) throw InputError(m_path + ": cannot flush the journal: " + std::strerror(errno));
+  const auto now = std::chrono::steady_clock::now();
+  if (now - m_last_sync >= std::chrono::seconds(1)) {
+    if (::fdatasync(m_fd) != 0) throw InputError(m_path + ": cannot flush the journal: " + std::strerror(errno));
+    m_last_sync = now;
+  }
 }
 
 std::map<long, JournalEntry> readJournals(const std::string& directory, const std::string& fingerprint, long runs) {

@@ -1,14 +1,16 @@
 #pragma once
 /// @file results.h
 /// A sweep's results directory (docs/sweep-format.md):
-///   journal.txt (or journal-shard-I-of-N.txt): one line per finished run, appended and
-///       flushed to disk (fdatasync) as each run ends, so that an interrupted sweep
-///       resumes without rerunning them; its first line names the sweep's fingerprint;
+///   journal.txt (or journal-shard-I-of-N.txt): one line per finished run, written as
+///       each run ends (a killed process loses none) and flushed to disk (fdatasync) at
+///       least once a second, so that an interrupted sweep resumes without rerunning
+///       them; its first line names the sweep's fingerprint;
 ///   summary.csv: one row per run sorted by run index (byte-identical whatever the number
 ///       of processes or shards: no wall times in it);
 ///   timing.csv: each run's wall time; report.html: the metric distributions and a
 ///       sensitivity plot per parameter (self-contained, inline SVG).
 
+#include <chrono>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,13 +38,15 @@ class ResultJournal {
   ~ResultJournal();
   ResultJournal(const ResultJournal&) = delete;
   ResultJournal& operator=(const ResultJournal&) = delete;
-  /// Appends one line and flushes it to disk. @throws InputError on an I/O failure.
+  /// Appends one line (one write()); flushes the journal to disk when the last flush is
+  /// a second old, and when the journal is closed. @throws InputError on an I/O failure.
   void append(const RunResult& result);
   const std::string& path() const { return m_path; }
 
  private:
   std::string m_path;
   int m_fd = -1;
+  std::chrono::steady_clock::time_point m_last_sync;
 };
 
 /// The journal's file name: "journal.txt", or "journal-shard-I-of-N.txt" for shard I of N.

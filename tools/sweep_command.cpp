@@ -311,6 +311,7 @@ SweepSetup loadSweep(const SweepOptions& options) {
   s.scenario = readScenarioXml(s.sweep.scenario_file);
   s.model = std::make_unique<Model>(loadScenarioModel(s.scenario, options.ignore_wrapping));
   s.runner = std::make_unique<sweep::SweepRunner>(s.sweep, *s.model, s.scenario);
+  s.runner->checkMetricColumns();
   s.directory = options.output.empty() ? defaultDirectory(options.sweep_path) : options.output;
   std::vector<std::string> inputs = scenarioInputs(s.sweep.scenario_file, s.scenario);
   inputs.push_back(options.sweep_path);

@@ -514,7 +514,7 @@ class MetricSink : public TrajectorySink {
   };
   const std::vector<MetricSpec>& m_metrics;
   TrajectorySink* m_next;
-  const std::function<void()>& m_progress;
+  std::function<void()> m_progress;
   std::vector<Accumulator> m_acc;
   std::vector<int> m_index;
 };
@@ -641,6 +641,37 @@ std::string SweepRunner::fingerprint() const {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;
+}
+
+namespace {
+// Takes the column names and stops the run there.
+struct ColumnsOnly : TrajectorySink {
+  struct Stop {};
+  std::vector<std::string> columns;
+  void begin(const std::vector<std::string>& c) override {
+    columns = c;
+    throw Stop{};
+  }
+  void addRow(double, const std::vector<double>&) override {}
+  void end(bool, const std::string&) override {}
+};
+}  // namespace
+
+void SweepRunner::checkMetricColumns() const {
+  const Impl& im = *m_impl;
+  bool any = false;
+  for (const MetricSpec& m : im.sweep.metrics) any = any || !m.column.empty();
+  if (!any) return;
+  ColumnsOnly sink;
+  try {
+    Simulation simulation(im.base_model, im.base_scenario);
+    simulation.run(sink);
+  } catch (const ColumnsOnly::Stop&) {
+  } catch (const std::exception&) {
+    return;  // the base cannot start: each run reports its own reason
+  }
+  MetricSink check(im.sweep.metrics, nullptr, nullptr);
+  check.begin(sink.columns);  // throws for a missing column
 }
 
 void SweepRunner::buildRun(long index, Model& model, Scenario& scenario) const {

@@ -164,6 +164,13 @@ class SweepRunner {
   /// contents): results in a directory are reused only when it matches.
   std::string fingerprint() const;
 
+  /// Checks every metric's column against the base scenario's outputs, from its initial
+  /// state (no integration step): a sweep whose metric names a missing column fails before
+  /// it writes anything. Does nothing when the base's initial state cannot be built (the
+  /// runs then say why).
+  /// @throws SweepDefinitionError naming the metric's line.
+  void checkMetricColumns() const;
+
   /// The model and scenario of run `index`: a copy of the base with the run's values.
   /// @throws InputError when a value is out of the model's or scenario's ranges (the run
   ///   then fails with that reason).

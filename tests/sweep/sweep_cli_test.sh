@@ -6,7 +6,7 @@
 #  - a sweep killed (SIGKILL) mid-run resumes: the finished runs are not rerun (their
 #    journal lines stay as they were, no run twice) and the summary equals the whole;
 #  - a run with an impossible parameter (a negative F_iso) is recorded with its reason;
-#  - bad sweep files and options exit 2 with file:line messages and write no summary.
+#  - bad sweep files and options exit 2 with file:line messages and write nothing.
 # mpirun (openmpi-bin) absent: that check is skipped with a message (failed under CI=true).
 set -u
 bin="$1"
@@ -160,7 +160,7 @@ expect_bad() {  # expect_bad NAME PATTERN [sweep args...]
   shift 2
   "$bin" sweep "$@" -o "$work/bad_$name" -q > /dev/null 2> "$work/bad_$name.stderr"
   local rc=$?
-  if [ $rc -eq 2 ] && grep -qF -- "$pattern" "$work/bad_$name.stderr" && [ ! -f "$work/bad_$name/summary.csv" ]; then ok
+  if [ $rc -eq 2 ] && grep -qF -- "$pattern" "$work/bad_$name.stderr" && [ ! -e "$work/bad_$name" ]; then ok
   else bad "$name: rc $rc, expected 2 and '$pattern': $(cat "$work/bad_$name.stderr")"; fi
 }
 sed 's/kind="grid"/kind="grid" samples="3"/' "$work/study.xml" > "$work/b1.xml"

@@ -278,6 +278,9 @@ TEST_CASE("sweep runs: metrics from the streamed trajectory, impossible values r
                            "    <parameter path=\"initial[elbow].value\" values=\"1\"/>\n  </parameters>\n"
                            "  <metrics>\n    <metric kind=\"final\" column=\"elbow.angle\"/>\n  </metrics>\n");
     SweepRunner r2(s2, model, base);
+    // found before any run, from the base's initial state
+    CHECK_THROWS_AS(r2.checkMetricColumns(), SweepDefinitionError);
+    CHECK_NOTHROW(runner.checkMetricColumns());
     try {
       r2.run(0);
       FAIL("no error");

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "io/model_xml.h"
 #include "io/scenario_xml.h"
@@ -341,5 +342,22 @@ TEST_CASE("sweep results: CSV fields, the journal, sensitivities of a known line
     CHECK(read.at(7).row == entries[7].row);
     CHECK_THROWS_WITH(readJournals(dir.path(), "0123456789abcdef", 20),
                       Catch::Contains("journal.txt:1: the results of another sweep"));
+  }
+}
+
+TEST_CASE("sweep: the shipped sweep files read, resolve and have their documented runs", "[sweep]") {
+  for (const auto& [file, runs, parameters] :
+       std::vector<std::tuple<std::string, long, size_t>>{
+           // one at a time: a baseline + 9 muscles x (2 F_iso + 2 l_opt + 2 l_ts + 1 pennation) values
+           {"data/sweeps/reach_sensitivity.xml", 1 + 9 * 7, 36},
+           {"data/sweeps/reach_gains.xml", 32, 4}}) {
+    INFO(file);
+    const Sweep s = readSweepXml(test::repoPath(file));
+    const Scenario base = readScenarioXml(s.scenario_file);
+    const Model model = readModelXml(base.model_file);
+    const SweepRunner runner(s, model, base);
+    CHECK(runner.design().runCount() == runs);
+    CHECK(runner.sweep().parameters.size() == parameters);
+    CHECK_NOTHROW(runner.checkMetricColumns());
   }
 }

@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -415,8 +416,9 @@ void registerSweepCommand(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("-o,--output", options->output,
                   "Results directory (default: <sweep file without .xml>_results): journal, summary.csv, "
                   "timing.csv, report.html; a sweep resumes from what it holds");
-  cmd->add_option("-j,--jobs", options->jobs, "Worker processes on this machine (default 1; under mpirun give -n instead)")
-      ->check(CLI::Range(1, 4096));
+  cmd->add_option("-j,--jobs", options->jobs,
+                  "Worker processes on this machine (default 1; 0: one per core; under mpirun give -n instead)")
+      ->check(CLI::Range(0, 4096));
   cmd->add_option("--shard", *shard, "Run only the runs with index % N == I (I/N, e.g. $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
   cmd->add_flag("--merge", options->merge,
                 "Run nothing: join the shards' journals in the directory into summary.csv, timing.csv and "
@@ -429,6 +431,7 @@ void registerSweepCommand(CLI::App& app, std::function<int()>& action) {
   cmd->callback([&action, options, shard] {
     action = [options, shard] {
       if (!shard->empty()) parseShard(*shard, *options);
+      if (options->jobs == 0) options->jobs = static_cast<int>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
       if (options->merge && options->shards > 1) throw InputError("--merge joins every shard: give it without --shard");
       return runSweep(*options);
     };

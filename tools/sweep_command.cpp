@@ -25,11 +25,13 @@
 #include <filesystem>
 #include <map>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "io/scenario_xml.h"
 #include "tools/commands.h"
 #include "tools/model_loading.h"
 #include "tools/output_guard.h"
+#include "tools/sweep_report.h"
 
 namespace myospace::tools {
 namespace {
@@ -380,6 +382,7 @@ int finishSweep(const SweepSetup& setup, const SweepOptions& options) {
     return 0;
   }
   sweep::writeSummary(setup.directory, *setup.runner, entries);
+  writeFileAtomically(setup.directory + "/report.html", renderSweepReport(*setup.runner, entries));
   if (!options.quiet) {
     long ok = 0;
     for (const auto& [i, e] : entries) ok += e.row.compare(e.row.find(',') + 1, 3, "ok,") == 0;

@@ -1,7 +1,8 @@
 # Parameter sweeps and Monte Carlo studies (docs/sweep-format.md): the sweep file, the
 # designs, runs applied in memory to the base model and scenario, the results directory
-# and its report. myospace_sim first (DESIGN.md link rule); the report draws with the
-# validate module's SVG plots.
+# (journals, summary.csv, sensitivities). The HTML report is drawn by the command line
+# (tools/sweep_report.cpp, with the validation suite's plots). myospace_sim first (the link
+# rule, docs/architecture.md).
 myospace_module(sweep
   SOURCES sweep_xml.cpp design.cpp runner.cpp results.cpp
-  DEPS myospace_sim myospace_validate myospace_io)
+  DEPS myospace_sim myospace_io)

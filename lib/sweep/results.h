@@ -7,8 +7,8 @@
 ///       them; its first line names the sweep's fingerprint;
 ///   summary.csv: one row per run sorted by run index (byte-identical whatever the number
 ///       of processes or shards: no wall times in it);
-///   timing.csv: each run's wall time; report.html: the metric distributions and a
-///       sensitivity plot per parameter (self-contained, inline SVG).
+///   timing.csv: each run's wall time;
+///   report.html: written by the command line (tools/sweep_report.h) from what is here.
 
 #include <chrono>
 #include <map>
@@ -57,12 +57,34 @@ std::string journalName(long shard, long shards);
 /// line other than a last one cut short (file:line).
 std::map<long, JournalEntry> readJournals(const std::string& directory, const std::string& fingerprint, long runs);
 
-/// Writes summary.csv, timing.csv and report.html into `directory` (each atomically).
+/// Writes summary.csv and timing.csv into `directory` (each atomically).
 /// @pre `entries` holds every run 0..runCount()-1.
 void writeSummary(const std::string& directory, const SweepRunner& runner, const std::map<long, JournalEntry>& entries);
 
-/// The HTML report of a complete sweep.
-std::string renderReport(const SweepRunner& runner, const std::map<long, JournalEntry>& entries);
+/// A summary.csv row read back: the run, its status, the parameters' then the metrics'
+/// values (NaN for an empty cell) and the failure (unquoted).
+struct SummaryRow {
+  long index = 0;
+  std::string status;
+  std::vector<double> values;
+  std::string failure;
+  bool ok() const { return status == "ok"; }
+};
+/// `numbers`: how many parameter and metric cells the row has.
+SummaryRow parseSummaryRow(const std::string& row, size_t numbers);
+/// Every entry's row, in run order.
+std::vector<SummaryRow> parseSummaryRows(const SweepRunner& runner, const std::map<long, JournalEntry>& entries);
+
+/// Mean, sample standard deviation, extremes and count of the finite values.
+struct SampleStatistics {
+  double mean = 0, sd = 0, min = 0, max = 0;
+  long n = 0;
+};
+SampleStatistics sampleStatistics(const std::vector<double>& values);
+
+/// Whether run `run` enters the sensitivity to `parameter`: every run, except in a
+/// one-at-a-time design (there the baseline and the runs that vary it).
+bool sensitivityUsesRun(const SweepRunner& runner, long run, int parameter);
 
 /// One sensitivity figure: the least-squares line of a metric against a parameter over
 /// the successful runs (one-at-a-time designs: the baseline and the runs that vary it).

@@ -54,8 +54,11 @@ if [ $rc -eq 0 ] && [ -f "$ref" ] && [ "$(wc -l < "$ref")" -eq 9 ] &&
 # the impossible runs (F3 = -1: runs 2 and 3) are recorded with their reason, the others ok
 if [ "$(grep -c '^[0-9]*,ok,' "$ref")" -eq 6 ] && grep -q '^2,invalid,-1,0.05,,,,,".*max_isometric_force = -1' "$ref" &&
    grep -q '^3,invalid,-1,0.3,' "$ref"; then ok; else bad "failed runs not recorded with their reason: $(cat "$ref")"; fi
-# the report is self-contained: no external URL
-if grep -q '<svg' "$work/one/report.html" && ! grep -qi 'src="http\|href="http' "$work/one/report.html"; then ok; else bad "report.html"; fi
+# the report: histograms and sensitivity plots, the failed runs with their reasons, and
+# self-contained (nothing fetched: no script, link, or http source; the SVG namespace URI
+# is a name, not a fetch)
+if [ "$(grep -o '<svg' "$work/one/report.html" | wc -l)" -ge 6 ] && grep -q 'max_isometric_force = -1 N' "$work/one/report.html" &&
+   ! grep -qi 'src="http\|href="http\|url(http\|<script\|<link' "$work/one/report.html"; then ok; else bad "report.html"; fi
 # nothing left of the run's temporaries
 if [ -z "$(ls "$work/one" | grep -v '^\(journal.txt\|summary.csv\|timing.csv\|report.html\)$')" ]; then ok; else bad "stray files: $(ls "$work/one")"; fi
 

@@ -319,11 +319,13 @@ TEST_CASE("sweep results: CSV fields, the journal, sensitivities of a known line
   CHECK(sens[0].slope == Approx(2).epsilon(1e-12));
   CHECK(sens[0].effect == Approx(2 * (hi - lo)).epsilon(1e-12));
   CHECK(sens[0].standardized == Approx(1).epsilon(1e-12));
-  const std::string html = renderReport(runner, entries);
-  CHECK(html.find("<svg") != std::string::npos);
-  CHECK(html.find("made up, failed") != std::string::npos);
-  // self-contained: nothing fetched (the SVG namespace URI is a name, not a fetch)
-  for (const char* fetch : {"src=\"http", "href=\"http", "url(http", "<script", "<link"}) CHECK(html.find(fetch) == std::string::npos);
+  // the rows read back as written
+  const SummaryRow failed = parseSummaryRow(entries[4].row, 2);
+  CHECK(failed.index == 4);
+  CHECK(failed.status == "failed");
+  CHECK(failed.values[0] == runner.design().values(4)[0]);
+  CHECK(std::isnan(failed.values[1]));
+  CHECK(failed.failure == "made up, failed");
 
   SECTION("the journal: appended lines read back; another fingerprint is refused at line 1") {
     const test::ScratchDirectory dir("sweep_journal");

@@ -21,7 +21,7 @@ endif()
 add_library(myospace INTERFACE)
 add_library(myospace::myospace ALIAS myospace)
 target_link_libraries(myospace INTERFACE
-  myospace_sim ${myospace_link_sundials}
+  myospace_view myospace_sim ${myospace_link_sundials}
   myospace_convert myospace_io myospace_control myospace_skeleton
   myospace_model myospace_muscle myospace_common)
 target_link_options(myospace INTERFACE LINKER:--exclude-libs,ALL)

@@ -14,5 +14,7 @@ void registerInspectCommand(CLI::App& app, std::function<int()>& action);
 void registerRunCommand(CLI::App& app, std::function<int()>& action);
 void registerConvertCommand(CLI::App& app, std::function<int()>& action);
 void registerValidateCommand(CLI::App& app, std::function<int()>& action);
+void registerViewCommand(CLI::App& app, std::function<int()>& action);
+void registerInteractiveCommand(CLI::App& app, std::function<int()>& action);
 
 }  // namespace myospace::tools

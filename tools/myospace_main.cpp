@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   myospace::tools::registerRunCommand(app, action);
   myospace::tools::registerConvertCommand(app, action);
   myospace::tools::registerValidateCommand(app, action);
+  myospace::tools::registerViewCommand(app, action);
+  myospace::tools::registerInteractiveCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -17,6 +17,8 @@
 #include "tools/commands.h"
 #include "tools/model_loading.h"
 #include "tools/output_guard.h"
+#include "tools/view_writer.h"
+#include "view/view_page.h"
 
 namespace myospace::tools {
 namespace {
@@ -29,6 +31,7 @@ struct RunOptions {
   bool ignore_wrapping = false;
   double progress_interval = 5.0;  ///< s of wall time between progress lines in a log
   bool output_given = false;       ///< -o was on the command line (so "" is an error, not the default)
+  bool view = false;               ///< --view: also write the viewer page next to the output
 };
 
 // one progress line, redrawn in place
@@ -70,6 +73,13 @@ int runScenario(const RunOptions& options) {
   const std::vector<std::string> inputs = scenarioInputs(options.scenario_path, scenario);
   const std::vector<std::string> files = outputFilesOf(*format, scenario.output.file);
   for (size_t i = 0; i < files.size(); ++i) refuseOutputOntoInputs(files[i], inputs, i == 0 ? "output" : "output's companion file");
+  if (options.view) {
+    if (scenario.output.format != "csv")
+      throw InputError("--view reads a CSV trajectory; the output format is " + scenario.output.format +
+                       " (give --format csv, or view a CSV with myospace view)");
+    refuseOutputOntoInputs(defaultViewPath(scenario.output.file), inputs, "--view page");
+    loadThreeJs();  // a missing three.js fails now, not after the run
+  }
   const Model model = loadScenarioModel(scenario, options.ignore_wrapping);
   Simulation simulation(model, scenario);
 
@@ -109,6 +119,11 @@ int runScenario(const RunOptions& options) {
   if (!options.quiet)
     std::fprintf(stderr, "myospace: wrote %s (%zu rows, %zu columns); %s\n", written.c_str(), outcome.rows,
                  outcome.columns.size() + 1, (simulation.statistics().summary() + "; " + simulation.statistics().profile()).c_str());
+  if (options.view) {
+    // the page reads the CSV trajectory just written (checked to be CSV before the run)
+    const std::string page = defaultViewPath(scenario.output.file);
+    writeView(model, &scenario, scenario.output.file, page, {}, 60, options.quiet);
+  }
   return 0;
 }
 
@@ -134,6 +149,8 @@ void registerRunCommand(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--progress-interval", options->progress_interval,
                   "When stderr is not a terminal: seconds of wall time between progress lines (default 5)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--view", options->view,
+                "Also write the viewer page (docs/viewer.md) next to the output: <output>.html");
   cmd->add_flag("--ignore-wrapping", options->ignore_wrapping,
                 "Drop the model's wrap objects (warned): muscle paths are the straight lines "
                 "through their points (any model file type)");

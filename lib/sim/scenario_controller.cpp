@@ -34,6 +34,18 @@ class GoalSequence : public TaskTrajectory {
       from = to;
     }
   }
+  /// A new goal from time `start` on: a minimum-jerk move (a step when duration is 0)
+  /// from the target at `start` to `to`; the goals that started after `start` are
+  /// dropped, the earlier ones stand (so x_d before `start` is unchanged).
+  void replaceFrom(const std::shared_ptr<const Task>& task, double start, const VectorX& to, double duration) {
+    VectorX from, v, a;
+    evaluate(start, from, v, a);
+    while (m_segments.size() > 1 && m_segments.back().start >= start) m_segments.pop_back();
+    if (duration > 0)
+      m_segments.push_back({start, std::make_shared<MinimumJerkMove>(task, from, to, start, start + duration)});
+    else
+      m_segments.push_back({start, std::make_shared<FixedTarget>(to)});
+  }
   void evaluate(double t, VectorX& x, VectorX& xdot, VectorX& xddot) const override {
     size_t k = 0;
     while (k + 1 < m_segments.size() && m_segments[k + 1].start <= t) ++k;
@@ -193,7 +205,7 @@ struct ScenarioController::Impl {
   std::unique_ptr<PlantReserves> reserves;           // actuators beside the muscles (may be null)
   std::unique_ptr<TaskController> controller;
   std::vector<std::shared_ptr<const Task>> tasks;
-  std::vector<std::shared_ptr<const TaskTrajectory>> trajectories;
+  std::vector<std::shared_ptr<GoalSequence>> trajectories;
   std::vector<TaskKinematics> kinematics;
   std::vector<ActivationModel> activation_models;
   PosturePotential potential;
@@ -358,6 +370,23 @@ void ScenarioController::update(double t, const VectorX& y) {
   im.plant.setHeldExcitations(im.excitation);
   // reserve actuators act at once (no activation dynamics), held until the next update
   if (im.reserves) im.plant.actuators().setControlOverrides(im.reserves->indices(), out.reserve_controls);
+}
+
+int ScenarioController::findTask(const std::string& name) const {
+  const std::vector<TaskSpec>& tasks = m_impl->spec.tasks;
+  for (size_t k = 0; k < tasks.size(); ++k)
+    if (tasks[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+int ScenarioController::taskDimension(int task) const { return m_impl->tasks.at(static_cast<size_t>(task))->getDimension(); }
+
+void ScenarioController::setTaskGoal(int task, double start, const VectorX& value, double duration) {
+  Impl& im = *m_impl;
+  const size_t k = static_cast<size_t>(task);
+  MYO_DEMAND(k < im.tasks.size(), "task index");
+  MYO_DEMAND(value.size() == im.tasks[k]->getDimension(), "goal size");
+  im.trajectories[k]->replaceFrom(im.tasks[k], start, value, duration);
 }
 
 void ScenarioController::appendOutputs(double t, const VectorX& y, std::vector<double>& out) {

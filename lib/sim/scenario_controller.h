@@ -43,6 +43,16 @@ class ScenarioController {
   /// Computes the control at (t, y) and holds it in the plant.
   void update(double t, const VectorX& y);
 
+  /// Live goal changes (myospace interactive): the index of the task named `name` (in
+  /// ControllerSpec::tasks order), -1 when there is none; its number of task coordinates.
+  int findTask(const std::string& name) const;
+  int taskDimension(int task) const;
+  /// From `start` (s) on, task `task` goes to `value` (its task coordinates) by a
+  /// minimum-jerk move of `duration` s (0: a step) from the target it had at `start`;
+  /// goals of the scenario that start after `start` are dropped. Takes effect at the next
+  /// update(). @pre 0 <= task < number of tasks, value.size() == taskDimension(task).
+  void setTaskGoal(int task, double start, const VectorX& value, double duration);
+
   /// Output column names: per task T its coordinates (T.x, T.y, T.z; orientation T.rx,
   /// T.ry, T.rz; coordinate T.value), the targets (T.target_x, ...), T.error; then
   /// posture.effort, control.torque_shortfall, and M.desired_activation (muscle mode).

@@ -189,6 +189,16 @@ struct Simulation::Impl {
   };
   std::vector<CoordinateColumn> coordinate_columns;
   std::unique_ptr<ScenarioController> controller;
+  // a stepped run (begin(), advanceTo())
+  struct Stepped {
+    bool begun = false;
+    double t = 0;
+    VectorX y;
+    std::vector<std::string> columns;
+    std::unique_ptr<CvodeIntegrator> integrator;
+    std::vector<ExternalForce> forces;  // the scenario's and the added ones
+    long next_update = 1;               // index k of the next control update start + k period
+  } stepped;
   MetabolicsOutputs metabolics{model};  // the model's probes (sim/metabolics_outputs.h)
 
   Impl(const Model& m, const Scenario& s) : model(m), scenario(s), plant(model, prescriptionsOf(model, scenario)) {
@@ -509,6 +519,163 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
   r.output_seconds = output_time.seconds;
   sink.end(outcome.complete, outcome.failure);
   return outcome;
+}
+
+// ---- stepping ----
+
+void Simulation::begin() {
+  Impl& im = *m_impl;
+  const Scenario& s = im.scenario;
+  Impl::Stepped& st = im.stepped;
+  st = Impl::Stepped();
+  st.y = im.initialState();
+  st.t = s.start_time;
+  st.columns = im.columns;
+  st.forces = s.forces;
+  im.plant.setExternalForces(st.forces);
+  im.controller.reset();
+  if (s.controller.enabled) {
+    im.controller = std::make_unique<ScenarioController>(s.controller, im.plant, s.start_time, st.y);
+    for (const std::string& c : im.controller->columns()) st.columns.push_back(c);
+    requireUniqueColumns(st.columns, s);
+    im.controller->update(s.start_time, st.y);
+  }
+  im.plant.setProjectionUnit(s.integrator.absolute_tolerance);
+  st.integrator = std::make_unique<CvodeIntegrator>(im.plant, im.settings());
+  st.begun = true;
+}
+
+double Simulation::controlPeriod() const {
+  const ControllerSpec& c = m_impl->scenario.controller;
+  return c.enabled && c.rate > 0 ? 1.0 / c.rate : 0.0;
+}
+
+void Simulation::advanceTo(double t_to) {
+  Impl& im = *m_impl;
+  Impl::Stepped& st = im.stepped;
+  MYO_DEMAND(st.begun, "Simulation::begin() before advanceTo()");
+  if (!(t_to > st.t)) return;
+  const double t0 = im.scenario.start_time;
+  const double period = controlPeriod();
+  // control updates in (t, t_to], and force window edges in (t, t_to)
+  std::vector<double> boundaries;
+  std::vector<double> updates;
+  if (period > 0)
+    for (long k = st.next_update;; ++k) {
+      const double u = t0 + static_cast<double>(k) * period;
+      if (u > t_to + 1e-12) break;
+      updates.push_back(u);
+    }
+  for (double u : updates)
+    if (u < t_to - 1e-12) boundaries.push_back(u);
+  for (const ExternalForce& f : st.forces)
+    for (double e : {f.start, f.end})
+      if (e > st.t + 1e-12 && e < t_to - 1e-12) boundaries.push_back(e);
+  std::sort(boundaries.begin(), boundaries.end());
+  boundaries.erase(std::unique(boundaries.begin(), boundaries.end()), boundaries.end());
+  auto isUpdate = [&](double b) {
+    for (double u : updates)
+      if (std::abs(u - b) <= 1e-12) return true;
+    return false;
+  };
+  VectorX y_end = st.y;
+  st.integrator->integrate(
+      st.t, st.y, t_to, {t_to}, boundaries, [&](double, const VectorX& y) { y_end = y; },
+      [&](double b, VectorX& y) {
+        if (im.controller && isUpdate(b)) {
+          im.controller->update(b, y);
+          ++st.next_update;
+        }
+      });
+  st.t = t_to;
+  st.y = y_end;
+  if (im.controller && !updates.empty() && std::abs(updates.back() - t_to) <= 1e-12) {
+    im.controller->update(t_to, st.y);
+    ++st.next_update;
+  }
+  // a control time that t_to stepped over without stopping cannot happen (all are boundaries)
+  im.statistics.simulated_seconds = st.t - t0;
+}
+
+double Simulation::time() const { return m_impl->stepped.t; }
+
+const std::vector<std::string>& Simulation::columns() const {
+  return m_impl->stepped.begun ? m_impl->stepped.columns : m_impl->columns;
+}
+
+void Simulation::currentRow(std::vector<double>& row) {
+  Impl& im = *m_impl;
+  MYO_DEMAND(im.stepped.begun, "Simulation::begin() before currentRow()");
+  im.calcRow(im.stepped.t, im.stepped.y, row);
+}
+
+VectorX Simulation::currentPositions() const {
+  const Impl& im = *m_impl;
+  MYO_DEMAND(im.stepped.begun, "Simulation::begin() before currentPositions()");
+  const PlantLayout& L = im.plant.layout();
+  return im.stepped.y.segment(L.q_begin(), L.nq);
+}
+
+void Simulation::setTaskGoal(const std::string& task, const std::vector<double>& value, double duration) {
+  Impl& im = *m_impl;
+  MYO_DEMAND(im.stepped.begun, "Simulation::begin() before setTaskGoal()");
+  const int k = im.controller ? im.controller->findTask(task) : -1;
+  if (k < 0) throw InputError("no task \"" + task + "\" in scenario \"" + im.scenario.name + "\"");
+  const int m = im.controller->taskDimension(k);
+  if (static_cast<int>(value.size()) != m)
+    throw InputError("task \"" + task + "\" has " + std::to_string(m) + " coordinates; " +
+                     std::to_string(value.size()) + " values given");
+  for (double v : value)
+    if (!std::isfinite(v)) throw InputError("task \"" + task + "\": goal value " + detail::formatNumber(v) + " is not finite");
+  if (!(duration >= 0) || !std::isfinite(duration))
+    throw InputError("task \"" + task + "\": duration " + detail::formatNumber(duration) + " s; must be >= 0");
+  const VectorX goal = Eigen::Map<const VectorX>(value.data(), m);
+  im.controller->setTaskGoal(k, im.stepped.t, goal, duration);
+}
+
+void Simulation::addExternalForce(const ExternalForce& force) {
+  Impl& im = *m_impl;
+  Impl::Stepped& st = im.stepped;
+  MYO_DEMAND(st.begun, "Simulation::begin() before addExternalForce()");
+  const std::string what = "force \"" + force.name + "\"";
+  if (!(force.start >= st.t - 1e-12) || !(force.end > force.start) || !std::isfinite(force.end))
+    throw InputError(what + ": window [" + detail::formatNumber(force.start) + ", " + detail::formatNumber(force.end) +
+                     ") s must start at or after t = " + detail::formatNumber(st.t) + " s and be non-empty");
+  for (const Signal* c : {&force.fx, &force.fy, &force.fz})
+    if (c->kind != Signal::Kind::Constant || !std::isfinite(c->value))
+      throw InputError(what + ": components must be finite constants");
+  std::vector<ExternalForce> kept;
+  for (const ExternalForce& f : st.forces)
+    if (f.end > st.t) kept.push_back(f);
+  kept.push_back(force);
+  im.plant.setExternalForces(kept);  // throws for an unknown body or station (and keeps the old ones)
+  st.forces = std::move(kept);
+}
+
+std::vector<Simulation::AppliedForce> Simulation::currentForces() const {
+  const Impl& im = *m_impl;
+  const Model& model = im.model;
+  const double t = im.stepped.t;
+  std::vector<AppliedForce> out;
+  const std::vector<ExternalForce>& forces = im.stepped.begun ? im.stepped.forces : im.scenario.forces;
+  for (const ExternalForce& f : forces) {
+    if (!(t >= f.start && t < f.end)) continue;
+    AppliedForce a;
+    a.name = f.name;
+    a.point = f.point;
+    std::string body = f.body;
+    if (!f.station.empty()) {
+      const int s = model.findStationIndex(f.station);
+      if (s < 0) continue;
+      body = model.stations()[s].body;
+      a.point = model.stations()[s].location;
+    }
+    a.body = model.findBodyIndex(body);
+    if (a.body < 0) continue;
+    a.force = Vec3(f.fx.calcValue(t), f.fy.calcValue(t), f.fz.calcValue(t));
+    out.push_back(a);
+  }
+  return out;
 }
 
 }  // namespace myospace

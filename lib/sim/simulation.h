@@ -86,6 +86,48 @@ class Simulation {
   /// @throws SimulationError only if the initial state cannot be built (equilibrium).
   RunOutcome run(TrajectorySink& sink, const ProgressCallback& progress = nullptr);
 
+  // ---- stepping with live changes (myospace interactive) ----
+  // The same simulation as run(), advanced by the caller: begin() builds the initial state
+  // (as run() does) and stops at the start time; advanceTo(t) integrates on to t (never
+  // beyond what was asked; the scenario's end time does not stop it), stopping at control
+  // updates and force windows as run() does. Between calls the task goals can be changed
+  // and forces added. A numerical failure throws SimulationError (the state stays at the
+  // last time reached); begin() again starts over. Not to be mixed with run().
+
+  /// Starts a stepped run at the scenario's start time.
+  /// @throws SimulationError if the initial state cannot be built (equilibrium).
+  void begin();
+  /// Integrates from time() to t (> time()). @throws SimulationError on a CVODE failure.
+  void advanceTo(double t);
+  /// The simulated time reached, s.
+  double time() const;
+  /// Output columns of a stepped run (after begin(): with the controller's).
+  const std::vector<std::string>& columns() const;
+  /// The output row at time() (columns() order).
+  void currentRow(std::vector<double>& row);
+  /// The skeleton's generalized positions q at time() (Skeleton order, size nq).
+  VectorX currentPositions() const;
+  /// Control update period, s (0 without a controller or for a continuous one): a stepped
+  /// run costs least when advanced by whole periods.
+  double controlPeriod() const;
+  /// The scenario task named `task`: from time() on it goes to `value` (its task
+  /// coordinates) by a minimum-jerk move of `duration` s (0: a step).
+  /// @throws InputError when there is no such task, or value has the wrong size or a
+  ///   non-finite entry.
+  void setTaskGoal(const std::string& task, const std::vector<double>& value, double duration);
+  /// An external force for a window that starts at or after time(). Windows that ended
+  /// before time() are dropped. @throws InputError for an unknown body or station, a
+  ///   non-finite value, or a window that starts before time() or is empty.
+  void addExternalForce(const ExternalForce& force);
+  /// The external forces (scenario's and added ones) in effect: name, model body index,
+  /// point in the body (m) and force in ground (N) at time().
+  struct AppliedForce {
+    std::string name;
+    int body = 0;
+    Vec3 point = Vec3::Zero(), force = Vec3::Zero();
+  };
+  std::vector<AppliedForce> currentForces() const;
+
   const RunStatistics& statistics() const;
   const Model& model() const;
   const Scenario& scenario() const;

@@ -27,7 +27,7 @@ for f in include/myospace/common/error.h include/myospace/sim/simulation.h inclu
   [ -f "$prefix/$f" ] || fail "not installed: $f"
 done
 # one header directory per module, none outside them, no sources
-for m in common muscle model io convert skeleton control sim; do
+for m in common muscle model io convert skeleton control sim view; do
   [ -d "$prefix/include/myospace/$m" ] || fail "no include/myospace/$m/"
 done
 # the validation suite is not part of the engine's package (docs/architecture.md)

@@ -22,5 +22,5 @@ add_library(myospace_validate STATIC
 # "validate/..." includes resolve from validation/src; the engine's from lib/ (through the
 # modules it links)
 target_include_directories(myospace_validate PUBLIC ${PROJECT_SOURCE_DIR}/validation/src)
-target_link_libraries(myospace_validate PUBLIC myospace_sim myospace_convert myospace_control
+target_link_libraries(myospace_validate PUBLIC myospace_sim myospace_view myospace_convert myospace_control
                       PRIVATE myospace_warnings)

@@ -37,6 +37,7 @@ void decodePixels(const std::vector<unsigned char>& compressed, int channels, Pn
   std::set<uint32_t> colors;
   long differing = 0;
   uint32_t background = 0;
+  s.pixels.reserve(static_cast<size_t>(s.width) * static_cast<size_t>(s.height));
   for (int y = 0; y < s.height; ++y) {
     const unsigned char* line = &raw[static_cast<size_t>(y) * (stride + 1)];
     const int filter = line[0];
@@ -56,6 +57,7 @@ void decodePixels(const std::vector<unsigned char>& compressed, int channels, Pn
       const unsigned char* p = &row[static_cast<size_t>(px) * channels];
       const uint32_t color = (uint32_t(p[0]) << 16) | (uint32_t(p[1]) << 8) | p[2];
       if (y == 0 && px == 0) background = color;
+      s.pixels.push_back(color);
       if (color != background) ++differing;
       if (colors.size() < 4096) colors.insert(color);
     }

@@ -1,7 +1,9 @@
 #pragma once
 // Test helper: what a PNG screenshot shows, enough to tell a rendered page from a blank one.
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace myospace::test {
 
@@ -13,6 +15,7 @@ struct PngSummary {
   bool decoded = false;      // pixels decoded (zlib, 8-bit RGB or RGBA)
   long distinct_colors = 0;  // among the decoded pixels (capped at 4096)
   double non_background_fraction = 0;  // pixels differing from the top-left pixel
+  std::vector<uint32_t> pixels;  // decoded: 0xRRGGBB, row by row (empty when not decoded)
 };
 
 /// Reads a PNG file's header and, with zlib, its pixels.

@@ -121,6 +121,18 @@ TEST_CASE("myospace validate passes the whole suite and writes a self-contained 
   const std::vector<std::string> outside = test::findTextOutsideSvg(html);
   INFO(outside.size() << " texts outside their SVG; the first: " << (outside.empty() ? "" : outside.front()));
   CHECK(outside.empty());
+
+  // each forward-simulation case links a viewer page of its motion, written beside the report
+  size_t forward = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(test::repoPath("validation/cases"))) {
+    if (test::readFile(e.path().string()).find("kind=\"forward_simulation\"") == std::string::npos) continue;
+    ++forward;
+    const std::string name = e.path().stem().string();
+    INFO(name);
+    CHECK(html.find("<a href=\"views/" + name + ".html\">") != std::string::npos);
+    CHECK(test::readFile(tmp.path + "/report/views/" + name + ".html").rfind("<!DOCTYPE html>", 0) == 0);
+  }
+  CHECK(forward >= 20);
 }
 
 TEST_CASE("The report's plots keep their texts inside and draw categorical x as categories") {

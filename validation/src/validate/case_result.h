@@ -58,6 +58,9 @@ struct ComputationResult {
   /// Every series of a group compares with the same reference points (e.g. several model
   /// families against one experiment): the plot draws the reference once.
   bool shared_reference = false;
+  /// A viewer page of the motion (forward simulations; lib/view/view_page.h), written
+  /// beside the report as views/<case>.html and linked from the case; empty: none.
+  std::string view_page;
 
   /// The column by name, nullptr if absent.
   const ColumnInfo* findColumn(const std::string& name) const;

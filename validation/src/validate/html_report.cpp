@@ -352,6 +352,9 @@ void renderCase(std::ostringstream& html, const CaseOutcome& o) {
     return;
   }
   for (const std::string& note : o.result.notes) html << "<p class=\"note\">Note: " << escapeXml(note) << "</p>\n";
+  if (!o.result.view_page.empty())
+    html << "<p class=\"note\"><a href=\"views/" << escapeXml(c.name) << ".html\">View the motion in 3D</a> (bodies, "
+         << "muscle paths coloured by activation, the compared columns plotted; a separate self-contained page)</p>\n";
 
   const PlotSelection selection = selectPlots(o);
   if (selection.series_left_out > 0)
@@ -441,6 +444,12 @@ void writeReport(const std::vector<CaseOutcome>& outcomes, const ReportInfo& inf
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) throw InputError(directory + ": cannot create the report directory: " + error.message());
+  for (const CaseOutcome& o : outcomes) {
+    if (o.result.view_page.empty()) continue;
+    std::filesystem::create_directories(directory + "/views", error);
+    if (error) throw InputError(directory + "/views: cannot create the views directory: " + error.message());
+    writeFileAtomically(directory + "/views/" + o.spec.name + ".html", o.result.view_page);
+  }
   writeFileAtomically(directory + "/summary.csv", renderSummaryCsv(outcomes));
   writeFileAtomically(directory + "/index.html", renderHtmlReport(outcomes, info));
 }

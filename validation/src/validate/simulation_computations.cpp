@@ -14,6 +14,8 @@
 #include "io/scenario_xml.h"
 #include "io/table.h"
 #include "sim/simulation.h"
+#include "view/view_page.h"
+#include "view/view_scene.h"
 #include "validate/computation_kinds.h"
 #include "validate/svg_plot.h"
 
@@ -187,6 +189,26 @@ ComputationResult computeForwardSimulation(const ValidationCase& c, const std::s
                       " initial activations from the .osim file's default_activation (OpenSim's default state)");
   r.notes.push_back("our run: " + statistics.summary() + "; ours interpolated linearly to the reference times (output at " +
                     detail::formatNumber(loaded.scenario.output.rate) + " Hz)");
+  // the motion in 3D beside the report (30 frames per second keep the page small)
+  try {
+    Table table;
+    table.file = "case " + c.name;
+    table.columns.push_back("time");
+    table.data.push_back(ours.times);
+    for (const std::string& name : ours.columns) {
+      table.columns.push_back(name);
+      table.data.push_back(ours.column(name));
+    }
+    ViewScene scene(loaded.model, loaded.scenario.controller.tasks);
+    RecordedViewOptions view;
+    view.title = c.name + " - myospace validation";
+    view.max_rate = 30;
+    view.scenario = &loaded.scenario;
+    view.plot_columns = std::vector<std::string>(columns.begin(), columns.begin() + std::min<size_t>(columns.size(), 4));
+    r.view_page = renderRecordedView(scene, table, view);
+  } catch (const InputError& e) {
+    r.notes.push_back(std::string("no view of the motion: ") + e.what());
+  }
   return r;
 }
 

@@ -146,13 +146,19 @@ struct ViewScene::Impl {
     const double scale = characteristicLength();
     auto radiusOf = [&](double length) { return std::clamp(0.07 * length, 0.004, 0.04 * std::max(scale, 0.1)); };
     // joint centres: M's origin in the child, F's origin in the parent
+    // at the default pose (a custom joint's translation functions, an ellipsoid joint's
+    // surface point move the joint centre away from F's origin)
     std::vector<Vec3> own_centre(n, Vec3::Zero());
     std::vector<std::vector<Vec3>> child_centres(n);
+    skeleton.setState(skeleton.defaultQ(), zero_u);
     for (const Joint& j : model.joints()) {
       const int parent = model.findBodyIndex(j.parent_body);
       const int child = model.findBodyIndex(j.child_body);
-      if (child > 0) own_centre[child] = j.frame_in_child.position;
-      if (parent >= 0) child_centres[parent].push_back(j.frame_in_parent.position);
+      if (child > 0) own_centre[static_cast<size_t>(child)] = j.frame_in_child.position;
+      if (parent < 0 || child <= 0) continue;
+      const BodyPose P = skeleton.bodyPose(parent), C = skeleton.bodyPose(child);
+      const Vec3 centre_G = C.p_GB + C.R_GB * j.frame_in_child.position;
+      child_centres[static_cast<size_t>(parent)].push_back(P.R_GB.transpose() * (centre_G - P.p_GB));
     }
     for (size_t b = 0; b < n; ++b) {
       if (b == 0) {

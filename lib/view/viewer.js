@@ -141,8 +141,22 @@
     return new THREE.Color(a, 0, 1 - a);  // blue (0) -> red (1)
   }
 
+  var followed = null;  // the root body's last position, when the camera follows it
+  function follow(f) {
+    var box = $('follow');
+    if (!box || !box.checked || f.b.length < 3) { followed = null; return; }
+    var p = root.localToWorld(new THREE.Vector3(f.b[0], f.b[1], f.b[2]));
+    if (followed) {
+      var d = p.clone().sub(followed);
+      camera.position.add(d);
+      controls.target.add(d);
+      controls.update();
+    }
+    followed = p;
+  }
   function applyFrame(f) {
     var b = f.b;
+    follow(f);
     for (var i = 1; i < bodies.length; ++i) {
       var k = 7 * (i - 1);
       bodies[i].position.set(b[k], b[k + 1], b[k + 2]);
@@ -204,7 +218,10 @@
     size = Math.max(size, 0.2);
     var grid = world.userData.grid;
     if (grid) grid.position.y = box.min.y - 0.02 * size;
-    camera.position.copy(centre).add(new THREE.Vector3(0.2, 0.15, 1).normalize().multiplyScalar(2.2 * size));
+    // a planar motion (no depth) is seen face on, a 3D one from three quarters
+    var depth = box.getSize(new THREE.Vector3()).z;
+    var from = depth < 0.05 * size ? new THREE.Vector3(0.2, 0.15, 1) : new THREE.Vector3(0.9, 0.35, 1);
+    camera.position.copy(centre).add(from.normalize().multiplyScalar(2.2 * size));
     camera.near = size / 100;
     camera.far = size * 100;
     camera.updateProjectionMatrix();
@@ -327,7 +344,12 @@
     makePlots(D.plots || []);
     resize();
     root.updateMatrixWorld(true);
-    frameCamera(frames);
+    frameCamera([frames[0]]);
+    // a model that travels (falls, walks) is followed by the camera
+    var first = frames[0].b, last = frames[frames.length - 1].b, travel = 0;
+    frames.forEach(function (f) { travel = Math.max(travel, Math.hypot(f.b[0] - first[0], f.b[1] - first[1], f.b[2] - first[2])); });
+    $('follow').checked = travel > 0.5 * S.scale;
+    $('follow').addEventListener('change', render);
     $('play').addEventListener('click', function () { setPlaying(!playing); });
     $('speed').addEventListener('change', function () { speed = parseFloat($('speed').value) || 1; });
     $('slider').addEventListener('input', function () {

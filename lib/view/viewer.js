@@ -270,7 +270,7 @@
       if (D.mode === 'live') { t1 = Math.max(t1, now); t0 = Math.max(t0, t1 - 10); }
       var lo = Infinity, hi = -Infinity;
       for (var i = 0; i < p.v.length; ++i) if (p.t[i] >= t0 && p.v[i] !== null) { lo = Math.min(lo, p.v[i]); hi = Math.max(hi, p.v[i]); }
-      if (!(hi > lo)) { hi = lo + 1; lo -= 1; }
+      if (!(hi > lo)) { var spread = Math.max(Math.abs(lo) * 0.1, 1e-6); hi = lo + spread; lo -= spread; }
       var pad = 14;
       var X = function (t) { return pad + (w - 2 * pad) * (t - t0) / Math.max(t1 - t0, 1e-9); };
       var Yp = function (v) { return h - pad - (h - 2 * pad) * (v - lo) / (hi - lo); };
@@ -470,6 +470,19 @@
     window.addEventListener('pointerup', onUp);
     $('hint').textContent = 'drag a green target: move the goal; click a body: push it; drag elsewhere: orbit';
   }
+
+  // for tests that drive the page with mouse events: where a target or a body is on screen
+  // (CSS pixels of the page), null when it is not drawn
+  function screenOf(object) {
+    if (!object || !object.visible) return null;
+    var p = object.getWorldPosition(new THREE.Vector3()).project(camera);
+    var r = renderer.domElement.getBoundingClientRect();
+    return { x: r.left + (p.x + 1) / 2 * r.width, y: r.top + (1 - p.y) / 2 * r.height };
+  }
+  window.myospaceViewer = {
+    targetOnScreen: function (i) { return screenOf(targets[i]); },
+    bodyOnScreen: function (i) { return screenOf(bodyMeshes.filter(function (m) { return m.userData.body === i; })[0]); }
+  };
 
   $('title').textContent = D.title || 'myospace';
   if (D.mode === 'live') startLive(); else startRecorded();

@@ -13,12 +13,15 @@ Runs the planar-arm reach (data/scenarios/reach.xml) and checks:
   - malformed messages (not JSON, an unknown task, a 2-vector force, an unknown type, a
     binary frame) each get an error back, and the simulation goes on streaming;
   - a push shows its force in the frames;
+  - the live page in headless chromium (DevTools protocol, cdp_client.py) draws the frames;
+    a mouse drag of the green target moves the goal, a click on the forearm pushes it;
   - SIGINT ends the process within 1 s with status 0.
 Usage: interactive_test.py MYOSPACE_CLI SOURCE_ROOT
 """
 import json
 import math
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -63,6 +66,51 @@ def frames_until(ws, predicate, limit_s=20):
         if m.get("type") == "frame" and predicate(m):
             return m, seen
     raise TimeoutError("no such frame within %g s of wall time" % limit_s)
+
+
+def browser_part(port, ws, hand_of):
+    """The live page in headless chromium: it draws the streamed frames; a mouse drag of the
+    green target moves the task goal; a click on the forearm pushes it (the page's 20 N)."""
+    if shutil.which("chromium") is None:
+        if os.environ.get("CI") == "true":
+            check(False, "chromium is installed under CI=true (.ci/run installs it)")
+        else:
+            print("SKIPPED: chromium is not installed; the live page was not driven (apt-get install chromium)")
+        return
+    from cdp_client import Chromium
+    browser = Chromium("http://127.0.0.1:%d/" % port)
+    try:
+        deadline = time.time() + 60
+        state = None
+        while time.time() < deadline and state != "ready":
+            state = browser.evaluate("document.body.getAttribute('data-state')")
+            time.sleep(0.2)
+        check(state == "ready", "the live page connects and draws (data-state %s)" % state)
+        time.sleep(0.5)  # a few frames drawn
+        check(browser.evaluate("document.body.getAttribute('data-error')") is None, "no script error on the live page")
+        clock = browser.evaluate("document.getElementById('clock').textContent")
+        check(clock is not None and clock != "t = 0.000 s", "the page shows the streamed time: " + str(clock))
+        start = browser.evaluate("window.myospaceViewer.targetOnScreen(0)")
+        m, _ = frames_until(ws, lambda m: True)
+        before = m["frame"]["g"][0][:2]
+        # drag the target 40 px right and 30 px up (screen y down)
+        x, y = start["x"], start["y"]
+        browser.mouse("mousePressed", x, y)
+        for k in range(1, 9):
+            browser.mouse("mouseMoved", x + 5 * k, y - 3.75 * k)
+            time.sleep(0.06)
+        browser.mouse("mouseReleased", x + 40, y - 30)
+        m, _ = frames_until(ws, lambda m: math.dist(m["frame"]["g"][0][:2], before) > 0.01, limit_s=10)
+        after = m["frame"]["g"][0][:2]
+        print("dragged target: %s -> %s" % (before, after))
+        check(after[0] > before[0] and after[1] > before[1], "a drag on the page moves the task goal right and up")
+        forearm = browser.evaluate("window.myospaceViewer.bodyOnScreen(2)")
+        browser.mouse("mousePressed", forearm["x"], forearm["y"])
+        browser.mouse("mouseReleased", forearm["x"], forearm["y"])
+        m, _ = frames_until(ws, lambda m: len(m["frame"]["f"]) > 0, limit_s=10)
+        check(abs(m["frame"]["f"][0][3] - 20) < 1e-9, "a click on the forearm pushes it with the page's 20 N")
+    finally:
+        browser.close()
 
 
 def main():
@@ -135,6 +183,8 @@ def main():
         ws.send_text(json.dumps({"type": "push", "body": "hand", "force": [5, 0, 0], "duration": 0.2}))
         m, _ = frames_until(ws, lambda m: len(m["frame"]["f"]) > 0, limit_s=5)
         check(abs(m["frame"]["f"][0][3] - 5) < 1e-9, "the push appears as a 5 N force in the frames")
+
+        browser_part(port, ws, hand_of)
 
         ws.send_text('{"type":"pause"}')
         m, _ = frames_until(ws, lambda m: m.get("paused") is True, limit_s=5)

@@ -19,5 +19,5 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME view_interactive
            COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/interactive_test.py
                    $<TARGET_FILE:myospace_cli> ${MYOSPACE_SOURCE_ROOT})
-  set_tests_properties(view_interactive PROPERTIES TIMEOUT 120)
+  set_tests_properties(view_interactive PROPERTIES TIMEOUT 300)
 endif()

@@ -16,6 +16,7 @@
 #include "io/model_xml.h"
 #include "io/scenario_xml.h"
 #include "sim/simulation.h"
+#include "skeleton/skeleton.h"
 #include "support/test_support.h"
 #include "view/json_message.h"
 #include "view/view_scene.h"
@@ -224,4 +225,27 @@ TEST_CASE("A stepped run is the same simulation as run() and a live goal moves t
   CHECK(stepped.currentForces()[0].force == Vec3(3, 0, 0));
   stepped.advanceTo(2.1);
   CHECK(stepped.currentForces().empty());
+}
+
+TEST_CASE("Coordinate values of ball, free and ellipsoid rotations go to their quaternions and back") {
+  // the Skeleton's own coordinateValue() reads the X-Y-Z body-fixed angles of a quaternion
+  // back: the round trip checks the q index and the angle convention of every joint kind
+  const Model model = readModelXml(test::repoPath("data/models/showcase.xml"));
+  ViewScene scene(model);
+  Skeleton skeleton(model);
+  std::vector<double> values;
+  for (int c = 0; c < model.numCoordinates(); ++c) {
+    const Coordinate& coordinate = model.coordinate(c);
+    // a tenth of the way into the range from the default, alternating sides
+    const double span = std::isfinite(coordinate.range_max - coordinate.range_min) ? coordinate.range_max - coordinate.range_min : 1.0;
+    double v = coordinate.default_value + (c % 2 ? -0.1 : 0.1) * std::min(span, 1.0);
+    v = std::min(std::max(v, coordinate.range_min), coordinate.range_max);
+    values.push_back(v);
+  }
+  const VectorX q = scene.positionsFromCoordinates(values);
+  skeleton.setState(q, VectorX::Zero(skeleton.nu()));
+  for (int c = 0; c < model.numCoordinates(); ++c) {
+    INFO(model.coordinateNames()[static_cast<size_t>(c)]);
+    CHECK(skeleton.coordinateValue(c) == Approx(values[static_cast<size_t>(c)]).margin(1e-9));
+  }
 }

@@ -124,8 +124,8 @@ class Session {
           target[a] = m_row[static_cast<size_t>(m_target[t][static_cast<size_t>(a)])];
           any = true;
         }
-      if (any && tasks[t].station >= 0) {
-        const Vec3 at = m_scene.stationPosition(instant.q, tasks[t].station);
+      if (any && tasks[t].body >= 0) {
+        const Vec3 at = m_scene.pointPosition(instant.q, tasks[t].body, tasks[t].point);
         for (int a = 0; a < 3; ++a)
           if (!std::isfinite(target[a])) target[a] = at[a];
       }

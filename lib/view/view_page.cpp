@@ -165,16 +165,19 @@ std::string renderRecordedView(ViewScene& scene, const Table& table, const Recor
     for (int k : a_column) instant.activation.push_back(k >= 0 ? table.data[static_cast<size_t>(k)][r] : 0.0);
     for (size_t t = 0; t < tasks.size(); ++t) {
       const ViewTask& task = tasks[t];
-      if (task.kind != "station" && task.kind != "center_of_mass") continue;
       Vec3 target = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+      if (task.axes.empty()) {  // not a point: nothing drawn (null)
+        instant.targets.push_back(target);
+        continue;
+      }
       bool any = false;
       for (int a = 0; a < 3; ++a)
         if (target_column[t][static_cast<size_t>(a)] >= 0) {
           target[a] = table.data[static_cast<size_t>(target_column[t][static_cast<size_t>(a)])][r];
           any = true;
         }
-      if (any && task.station >= 0) {
-        const Vec3 at = scene.stationPosition(instant.q, task.station);
+      if (any && task.body >= 0) {
+        const Vec3 at = scene.pointPosition(instant.q, task.body, task.point);
         for (int a = 0; a < 3; ++a)
           if (!std::isfinite(target[a])) target[a] = at[a];
       }

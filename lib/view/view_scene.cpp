@@ -6,6 +6,10 @@
 
 #include <Eigen/Geometry>
 
+#include <sstream>
+
+#include "control/task.h"
+#include "sim/scenario_controller.h"
 #include "skeleton/muscle_path.h"
 #include "skeleton/skeleton.h"
 
@@ -82,15 +86,6 @@ void appendQuaternion(std::string& out, const Eigen::Matrix3d& R) {
   appendJsonNumber(out, q.w(), kRotation);
 }
 
-const char* taskKindName(TaskSpec::Kind k) {
-  switch (k) {
-    case TaskSpec::Kind::Station: return "station";
-    case TaskSpec::Kind::Orientation: return "orientation";
-    case TaskSpec::Kind::CenterOfMass: return "center_of_mass";
-    case TaskSpec::Kind::Coordinate: return "coordinate";
-  }
-  return "station";
-}
 
 struct Shape {
   enum Kind { Capsule, Sphere, WrapCylinder, WrapSphere, WrapEllipsoid, WrapTorus } kind = Sphere;
@@ -125,9 +120,29 @@ struct ViewScene::Impl {
     for (const TaskSpec& t : specs) {
       ViewTask v;
       v.name = t.name;
-      v.kind = taskKindName(t.kind);
-      if (t.kind == TaskSpec::Kind::Station || t.kind == TaskSpec::Kind::CenterOfMass) v.axes = t.axes;
-      if (t.kind == TaskSpec::Kind::Station) v.station = model.findStationIndex(t.station);
+      v.kind = t.kind;
+      // the task as the controller builds it (its kind's factory): its coordinates' names
+      const std::shared_ptr<const Task> task = buildTask(t, skeleton);
+      const std::vector<std::string> names = task->getCoordinateNames();
+      for (const std::string& n : names)
+        if (n == "x" || n == "y" || n == "z") v.axes.push_back(n[0] - 'x');
+      if (v.axes.size() != names.size()) v.axes.clear();
+      const auto attribute = [&](const char* key) {
+        const auto it = t.attributes.find(key);
+        return it == t.attributes.end() ? std::string() : it->second;
+      };
+      if (t.kind == "station") {
+        const int s = model.findStationIndex(attribute("station"));
+        if (s >= 0) {
+          v.body = model.findBodyIndex(model.stations()[static_cast<size_t>(s)].body);
+          v.point = model.stations()[static_cast<size_t>(s)].location;
+        } else if (!attribute("body").empty()) {
+          v.body = model.findBodyIndex(attribute("body"));
+          std::istringstream in(attribute("point"));
+          Vec3 p = Vec3::Zero();
+          if (in >> p[0] >> p[1] >> p[2]) v.point = p;
+        }
+      }
       tasks.push_back(v);
     }
     buildShapes();
@@ -318,11 +333,10 @@ VectorX ViewScene::positionsFromCoordinates(const std::vector<double>& values) c
   return q;
 }
 
-Vec3 ViewScene::stationPosition(const VectorX& q, int station) {
+Vec3 ViewScene::pointPosition(const VectorX& q, int body, const Vec3& point) {
   Impl& im = *m_impl;
   im.setPositions(q);
-  const Station& s = im.model.stations().at(static_cast<size_t>(station));
-  return im.skeleton.calcStationPosition(im.model.findBodyIndex(s.body), s.location);
+  return im.skeleton.calcStationPosition(body, point);
 }
 
 std::string ViewScene::sceneJson() const {

@@ -47,9 +47,14 @@ struct ViewInstant {
 /// A task as the page sees it: a target it can draw (and, live, drag).
 struct ViewTask {
   std::string name;
-  std::string kind;             ///< "station", "center_of_mass", "orientation", "coordinate"
-  std::vector<int> axes;        ///< ground axes of a station or centre-of-mass task
-  int station = -1;             ///< model station index of a station task (-1: none)
+  std::string kind;             ///< the task kind's word (control/task_kinds.h), e.g. "station"
+  /// Ground axes (0 x, 1 y, 2 z) of a task whose coordinates are named x, y, z (station,
+  /// centre of mass, ...): its target is a point the page draws; empty for other tasks.
+  std::vector<int> axes;
+  /// The point a station task moves (its station, or its body and point): the target's
+  /// axes the task does not control are drawn at it. body -1: none.
+  int body = -1;
+  Vec3 point = Vec3::Zero();
 };
 
 class ViewScene {
@@ -74,8 +79,9 @@ class ViewScene {
   std::string sceneJson() const;
   /// One instant as a JSON object (sets the skeleton's working state to q).
   std::string frameJson(const ViewInstant& instant);
-  /// The ground position of a station at q (for target axes a task does not control).
-  Vec3 stationPosition(const VectorX& q, int station);
+  /// The ground position at q of a point fixed on a body (for the target axes a task does
+  /// not control).
+  Vec3 pointPosition(const VectorX& q, int body, const Vec3& point);
 
  private:
   struct Impl;

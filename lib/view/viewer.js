@@ -421,6 +421,21 @@
            force: [number('fx', 0), number('fy', 0), number('fz', 0)], duration: number('fdur', 0.1) });
   }
 
+  var latest = null;
+  function drawLatest() {
+    var msg = latest;
+    latest = null;
+    if (!msg) return;
+    applyFrame(msg.frame);
+    root.updateMatrixWorld(true);
+    if (!framed) frameCamera([msg.frame]);
+    now = msg.frame.t;
+    showTime(now);
+    $('rtf').textContent = 'real time x ' + (msg.rtf || 0).toFixed(2) + (msg.paused ? ' (paused)' : '');
+    drawPlots(now);
+    render();
+  }
+
   function startLive() {
     $('live').hidden = false;
     $('play').hidden = true;
@@ -439,21 +454,17 @@
         framed = false;
         setState('ready', 'connected');
       } else if (msg.type === 'frame') {
-        applyFrame(msg.frame);
-        root.updateMatrixWorld(true);
-        if (!framed) frameCamera([msg.frame]);
-        now = msg.frame.t;
-        showTime(now);
-        $('rtf').textContent = 'real time x ' + (msg.rtf || 0).toFixed(2) + (msg.paused ? ' (paused)' : '');
+        var t = msg.frame.t;
         (msg.p || []).forEach(function (v, i) {
           var p = plots[i];
           if (!p) return;
-          if (p.t.length && now < p.t[p.t.length - 1]) { p.t.length = 0; p.v.length = 0; }  // after a reset
-          p.t.push(now); p.v.push(v);
+          if (p.t.length && t < p.t[p.t.length - 1]) { p.t.length = 0; p.v.length = 0; }  // after a reset
+          p.t.push(t); p.v.push(v);
           if (p.t.length > 3000) { p.t.splice(0, 1000); p.v.splice(0, 1000); }
         });
-        drawPlots(now);
-        render();
+        // drawn at the next animation frame, the latest one only (a slow renderer skips frames)
+        if (!latest) requestAnimationFrame(drawLatest);
+        latest = msg;
       } else if (msg.type === 'error') {
         $('message').textContent = msg.message;
       } else if (msg.type === 'status') {

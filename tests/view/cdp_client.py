@@ -4,6 +4,7 @@ import json
 import shutil
 import subprocess
 import tempfile
+import threading
 import time
 import urllib.request
 
@@ -29,6 +30,8 @@ class Chromium:
         if port is None:
             self.close()
             raise RuntimeError("chromium did not start its DevTools server")
+        # keep reading its stderr: a full pipe would block chromium
+        threading.Thread(target=lambda: [None for _ in self.proc.stderr], daemon=True).start()
         targets = json.load(urllib.request.urlopen("http://127.0.0.1:%d/json/list" % port, timeout=30))
         page = [t for t in targets if t["type"] == "page"][0]
         self.ws = WebSocket(port, path=page["webSocketDebuggerUrl"].split(str(port), 1)[1], timeout=90)

@@ -350,6 +350,8 @@
     frames.forEach(function (f) { travel = Math.max(travel, Math.hypot(f.b[0] - first[0], f.b[1] - first[1], f.b[2] - first[2])); });
     $('follow').checked = travel > 0.5 * S.scale;
     $('follow').addEventListener('change', render);
+    // the camera was framed on the first frame: following starts from there
+    if ($('follow').checked) followed = root.localToWorld(new THREE.Vector3(first[0], first[1], first[2]));
     $('play').addEventListener('click', function () { setPlaying(!playing); });
     $('speed').addEventListener('change', function () { speed = parseFloat($('speed').value) || 1; });
     $('slider').addEventListener('input', function () {

@@ -436,6 +436,7 @@
     $('rtf').textContent = 'real time x ' + (msg.rtf || 0).toFixed(2) + (msg.paused ? ' (paused)' : '');
     drawPlots(now);
     render();
+    if (document.body.getAttribute('data-state') !== 'ready') setState('ready', 'connected');
   }
 
   function startLive() {
@@ -454,7 +455,7 @@
         livePlots = msg.plots || [];
         makePlots(livePlots.map(function (n) { return { name: n }; }));
         framed = false;
-        setState('ready', 'connected');
+        setState('connected', 'connected');  // "ready" once a frame is drawn
       } else if (msg.type === 'frame') {
         var t = msg.frame.t;
         (msg.p || []).forEach(function (v, i) {
@@ -465,7 +466,10 @@
           if (p.t.length > 3000) { p.t.splice(0, 1000); p.v.splice(0, 1000); }
         });
         // drawn at the next animation frame, the latest one only (a slow renderer skips frames)
-        if (!latest) requestAnimationFrame(drawLatest);
+        if (!latest) {
+          requestAnimationFrame(drawLatest);
+          setTimeout(drawLatest, 100);  // where animation frames are throttled (a hidden page)
+        }
         latest = msg;
       } else if (msg.type === 'error') {
         $('message').textContent = msg.message;

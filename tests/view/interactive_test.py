@@ -90,7 +90,12 @@ def browser_part(port, ws, hand_of):
         check(browser.evaluate("document.body.getAttribute('data-error')") is None, "no script error on the live page")
         clock = browser.evaluate("document.getElementById('clock').textContent")
         check(clock is not None and clock != "t = 0.000 s", "the page shows the streamed time: " + str(clock))
-        start = browser.evaluate("window.myospaceViewer.targetOnScreen(0)")
+        start = None
+        while start is None and time.time() < deadline:
+            start = browser.evaluate("window.myospaceViewer.targetOnScreen(0)")
+        check(start is not None, "the page draws the hand target")
+        if start is None:
+            return
         m, _ = frames_until(ws, lambda m: True)
         before = m["frame"]["g"][0][:2]
         # drag the target 40 px right and 30 px up (screen y down)

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   myospace::tools::registerConvertCommand(app, action);
   myospace::tools::registerValidateCommand(app, action);
   myospace::tools::registerSweepCommand(app, action);
+  myospace::tools::registerViewCommand(app, action);
+  myospace::tools::registerInteractiveCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -57,9 +57,8 @@ void chooseFormat(const RunOptions& options, Scenario& scenario) {
     scenario.output.format = by_extension->word;
   if (by_extension && scenario.output.format != by_extension->word)
     throw InputError("output file \"" + file + "\" has the extension of " + by_extension->word + " but the format is " +
-                     scenario.output.format + " (give --format " + by_extension->word + ", or a file ending " +
-                     (findOutputFormat(scenario.output.format) ? findOutputFormat(scenario.output.format)->extension
-                                                               : std::string("in its format's extension")) + ")");
+                     scenario.output.format + " (give --format " + by_extension->word + ", or a file with the " +
+                     scenario.output.format + " format's extension)");
 }
 
 int runScenario(const RunOptions& options) {

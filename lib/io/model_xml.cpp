@@ -66,6 +66,19 @@ const std::vector<NumberField<MuscleParameters>> kMuscleFields = {
     {"deactivation_time_constant", &MuscleParameters::deactivation_time_constant},
     {"minimum_activation", &MuscleParameters::minimum_activation},
     {"max_pennation_angle", &MuscleParameters::max_pennation_angle}};
+}  // namespace
+
+const std::vector<MuscleNumberAttribute>& muscleNumberAttributes() {
+  static const std::vector<MuscleNumberAttribute> attributes = [] {
+    std::vector<MuscleNumberAttribute> out;
+    for (const NumberField<MuscleParameters>& f : kMuscleFields) out.push_back({f.attribute, f.member});
+    return out;
+  }();
+  return attributes;
+}
+
+namespace {
+
 const char* const kRequiredMuscleFields[] = {"max_isometric_force", "optimal_fiber_length",
                                              "tendon_slack_length"};
 

@@ -21,6 +21,15 @@ namespace myospace {
 /// Version of the format this library reads and writes (`<myospace_model version="1">`).
 constexpr int kModelXmlVersion = 1;
 
+/// The numeric attributes of a model file's <muscle> element (docs/model-format.md), each
+/// with the MuscleParameters field it sets: the one list the reader, the writer and a
+/// sweep's muscle[...].FIELD paths share.
+struct MuscleNumberAttribute {
+  const char* attribute;
+  double MuscleParameters::*member;
+};
+const std::vector<MuscleNumberAttribute>& muscleNumberAttributes();
+
 /// Reads and validates a model file.
 /// @throws InputError if the file is missing or unreadable, is not well-formed XML, does
 ///         not follow the format, or describes an invalid model.

@@ -58,6 +58,11 @@ SimTK::Transform toTransform(const FrameOffset& frame) {
                           toSimTK(frame.position));
 }
 
+// OpenSim's fallback for an inertia SimTK::Inertia rejects: diag = |(Ixx, Iyy, Izz)| / sqrt(3)
+Eigen::Matrix3d fallbackSphere(const Body& body) {
+  return body.inertia_moments.norm() / std::sqrt(3.0) * Eigen::Matrix3d::Identity();
+}
+
 Eigen::Matrix3d inertiaMatrix(const Vec3& m, const Vec3& p) {
   Eigen::Matrix3d inertia;
   inertia << m[0], p[0], p[1], p[0], m[1], p[2], p[1], p[2], m[2];
@@ -176,13 +181,10 @@ SimTK::MobilizedBodyIndex SkeletonSystem::addMobilizer(const Joint& joint,
   Eigen::Matrix3d inertia = inertiaMatrix(body.inertia_moments, body.inertia_products);
   if (body.allow_nonphysical_inertia && !isSimbodyValidInertia(body.inertia_moments, body.inertia_products)) {
     // Simbody refuses this inertia; the model holds the body rigid to its parent (a weld or
-    // every coordinate locked), so the body gets OpenSim's fallback sphere, diag =
-    // |(Ixx, Iyy, Izz)| / sqrt(3), and the rest, inertia - sphere, goes to the parent
-    // (carryRefusedInertias): the rigid pair's inertia is the file's, the motion unchanged
-    const double diag = body.inertia_moments.norm() / std::sqrt(3.0);
-    const Eigen::Matrix3d sphere = diag * Eigen::Matrix3d::Identity();
-    carried_inertias.emplace_back(model.findBodyIndex(body.name), inertia - sphere);
-    inertia = sphere;
+    // every coordinate locked), so it is built with OpenSim's fallback sphere and
+    // carryRefusedInertias() shares its mass properties out with the parent
+    carried_bodies.push_back(model.findBodyIndex(body.name));
+    inertia = fallbackSphere(body);
   }
   const SimTK::Body::Rigid body_info(toMassProperties(body, inertia));
   const SimTK::Transform X_PF = toTransform(joint.frame_in_parent);
@@ -526,7 +528,7 @@ std::string inertiaText(const Eigen::Matrix3d& I) {
 // dropped. Then the system is built again with the new mass properties. Everything that
 // uses the model's masses (centre of mass, total mass) is unchanged.
 void SkeletonSystem::carryRefusedInertias() {
-  if (carried_inertias.empty()) return;
+  if (carried_bodies.empty()) return;
   const ModelData& data = model.data();
   SimTK::State pose = system.getDefaultState();
   for (int i = 0; i < num_q; ++i) pose.updQ()[i] = default_q[i];
@@ -561,10 +563,10 @@ void SkeletonSystem::carryRefusedInertias() {
     built[b] = MassPacket{body.mass, body.mass_center, inertiaMatrix(body.inertia_moments, body.inertia_products)};
   }
   std::vector<bool> changed(n, false);
-  for (const auto& [body, refused] : carried_inertias) {
+  for (const int body : carried_bodies) {
     const Body& b = data.bodies[static_cast<std::size_t>(body) - 1];
     const MassPacket file = built[body];
-    const Eigen::Matrix3d sphere = file.inertia - refused;
+    const Eigen::Matrix3d sphere = fallbackSphere(b);
     changed[body] = true;
     bool placed = false;
     for (int target = parent_of[body]; !placed;) {

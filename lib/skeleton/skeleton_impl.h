@@ -62,10 +62,9 @@ struct SkeletonSystem {
   std::vector<SimTK::Force> passive_elements;
 
   std::vector<SimTK::MobilizedBodyIndex> body_mobods;  ///< model body index -> mobod
-  /// Bodies whose inertia Simbody refuses (allow_nonphysical_inertia on a rigid joint): model
-  /// body index, and the part of the inertia (about the COM, body axes, kg m^2) that the body's
-  /// Simbody body leaves out for its parent to carry (carryRefusedInertias).
-  std::vector<std::pair<int, Eigen::Matrix3d>> carried_inertias;
+  /// Bodies whose inertia Simbody refuses (allow_nonphysical_inertia on a rigid joint), by
+  /// model body index: built with the fallback sphere, then carryRefusedInertias().
+  std::vector<int> carried_bodies;
   std::vector<CoordinateSlot> coordinates;             ///< model coordinate order
   std::vector<SimTK::Constraint> constraints;          ///< all position-level constraints
   int num_q = 0, num_u = 0, num_constraint_equations = 0;

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/model_xml.h"
 #include "io/trajectory.h"
 #include "sweep/sweep.h"
 
@@ -75,16 +76,6 @@ struct ResolvedParameter {
   std::vector<Target> targets;
 };
 
-const std::vector<std::pair<const char*, double MuscleParameters::*>> kMuscleFields = {
-    {"max_isometric_force", &MuscleParameters::max_isometric_force},
-    {"optimal_fiber_length", &MuscleParameters::optimal_fiber_length},
-    {"tendon_slack_length", &MuscleParameters::tendon_slack_length},
-    {"pennation_angle_at_optimal", &MuscleParameters::pennation_angle_at_optimal},
-    {"max_contraction_velocity", &MuscleParameters::max_contraction_velocity},
-    {"activation_time_constant", &MuscleParameters::activation_time_constant},
-    {"deactivation_time_constant", &MuscleParameters::deactivation_time_constant},
-    {"minimum_activation", &MuscleParameters::minimum_activation},
-    {"max_pennation_angle", &MuscleParameters::max_pennation_angle}};
 
 const char* kindName(Signal::Kind k) {
   switch (k) {
@@ -164,9 +155,9 @@ class Resolver {
     requireNoSelector(seg[1]);
     double MuscleParameters::*field = nullptr;
     std::string allowed;
-    for (const auto& [w, f] : kMuscleFields) {
-      if (seg[1].name == w) field = f;
-      allowed += std::string(allowed.empty() ? "" : ", ") + w;
+    for (const MuscleNumberAttribute& a : muscleNumberAttributes()) {  // io/model_xml.h
+      if (seg[1].name == a.attribute) field = a.member;
+      allowed += std::string(allowed.empty() ? "" : ", ") + a.attribute;
     }
     if (!field) fail("\"" + seg[1].name + "\" is not a muscle parameter; allowed: " + allowed);
     std::vector<Target> out;

@@ -15,6 +15,8 @@
 
 #include "png_check.h"
 #include "svg_text_check.h"
+#include "support/command.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -22,37 +24,14 @@ using namespace myospace;
 
 namespace {
 
-// a fresh directory under /tmp, removed at the end
+using test::CommandResult;
+using test::quoted;
+using test::runCommand;
+// a fresh directory under the temporary directory, removed at the end
 struct TemporaryDirectory {
-  std::string path;
-  TemporaryDirectory() {
-    char name[] = "/tmp/myospace_validate_XXXXXX";
-    REQUIRE(::mkdtemp(name) != nullptr);
-    path = name;
-  }
-  ~TemporaryDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
+  test::ScratchDirectory scratch{"validate"};
+  const std::string path = scratch.path();
 };
-
-struct CommandResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-  double seconds = 0;
-};
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-CommandResult runCommand(const std::string& command, const std::string& output_file) {
-  const auto start = std::chrono::steady_clock::now();
-  const int raw = std::system((command + " > " + quoted(output_file) + " 2>&1").c_str());
-  CommandResult r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.output = test::readFile(output_file);
-  return r;
-}
 
 CommandResult runValidate(const std::string& arguments, const TemporaryDirectory& tmp) {
   return runCommand(std::string(MYOSPACE_CLI) + " validate --root " + quoted(test::sourceRoot()) + " " + arguments,

@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include "png_check.h"
+#include "support/command.h"
+#include "support/scratch_directory.h"
 #include "support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -20,33 +22,14 @@ using namespace myospace;
 
 namespace {
 
+using test::CommandResult;
+using test::quoted;
+using test::runCommand;
+// a fresh directory under the temporary directory, removed at the end
 struct TemporaryDirectory {
-  std::string path;
-  TemporaryDirectory() {
-    char name[] = "/tmp/myospace_view_XXXXXX";
-    REQUIRE(::mkdtemp(name) != nullptr);
-    path = name;
-  }
-  ~TemporaryDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
+  test::ScratchDirectory scratch{"view"};
+  const std::string path = scratch.path();
 };
-
-struct CommandResult {
-  int status = -1;
-  std::string output;
-};
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-CommandResult runCommand(const std::string& command, const std::string& output_file) {
-  const int raw = std::system((command + " > " + quoted(output_file) + " 2>&1").c_str());
-  CommandResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.output = test::readFile(output_file);
-  return r;
-}
 
 std::string cli() { return MYOSPACE_CLI; }
 

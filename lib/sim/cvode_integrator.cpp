@@ -111,6 +111,17 @@ struct CvodeIntegrator::Impl {
   std::vector<sunindextype> sparse_column_starts;
   std::vector<sunindextype> sparse_row_indices;
   MatrixX analytic_scratch;  // Analytic + sparse: dense J, then gathered
+  // the last Jacobian's values (sparse: on the structure; dense: column-major), for reuse
+  // across a restart (CvodeSettings::reuse_jacobian_across_restarts)
+  std::vector<double> saved_jacobian;
+  long saved_jacobian_step = -1;  // total steps when it was computed; -1: none
+  bool offer_saved_jacobian = false;
+  long jacobian_reuses = 0;
+  long totalSteps() const {
+    long steps = 0;
+    if (initialized) CVodeGetNumSteps(cvode, &steps);
+    return folded.steps + steps;
+  }
 
   double t = 0;
   bool initialized = false;
@@ -346,6 +357,21 @@ int CvodeIntegrator::Impl::jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatr
   Eigen::Map<const VectorX> y_map(N_VGetArrayPointer(y), n);
   Eigen::Map<const VectorX> fy_map(N_VGetArrayPointer(fy), n);
   const bool sparse = SUNMatGetID(jac) == SUNMATRIX_SPARSE;
+  double* values = sparse ? SUNSparseMatrix_Data(jac) : SUNDenseMatrix_Data(jac);
+  const size_t count = sparse ? static_cast<size_t>(SUNSparseMatrix_NNZ(jac)) : static_cast<size_t>(n) * n;
+  const bool offered = self->offer_saved_jacobian;
+  self->offer_saved_jacobian = false;
+  if (offered && self->saved_jacobian.size() == count && self->saved_jacobian_step >= 0 &&
+      self->totalSteps() - self->saved_jacobian_step < self->settings.jacobian_update_interval) {
+    std::copy(self->saved_jacobian.begin(), self->saved_jacobian.end(), values);
+    if (sparse) {
+      std::copy(self->sparse_column_starts.begin(), self->sparse_column_starts.end(),
+                SUNSparseMatrix_IndexPointers(jac));
+      std::copy(self->sparse_row_indices.begin(), self->sparse_row_indices.end(), SUNSparseMatrix_IndexValues(jac));
+    }
+    ++self->jacobian_reuses;
+    return 0;
+  }
   OdeStatus status = OdeStatus::Ok;
   try {
     if (self->settings.jacobian == JacobianMethod::ColoredDifferenceQuotient) {
@@ -387,6 +413,10 @@ int CvodeIntegrator::Impl::jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatr
               SUNSparseMatrix_IndexPointers(jac));
     std::copy(self->sparse_row_indices.begin(), self->sparse_row_indices.end(),
               SUNSparseMatrix_IndexValues(jac));
+  }
+  if (status == OdeStatus::Ok && self->settings.reuse_jacobian_across_restarts) {
+    self->saved_jacobian.assign(values, values + count);
+    self->saved_jacobian_step = self->totalSteps();
   }
   return toCvodeStatus(status);
 }
@@ -542,6 +572,7 @@ void CvodeIntegrator::reinitialize(double t, const ConstVectorRef& y) {
   if (impl.initialized) impl.foldCounters();
   impl.state = y;
   impl.check(CVodeReInit(impl.cvode, t, impl.y_vector), "CVodeReInit");
+  impl.offer_saved_jacobian = impl.settings.reuse_jacobian_across_restarts && impl.saved_jacobian_step >= 0;
   impl.t = t;
   impl.initialized = true;
   impl.failed = false;
@@ -667,6 +698,9 @@ CvodeStatistics CvodeIntegrator::getStatistics() const {
     }
   }
   s.jacobian_rhs_evaluations += impl.own_jacobian_rhs;
+  // CVODE counts its requests; the ones answered with a saved Jacobian computed none
+  s.jacobian_reuses = impl.jacobian_reuses;
+  s.jacobian_evaluations -= impl.jacobian_reuses;
   s.reinitializations = impl.reinitializations;
   s.wall_time = impl.wall_time;
   return s;

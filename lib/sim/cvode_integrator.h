@@ -94,6 +94,15 @@ struct CvodeSettings {
   /// Max steps between refactorisations of I - gamma J (CVodeSetLSetupFrequency;
   /// CVODE's default 20).
   long linear_setup_interval = 20;
+  /// After a restart (reinitialize()), answer CVODE's first Jacobian request with the last
+  /// Jacobian computed, if it is younger than jacobian_update_interval steps: CVODE's own
+  /// reuse rule, kept across restarts. A restart forgets the BDF history, not the system;
+  /// where restarts come every few steps (control updates with their zero-order hold) this
+  /// saves one Jacobian per restart (the 3 s reach at 200 Hz: 600 Jacobians -> 13, wall
+  /// 0.22 -> 0.09 s, same accuracy). A Newton failure still gets a fresh one. Off by
+  /// default: after a large input step the old Jacobian costs Newton iterations; the
+  /// simulation turns it on for its control updates.
+  bool reuse_jacobian_across_restarts = false;
   /// Refactor I - gamma J when gamma = h * (BDF coefficient) changed by more than this
   /// fraction since the last factorisation (CVodeSetDeltaGammaMaxLSetup; CVODE's default
   /// 0.3). Larger: fewer factorisations, more Newton iterations (bench: 1.0 saves ~15%
@@ -114,7 +123,8 @@ struct CvodeSettings {
 struct CvodeStatistics {
   long steps = 0;                        ///< internal steps taken.
   long rhs_evaluations = 0;              ///< f evaluations by steps and Newton iterations.
-  long jacobian_evaluations = 0;         ///< Jacobian evaluations.
+  long jacobian_evaluations = 0;         ///< Jacobians computed.
+  long jacobian_reuses = 0;              ///< restarts that reused the last Jacobian instead.
   long jacobian_rhs_evaluations = 0;     ///< f evaluations spent on difference quotients.
   long linear_solver_setups = 0;         ///< factorisations of I - gamma J.
   long newton_iterations = 0;            ///< nonlinear (Newton) iterations.

@@ -378,6 +378,8 @@ struct Simulation::Impl {
     c.absolute_tolerances = s.absolute_tolerance * plant.toleranceScale();
     c.max_step = s.max_step;
     c.max_steps = s.max_steps;
+    // control updates restart CVODE every few steps (zero-order hold): keep the Jacobian
+    c.reuse_jacobian_across_restarts = scenario.controller.enabled && scenario.controller.rate > 0;
     // "grouped": the plant's structured Jacobian with KLU on its sparsity pattern (the
     // dense LU dominates the cost beyond ~100 states); "dense": CVODE's own difference
     // quotient and dense LU, the baseline.
@@ -441,7 +443,12 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
     boundaries.insert(boundaries.end(), updates.begin(), updates.end());
     std::sort(boundaries.begin(), boundaries.end());
     boundaries.erase(std::unique(boundaries.begin(), boundaries.end()), boundaries.end());
-    on_boundary = [&im](double t, VectorX& y) { im.controller->update(t, y); };
+    on_boundary = [&im, updates](double t, VectorX& y) {
+      // the controller updates on its own schedule only (not at excitation corners or
+      // force-window edges, where the run restarts too)
+      const auto it = std::lower_bound(updates.begin(), updates.end(), t - 1e-12);
+      if (it != updates.end() && *it <= t + 1e-12) im.controller->update(t, y);
+    };
   }
   im.plant.setProjectionUnit(im.scenario.integrator.absolute_tolerance);
   const std::vector<double> output_times =

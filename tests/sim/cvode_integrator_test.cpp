@@ -802,5 +802,55 @@ TEST_CASE("The integration loop allocates nothing after the first interval") {
   }
 }
 
+TEST_CASE("Restarts that keep the Jacobian give the same solution with far fewer Jacobians") {
+  // The stiff Brusselator (20 cells, KLU on its pattern, structured Jacobian) with a
+  // restart every 5 ms, as control updates with a zero-order hold cause: the restart
+  // forgets the BDF history, and with reuse_jacobian_across_restarts its first Newton
+  // matrix comes from the last Jacobian instead of a new one.
+  Brusselator system(20);
+  VectorX y0(system.size());
+  for (int i = 0; i < 20; ++i) {
+    y0[2 * i] = 1 + std::sin(2 * kPi * (i + 1) / 21.0);
+    y0[2 * i + 1] = 3;
+  }
+  const auto times = CvodeIntegrator::makeUniformTimes(0.0, 2.0, 100.0);
+  std::vector<double> restarts;
+  for (int k = 1; k < 400; ++k) restarts.push_back(0.005 * k);
+  auto run = [&](bool reuse, double rtol, CvodeStatistics& stats) {
+    CvodeSettings settings;
+    settings.relative_tolerance = rtol;
+    settings.absolute_tolerance = rtol;
+    settings.jacobian = JacobianMethod::Analytic;
+    settings.linear_solver =
+        CvodeIntegrator::isSparseKluAvailable() ? LinearSolverKind::SparseKlu : LinearSolverKind::Dense;
+    settings.reuse_jacobian_across_restarts = reuse;
+    CvodeIntegrator integrator(system, settings);
+    std::vector<VectorX> out;
+    integrator.integrate(0.0, y0, 2.0, times, restarts, [&](double, const VectorX& y) { out.push_back(y); },
+                         [](double, VectorX&) {});
+    stats = integrator.getStatistics();
+    return out;
+  };
+  CvodeStatistics fresh, kept, reference_stats;
+  const auto reference = run(false, 1e-10, reference_stats);
+  const auto a = run(false, 1e-6, fresh), b = run(true, 1e-6, kept);
+  double error_fresh = 0, error_kept = 0;
+  for (size_t i = 0; i < reference.size(); ++i) {
+    error_fresh = std::max(error_fresh, (a[i] - reference[i]).cwiseAbs().maxCoeff());
+    error_kept = std::max(error_kept, (b[i] - reference[i]).cwiseAbs().maxCoeff());
+  }
+  INFO("Jacobians fresh " << fresh.jacobian_evaluations << ", kept " << kept.jacobian_evaluations << " (+"
+                          << kept.jacobian_reuses << " reused); error fresh " << error_fresh << ", kept " << error_kept);
+  CHECK(fresh.jacobian_evaluations >= 400);  // one per restart at least
+  CHECK(fresh.jacobian_reuses == 0);
+  // a Jacobian lives jacobian_update_interval (51) steps: at a few steps per 5 ms
+  // segment, about one per ten segments
+  CHECK(kept.jacobian_evaluations * 4 < fresh.jacobian_evaluations);
+  CHECK(kept.jacobian_reuses > 300);
+  // the Newton matrix only changes how the corrector converges, not the error control:
+  // both runs are within the same small multiple of the tolerance of the reference
+  CHECK(error_kept < 3 * error_fresh + 1e-7);
+}
+
 }  // namespace
 }  // namespace myospace

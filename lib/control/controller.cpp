@@ -156,22 +156,42 @@ const ControlOutput& TaskController::compute(double t) {
                             (m_K.row(i).allFinite() ? std::string() : " and non-finite muscle gains"));
   const int r = m_muscles->getNumMuscles();
   const int m = static_cast<int>(m_output.reserve_controls.size());
-  if (m == 0) {
-    m_output.activation_report = m_activation_solver->solve(m_K, m_target, m_weights, m_lower,
-                                                            m_upper, m_output.activations);
-    m_output.achieved_torque = m_K_passive + m_K * m_output.activations;
-  } else {
-    // Gamma = Gamma_P + [K_Gamma G] [a; c]
+  // Gamma = Gamma_P + [K_Gamma G] [a; c]
+  m_K_all.leftCols(r) = m_K;
+  if (m > 0) {
     m_reserves->calcControlGains(m_skeleton, m_G);
     MYO_DEMAND(m_G.rows() == m_skeleton.nu() && m_G.cols() == m, "ReserveActuation returned gains of the wrong size");
-    m_K_all.leftCols(r) = m_K;
     m_K_all.rightCols(m) = m_G;
+  }
+  if (os.getNumConstraintEquations() == 0) {
     m_output.activation_report =
         m_activation_solver->solve(m_K_all, m_target, m_weights, m_lower, m_upper, m_solution);
-    m_output.activations = m_solution.head(r);
-    m_output.reserve_controls = m_solution.tail(m);
-    m_output.achieved_torque = m_K_passive + m_K_all * m_solution;
+  } else {
+    // torques in range(G^T) move nothing (the constraints carry them; operational_space.h):
+    // match Gamma on the orthogonal complement, Z (K a - target) = 0 with Z's rows an
+    // orthonormal basis of null(G)
+    m_constraint_qr.compute(os.getConstraintJacobian().transpose());
+    const int free = m_skeleton.nu() - static_cast<int>(m_constraint_qr.rank());
+    m_Z = MatrixX(m_constraint_qr.householderQ()).rightCols(free).transpose();
+    if (free == 0) {  // the constraints fix every dof: no torque to realise
+      m_solution = m_lower;
+      m_output.activation_report = ActivationSolverReport();
+      m_output.activations = m_solution.head(r);
+      m_output.reserve_controls = m_solution.tail(m);
+      m_output.achieved_torque = m_K_passive + m_K_all * m_solution;
+      m_output.torque_shortfall = 0;
+      return m_output;
+    }
+    if (!m_constrained_solver || m_constrained_solver->numRows() != free)
+      m_constrained_solver = std::make_unique<ActivationSolver>(free, r + m, m_options.activation_solver);
+    m_K_free.noalias() = m_Z * m_K_all;
+    m_target_free.noalias() = m_Z * m_target;
+    m_output.activation_report =
+        m_constrained_solver->solve(m_K_free, m_target_free, m_weights, m_lower, m_upper, m_solution);
   }
+  m_output.activations = m_solution.head(r);
+  m_output.reserve_controls = m_solution.tail(m);
+  m_output.achieved_torque = m_K_passive + m_K_all * m_solution;
   m_output.torque_shortfall = m_output.activation_report.shortfall;
   return m_output;
 }

@@ -22,6 +22,7 @@
 /// control of human motion. The Visual Computer 21(5):289-302.
 /// doi:10.1007/s00371-005-0297-6
 
+#include <Eigen/QR>
 #include <memory>
 #include <vector>
 
@@ -61,7 +62,9 @@ struct ControlOutput {
   VectorX activations;      ///< desired activations (r; muscle mode).
   VectorX reserve_controls; ///< controls of the reserve actuators (m; muscle mode).
   VectorX achieved_torque;  ///< Gamma_P + K_Gamma a + G c (muscle mode), else = torque.
-  double torque_shortfall = 0;  ///< |achieved_torque - torque|, N m.
+  /// |achieved_torque - torque|, N m; with constraints, of its part the constraints
+  /// cannot carry (orthogonal to range(G^T), operational_space.h).
+  double torque_shortfall = 0;
   bool task_singular = false;   ///< some level is rank deficient (operational_space.h).
   ActivationSolverReport activation_report;  ///< muscle mode.
 };
@@ -114,6 +117,11 @@ class TaskController {
   ControlOutput m_output;
   VectorX m_q, m_u, m_gradient, m_posture, m_K_passive, m_target, m_lower, m_upper, m_weights, m_solution;
   MatrixX m_K, m_G, m_K_all;
+  // with constraints: the solve on null(G) (compute())
+  Eigen::ColPivHouseholderQR<MatrixX> m_constraint_qr;
+  std::unique_ptr<ActivationSolver> m_constrained_solver;
+  MatrixX m_Z, m_K_free;
+  VectorX m_target_free;
 };
 
 }  // namespace myospace

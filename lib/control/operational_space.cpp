@@ -21,6 +21,8 @@ OperationalSpace::OperationalSpace(const TaskStack& stack, const Skeleton& skele
   m_Ainv_g.setZero(nu);
   m_scratch_nu.setZero(nu);
   m_scratch_nu2.setZero(nu);
+  m_G.resize(0, nu);
+  m_constraint_acceleration.setZero(nu);
   m_levels.resize(stack.getNumLevels());
   for (int k = 0; k < stack.getNumLevels(); ++k) {
     TaskLevel& level = m_levels[k];
@@ -49,6 +51,51 @@ void OperationalSpace::solveMassMatrix(const VectorX& v, VectorX& x) const {
   m_llt.solveInPlace(x);
 }
 
+template <class M>
+void OperationalSpace::applyConstrainedInverseInPlace(M& X) const {
+  m_llt.solveInPlace(X);
+  if (m_G.rows() > 0) X -= m_Ainv_Gt * (m_Sinv * (m_G * X)).eval();
+}
+
+void OperationalSpace::applyConstrainedInverse(const VectorX& v, VectorX& x) const {
+  x = v;
+  applyConstrainedInverseInPlace(x);
+}
+
+void OperationalSpace::updateConstraints(const Skeleton& skeleton) {
+  if (skeleton.numConstraintEquations() == 0) {
+    m_G.resize(0, m_nu);
+    m_c.resize(0);
+    m_constraint_rank = 0;
+    m_constraint_acceleration.setZero(m_nu);
+    return;
+  }
+  skeleton.calcConstraintAccelerationEquations(m_G, m_c);
+  const int m = static_cast<int>(m_G.rows());
+  m_Ainv_Gt = m_G.transpose();
+  m_llt.solveInPlace(m_Ainv_Gt);
+  MatrixX S = m_G * m_Ainv_Gt;
+  S = 0.5 * (S + S.transpose()).eval();
+  // scale-free truncated inverse: the equations mix m and rad
+  VectorX scale(m);
+  for (int i = 0; i < m; ++i) scale[i] = S(i, i) > 0 ? 1.0 / std::sqrt(S(i, i)) : 0.0;
+  const MatrixX S_scaled = scale.asDiagonal() * S * scale.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<MatrixX> eigen(S_scaled);
+  const VectorX& s = eigen.eigenvalues();
+  const MatrixX& V = eigen.eigenvectors();
+  // eigenvalues of a unit-diagonal matrix are O(1); a redundant equation gives roundoff
+  constexpr double kRedundantConstraint = 1e-10;
+  MatrixX inverse = MatrixX::Zero(m, m);
+  m_constraint_rank = 0;
+  for (int i = 0; i < m; ++i)
+    if (s[i] > kRedundantConstraint) {
+      ++m_constraint_rank;
+      inverse.noalias() += (1.0 / s[i]) * V.col(i) * V.col(i).transpose();
+    }
+  m_Sinv = scale.asDiagonal() * inverse * scale.asDiagonal();
+  m_constraint_acceleration.noalias() = m_Ainv_Gt * (m_Sinv * m_c);
+}
+
 void OperationalSpace::update(const Skeleton& skeleton) {
   MYO_DEMAND(skeleton.nu() == m_nu, "OperationalSpace: skeleton size changed");
   // A = L L^T once; b, g and their images under A^-1
@@ -62,8 +109,10 @@ void OperationalSpace::update(const Skeleton& skeleton) {
   // gravity does: compensated with it (zero in a model without them)
   skeleton.calcPassiveElementLoad(m_passive_load);
   m_g += m_passive_load;
-  solveMassMatrix(m_b, m_Ainv_b);
-  solveMassMatrix(m_g, m_Ainv_g);
+  updateConstraints(skeleton);
+  // P b and P g (A^-1 b, A^-1 g without constraints)
+  applyConstrainedInverse(m_b, m_Ainv_b);
+  applyConstrainedInverse(m_g, m_Ainv_g);
 
   m_N.setIdentity();
   int task_index = 0;
@@ -95,7 +144,7 @@ void OperationalSpace::updateLevel(TaskLevel& level, int k) {
     level.J_projected.noalias() = J * m_N;
   // A^-1 J_{k|prec}^T and Phi = J_{k|prec} A^-1 J_{k|prec}^T (symmetrised)
   level.Ainv_Jpt = level.J_projected.transpose();
-  m_llt.solveInPlace(level.Ainv_Jpt);
+  applyConstrainedInverseInPlace(level.Ainv_Jpt);
   level.Phi.noalias() = level.J_projected * level.Ainv_Jpt;
   level.Phi = 0.5 * (level.Phi + level.Phi.transpose()).eval();
   // truncated (and optionally damped) inverse from the eigendecomposition
@@ -108,7 +157,7 @@ void OperationalSpace::updateLevel(TaskLevel& level, int k) {
   // projected one's and is at least its largest diagonal): a level that higher levels
   // leave no room for has a projected matrix of pure roundoff, ~1e-32 of that scale.
   level.Ainv_Jt = J.transpose();
-  m_llt.solveInPlace(level.Ainv_Jt);
+  applyConstrainedInverseInPlace(level.Ainv_Jt);
   double reference = largest;
   for (int i = 0; i < m; ++i) reference = std::max(reference, J.row(i).dot(level.Ainv_Jt.col(i)));
   const double threshold = m_options.singular_value_threshold * reference;
@@ -127,7 +176,7 @@ void OperationalSpace::updateLevel(TaskLevel& level, int k) {
                                                : std::numeric_limits<double>::infinity();
   // J-bar (Eq 20) with the exact pseudo-inverse; mu (Eq 23) and p (Eq 24)
   level.Jbar.noalias() = level.Ainv_Jpt * level.Lambda_truncated;
-  level.mu.noalias() = level.Lambda * (J * m_Ainv_b - level.kin.bias);
+  level.mu.noalias() = level.Lambda * (J * (m_Ainv_b - m_constraint_acceleration) - level.kin.bias);
   level.p.noalias() = level.Lambda * (J * m_Ainv_g);
   // N_{k+1} = N_k - J-bar_{k|prec} J_{k|prec}
   m_N.noalias() -= level.Jbar * level.J_projected;

@@ -41,9 +41,20 @@
 /// Everything uses one Cholesky factorisation of A per update (Eigen LLT); no explicit
 /// inverse of A is formed.
 ///
-/// Deviation: constraints of the skeleton (couplers, welds, loops) are not part of this
-/// formulation (the paper has none); with constraints the plant's accelerations differ
-/// from the unconstrained task dynamics used here.
+/// Constraints (the paper has none): with the skeleton's constraint equations G u_dot = c
+/// (couplers, welds and loops such as feet welded to the ground, locks; Skeleton::
+/// calcConstraintAccelerationEquations) the plant moves by
+///   A u_dot + b + g = Gamma + G^T lambda,  G u_dot = c
+///   =>  u_dot = P (Gamma - b - g) + d,  P = A^-1 - A^-1 G^T S^+ G A^-1,  S = G A^-1 G^T,
+///       d = A^-1 G^T S^+ c
+/// (constraint-consistent dynamics: Aghili 2005; Mistry & Righetti 2012). Everything above
+/// holds with P in place of A^-1 (P is symmetric, positive semi-definite, and P G^T = 0)
+/// and J_k d added to the bias: mu_k = Lambda_k (J_k P b - Jdot_k u - J_k d). So the tasks
+/// get exactly a*_k on the constrained plant, N is exact (J P N^T = 0), and torques in
+/// range(G^T) change nothing (the constraints carry them): the activation solve matches
+/// Gamma modulo range(G^T) (controller.h). S is inverted by a truncated eigendecomposition
+/// of D^-1/2 S D^-1/2 (D = diag S), which keeps redundant constraints (S singular) exact.
+/// Without constraints P = A^-1 and d = 0: the formulas are the paper's.
 ///
 /// References:
 /// - De Sapio V, Warren J, Khatib O, Delp S (2005) Simulating the task-level control of
@@ -117,6 +128,13 @@ class OperationalSpace {
   const MatrixX& getNullspaceProjectorTranspose() const { return m_NT; }
   /// x = A^-1 v with the stored Cholesky factor.
   void solveMassMatrix(const VectorX& v, VectorX& x) const;
+  /// x = P v, the constraint-consistent inverse (file comment; A^-1 v without constraints).
+  void applyConstrainedInverse(const VectorX& v, VectorX& x) const;
+  /// Rows of G (constraint equations at the last update; 0 without constraints), G itself
+  /// (m x nu) and the rank of S = G A^-1 G^T (independent equations).
+  int getNumConstraintEquations() const { return static_cast<int>(m_G.rows()); }
+  const MatrixX& getConstraintJacobian() const { return m_G; }
+  int getConstraintRank() const { return m_constraint_rank; }
 
   /// Task forces f_k (one per level) and the torque sum_k J_{k|prec}^T f_k that give the
   /// desired task accelerations a*_k (Eq 31 with f* = a* for one level).
@@ -128,6 +146,10 @@ class OperationalSpace {
 
  private:
   void updateLevel(TaskLevel& level, int k);
+  void updateConstraints(const Skeleton& skeleton);
+  /// X = P X (columns), in place.
+  template <class M>
+  void applyConstrainedInverseInPlace(M& X) const;
 
   const TaskStack& m_stack;
   int m_nu;
@@ -136,6 +158,10 @@ class OperationalSpace {
   MatrixX m_A, m_N, m_NT;
   VectorX m_b, m_g, m_Ainv_b, m_Ainv_g, m_passive_load;
   Eigen::LLT<MatrixX> m_llt;
+  // constraints: G, c, A^-1 G^T, S^+, d = A^-1 G^T S^+ c (file comment)
+  MatrixX m_G, m_Ainv_Gt, m_Sinv;
+  VectorX m_c, m_constraint_acceleration;
+  int m_constraint_rank = 0;
   mutable VectorX m_scratch_nu, m_scratch_nu2;
   std::vector<TaskKinematics> m_task_kin;  // one per task, all levels in order
 };

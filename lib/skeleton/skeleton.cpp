@@ -182,6 +182,22 @@ void Skeleton::calcPassiveElementLoad(VectorX& load) const {
   load = -load;
 }
 
+void Skeleton::calcConstraintAccelerationEquations(MatrixX& G, VectorX& c) const {
+  const Impl& impl = *m_impl;
+  const SimTK::State& state = impl.realize(SimTK::Stage::Velocity);
+  SimTK::Matrix g;
+  impl.matter.calcG(state, g);
+  SimTK::Vector bias;
+  impl.matter.calcBiasForAccelerationConstraints(state, bias);
+  const int m = g.nrow();
+  G.resize(m, impl.num_u);
+  c.resize(m);
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < impl.num_u; ++j) G(i, j) = g(i, j);
+    c[i] = -bias[i];  // Simbody: G u_dot + bias = 0
+  }
+}
+
 void Skeleton::multiplyByMassMatrixInverse(const VectorX& v, VectorX& x) const {
   const Impl& impl = *m_impl;
   MYO_DEMAND(v.size() == impl.num_u, "multiplyByMassMatrixInverse: wrong v size");

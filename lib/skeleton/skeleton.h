@@ -218,6 +218,11 @@ class Skeleton {
   /// welds, points, points on lines, constant distances, then locks (model coordinate
   /// order); units of each equation's own (m, rad, or the coupler's dependent coordinate).
   VectorX calcConstraintErrors() const;
+  /// The acceleration-level constraint equations G u_dot = c at the working state, of
+  /// every constraint equation (couplers, welds, points, ..., locks and prescribed
+  /// motions): G (m x nu, Simbody's [P; V; A]) and c (m, minus Simbody's acceleration
+  /// bias). m = 0 (empty G, c) without constraints. Allocates: once per control update.
+  void calcConstraintAccelerationEquations(MatrixX& G, VectorX& c) const;
   /// Projects the working q, then u, onto the constraint manifold (also normalises
   /// quaternions). Returns true if anything changed. @throws SimulationError on failure.
   bool project(double tolerance);

@@ -121,6 +121,81 @@ TEST_CASE("the task torque gives the commanded task acceleration under forward d
   }
 }
 
+namespace {
+
+// The 4-link planar chain with its tip pinned to the ground where it is at the default
+// pose (a point constraint: three equations of which the z one is redundant for pins
+// about z, so S = G A^-1 G^T is singular), at states on the loop.
+Model buildPinnedChain() {
+  ModelData d = test::buildControlPlanarChain(4).data();
+  Skeleton open(Model(d), {});
+  const int tip_body = open.model().findBodyIndex("link4");
+  const Vec3 tip_local = open.model().stations()[open.model().findStationIndex("tip")].location;
+  const Vec3 tip_ground = open.calcStationPosition(tip_body, tip_local);
+  PointConstraint pin;
+  pin.name = "tip_pin";
+  pin.body1 = "link4";
+  pin.point1 = tip_local;
+  pin.body2 = "ground";
+  pin.point2 = tip_ground;
+  d.points.push_back(pin);
+  return Model(d);
+}
+
+void setRandomLoopState(Skeleton& skeleton, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  VectorX q = skeleton.defaultQ(), u(skeleton.nu());
+  for (int i = 0; i < q.size(); ++i) q(i) += 0.15 * unit(rng);
+  for (int i = 0; i < u.size(); ++i) u(i) = unit(rng);
+  skeleton.setState(q, u);
+  skeleton.project(1e-13);
+}
+
+}  // namespace
+
+TEST_CASE("with a closed loop the task torque gives the commanded acceleration on the constrained plant") {
+  // Simbody's constrained forward dynamics (its own constraint-force solve) is the
+  // independent computation; the formulas are P in place of A^-1 (operational_space.h)
+  Skeleton skeleton(buildPinnedChain());
+  REQUIRE(skeleton.numConstraintEquations() == 3);
+  TaskStack stack;
+  stack.addTask(StationTask::fromStation(skeleton, "mid", {0}), 0);
+  stack.addTask(std::make_shared<CoordinateTask>("q3", skeleton, skeleton.model().findCoordinateIndex("q3")), 1);
+  OperationalSpace os(stack, skeleton);
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 20; ++trial) {
+    setRandomLoopState(skeleton, rng);
+    REQUIRE(skeleton.calcConstraintErrors().cwiseAbs().maxCoeff() < 1e-10);
+    os.update(skeleton);
+    CHECK(os.getNumConstraintEquations() == 3);
+    CHECK(os.getConstraintRank() == 2);  // the z equation is redundant
+    const std::vector<VectorX> desired = {randomVector(1, rng, 5.0), randomVector(1, rng, 5.0)};
+    std::vector<VectorX> forces;
+    VectorX torque, posture;
+    os.calcTaskTorque(desired, forces, torque);
+    os.projectPostureTorque(randomVector(skeleton.nu(), rng, 20.0), posture);
+    for (int k = 0; k < 2; ++k) {
+      const VectorX xddot = taskAcceleration(skeleton, os.getLevel(k), torque + posture);
+      CHECK(maxAbs(xddot - desired[k]) <= kDynamicsTolerance * (1 + maxAbs(desired[k])));
+    }
+    // torques in range(G^T) are carried by the constraint: the accelerations do not change
+    VectorX udot, udot_loaded;
+    skeleton.calcAccelerations(torque, {}, udot);
+    const VectorX carried = os.getConstraintJacobian().transpose() * randomVector(3, rng, 50.0);
+    skeleton.calcAccelerations(torque + carried, {}, udot_loaded);
+    CHECK(maxAbs(udot_loaded - udot) <= kDynamicsTolerance * (1 + maxAbs(udot)));
+    // P is symmetric and P G^T = 0
+    VectorX x, y;
+    const VectorX v = randomVector(skeleton.nu(), rng, 1.0), w = randomVector(skeleton.nu(), rng, 1.0);
+    os.applyConstrainedInverse(v, x);
+    os.applyConstrainedInverse(w, y);
+    CHECK(std::abs(w.dot(x) - v.dot(y)) <= kIdentityTolerance * (1 + std::abs(w.dot(x))));
+    VectorX z;
+    os.applyConstrainedInverse(os.getConstraintJacobian().transpose() * VectorX::Ones(3), z);
+    CHECK(maxAbs(z) <= kIdentityTolerance * maxAbs(os.getConstraintJacobian()));
+  }
+}
+
 TEST_CASE("a lower-priority task never changes a higher one's acceleration") {
   // 5-link planar chain: level 0 the tip (x, y), level 1 the first link's end (x) and
   // the third joint angle: 4 task rows on 5 dofs, not in conflict at generic states

@@ -100,6 +100,30 @@ endif()
 add_subdirectory(validation/src/validate)
 add_subdirectory(tools)
 
+# data/models/whole_body.xml (docs/whole-body-model.md): generated from the OpenSim models in
+# ../shared by data/models/generate_whole_body.py with the myospace command; the sources'
+# licences keep them, and this model made from their numbers, out of the repository
+set(myospace_shared_models ${MYOSPACE_SOURCE_ROOT}/../shared/models/opensim)
+if(EXISTS ${myospace_shared_models}/Rajagopal2016/Rajagopal2016.osim)
+  find_program(myospace_python3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  set(myospace_whole_body ${MYOSPACE_SOURCE_ROOT}/data/models/whole_body.xml)
+  add_custom_command(
+    OUTPUT ${myospace_whole_body}
+    COMMAND ${myospace_python3} data/models/generate_whole_body.py --myospace $<TARGET_FILE:myospace_cli>
+            -o ${myospace_whole_body}
+    WORKING_DIRECTORY ${MYOSPACE_SOURCE_ROOT}
+    DEPENDS myospace_cli ${MYOSPACE_SOURCE_ROOT}/data/models/generate_whole_body.py
+            ${myospace_shared_models}/Rajagopal2016/Rajagopal2016.osim
+            ${myospace_shared_models}/ThoracoscapularShoulder/ThoracoscapularShoulderModel.osim
+            ${myospace_shared_models}/Arnold2010/Arnold2010_pelvisFixed.osim
+            ${myospace_shared_models}/Arm26/arm26.osim
+    COMMENT "Generating data/models/whole_body.xml from ../shared/models/opensim"
+    VERBATIM)
+  add_custom_target(whole_body_model ALL DEPENDS ${myospace_whole_body})
+else()
+  message(STATUS "myospace: ../shared/models/opensim is absent: data/models/whole_body.xml is not generated")
+endif()
+
 option(MYOSPACE_BUILD_BENCH "Build the benchmark programs under bench/" ON)
 if(MYOSPACE_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,6 +1,7 @@
 #include "control/controller.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "common/error.h"
@@ -103,18 +104,45 @@ void TaskController::finalize() {
   }
 }
 
+namespace {
+// adds the wall time from construction to the next lap() (or destruction) to a counter
+class Lap {
+ public:
+  explicit Lap(double& total) : m_total(&total), m_start(std::chrono::steady_clock::now()) {}
+  ~Lap() { lap(nullptr); }
+  void lap(double* next) {
+    const auto now = std::chrono::steady_clock::now();
+    if (m_total) *m_total += std::chrono::duration<double>(now - m_start).count();
+    m_total = next;
+    m_start = now;
+  }
+
+ private:
+  double* m_total;
+  std::chrono::steady_clock::time_point m_start;
+};
+}  // namespace
+
 const ControlOutput& TaskController::compute(double t) {
   if (m_operational_space == nullptr) finalize();
   OperationalSpace& os = *m_operational_space;
   m_u = m_skeleton.u();
+  Lap lap(m_profile.posture_gradient);
 
   // posture potential gradient first: it moves the skeleton and puts it back
-  if (m_potential && m_options.posture.stiffness != 0)
-    calcPotentialGradient(m_potential, m_skeleton, m_options.gradient_step, m_gradient);
-  else
+  if (m_potential && m_options.posture.stiffness != 0) {
+    // a gradient held from an earlier compute() is kept until its period is over
+    constexpr double kTimeRoundoff = 1e-9;  // s: update times are sums of periods
+    if (!(t < m_gradient_time + m_options.posture_gradient_period - kTimeRoundoff) || t < m_gradient_time) {
+      calcPotentialGradient(m_potential, m_skeleton, m_options.gradient_step, m_gradient);
+      m_gradient_time = t;
+    }
+  } else {
     m_gradient.setZero(m_skeleton.nu());
+  }
 
   // operational-space dynamics and the servos' f* (Eq 38)
+  lap.lap(&m_profile.operational_space);
   os.update(m_skeleton);
   for (size_t s = 0; s < m_servos.size(); ++s) {
     const auto [level, offset] = m_servo_slot[s];
@@ -128,6 +156,10 @@ const ControlOutput& TaskController::compute(double t) {
   os.calcTaskTorque(m_output.desired_task_accelerations, m_output.task_forces,
                     m_output.task_torque);
   calcPostureTorque(m_options.posture, m_gradient, m_u, m_posture);
+  if (m_options.posture.inertial_damping) {  // -K_d A u in place of -K_d u
+    m_posture.noalias() += m_options.posture.damping * m_u;
+    m_posture.noalias() -= m_options.posture.damping * (os.getMassMatrix() * m_u);
+  }
   if (m_options.posture_gravity_compensation) m_posture += os.getGravity();
   os.projectPostureTorque(m_posture, m_output.posture_torque);
   m_output.torque = m_output.task_torque + m_output.posture_torque;
@@ -141,6 +173,7 @@ const ControlOutput& TaskController::compute(double t) {
     return m_output;
   }
   // activations realising Gamma = Gamma_P + K_Gamma a (Eq 16)
+  lap.lap(&m_profile.activation);
   m_muscles->calcActivationGains(m_skeleton, m_K, m_K_passive);
   MYO_DEMAND(m_K.rows() == m_skeleton.nu() && m_K.cols() == m_muscles->getNumMuscles() &&
                  m_K_passive.size() == m_skeleton.nu(),

@@ -23,6 +23,7 @@
 /// doi:10.1007/s00371-005-0297-6
 
 #include <Eigen/QR>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -46,6 +47,13 @@ struct TaskControllerOptions {
   PostureGains posture;                        ///< K_p, K_d of Eq 39.
   bool posture_gravity_compensation = false;   ///< add g to Gamma_p (see file comment).
   double gradient_step = kPostureGradientStep; ///< central-difference step for grad U_p, rad or m.
+  /// grad U_p is recomputed when this much time (s) has passed since it last was, and held
+  /// in between (0: at every compute()). Its central differences cost 2 nu evaluations of
+  /// U_p (each with every muscle path): on the whole-body model (nu = 47, 158 wrapped
+  /// muscles) 55 ms, twice the plant's own cost per simulated second at a 100 Hz update
+  /// rate. The posture is the slowest, lowest-priority behaviour; the held gradient is
+  /// still projected by the current N^T.
+  double posture_gradient_period = 0;
   OperationalSpaceOptions operational_space;
   ActivationSolverOptions activation_solver;
   /// Effort weights w_i of the activation solve (size r; empty: all 1).
@@ -95,6 +103,13 @@ class TaskController {
   const ControlOutput& compute(double t);
 
   const ControlOutput& getOutput() const { return m_output; }
+  /// Wall seconds spent in compute() so far, by part.
+  struct Profile {
+    double posture_gradient = 0;   ///< grad U_p by central differences
+    double operational_space = 0;  ///< Eq 20-27, servos, task and posture torques
+    double activation = 0;         ///< muscle gains and the activation solve
+  };
+  const Profile& getProfile() const { return m_profile; }
   const TaskStack& getTaskStack() const { return m_stack; }
   /// Available after the first compute().
   const OperationalSpace& getOperationalSpace() const { return *m_operational_space; }
@@ -115,6 +130,8 @@ class TaskController {
   std::unique_ptr<OperationalSpace> m_operational_space;
   std::unique_ptr<ActivationSolver> m_activation_solver;
   ControlOutput m_output;
+  Profile m_profile;
+  double m_gradient_time = -std::numeric_limits<double>::infinity();  // when grad U_p was computed
   VectorX m_q, m_u, m_gradient, m_posture, m_K_passive, m_target, m_lower, m_upper, m_weights, m_solution;
   MatrixX m_K, m_G, m_K_all;
   // with constraints: the solve on null(G) (compute())

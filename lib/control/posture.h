@@ -118,7 +118,12 @@ PosturePotential makeMuscleEffortPotential(Skeleton& skeleton, MuscleActuation& 
 /// Posture servo gains of Eq 35/39.
 struct PostureGains {
   double stiffness = 0;  ///< K_p, generalized force per unit of grad U_p (dimensionless scale).
-  double damping = 0;    ///< K_d, N m s/rad (N s/m for translations).
+  double damping = 0;    ///< K_d, N m s/rad (N s/m for translations); 1/s if inertial.
+  /// Damping through the mass matrix, -K_d A u (K_d in 1/s): every dof damped at the same
+  /// rate whatever it carries. With torque-level damping -K_d u a light dof (a clavicle,
+  /// 1e-4 kg m^2) has the time constant I / K_d ~ 3e-5 s at K_d = 3, far below a control
+  /// period: a held (zero-order) damping torque then overshoots and the loop goes unstable.
+  bool inertial_damping = false;
 };
 
 /// Gamma_p = -K_p grad U_p - K_d u (Eq 35/39), size nu.

@@ -199,7 +199,7 @@ void readTask(const xml::Element& e, ControllerSpec& controller) {
 }
 
 void readController(const xml::Element& e, Scenario& scenario) {
-  e.allowAttributes({"actuation", "rate"});
+  e.allowAttributes({"actuation", "rate", "settle"});
   ControllerSpec& c = scenario.controller;
   c.enabled = true;
   c.source = e.where();
@@ -208,6 +208,12 @@ void readController(const xml::Element& e, Scenario& scenario) {
       {{"muscles", ControllerSpec::Actuation::Muscles}, {"torques", ControllerSpec::Actuation::Torques}},
       ControllerSpec::Actuation::Muscles);
   c.rate = e.number("rate", c.rate);
+  c.settle = e.boolean("settle", false);
+  if (c.settle && c.actuation != ControllerSpec::Actuation::Muscles)
+    e.fail("settle = \"true\" starts the muscles at the controller's activations; it needs actuation=\"muscles\"");
+  if (c.settle && !scenario.initial_activations.empty())
+    e.fail("settle = \"true\" sets every initial activation; the scenario's <initial_state> gives activations too "
+           "(remove one of them)");
   if (c.rate < 0) e.fail("rate = " + detail::formatNumber(c.rate) + "; must be >= 0 (0: continuous, torques only)");
   if (c.rate == 0 && c.actuation == ControllerSpec::Actuation::Muscles)
     e.fail("rate = 0 (continuous control) needs actuation=\"torques\"; muscles are driven at a control rate");
@@ -219,7 +225,7 @@ void readController(const xml::Element& e, Scenario& scenario) {
     } else if (tag == "posture") {
       if (have_posture) child.fail("a controller has one <posture>");
       have_posture = true;
-      child.allowAttributes({"potential", "kp", "kd"});
+      child.allowAttributes({"potential", "kp", "kd", "damping", "gradient_rate"});
       c.posture.source = child.where();
       c.posture.potential = child.word<PostureSpec::Potential>(
           "potential", "a posture potential",
@@ -230,6 +236,13 @@ void readController(const xml::Element& e, Scenario& scenario) {
           c.posture.potential);
       c.posture.kp = child.number("kp", c.posture.kp);
       c.posture.kd = child.number("kd", c.posture.kd);
+      c.posture.damping = child.word<PostureSpec::Damping>(
+          "damping", "a posture damping", {{"joint", PostureSpec::Damping::Joint}, {"inertial", PostureSpec::Damping::Inertial}},
+          PostureSpec::Damping::Joint);
+      c.posture.gradient_rate = child.number("gradient_rate", 0.0);
+      if (!(c.posture.gradient_rate >= 0) || !std::isfinite(c.posture.gradient_rate))
+        child.fail("gradient_rate = " + detail::formatNumber(c.posture.gradient_rate) +
+                   "; must be >= 0 Hz (0: at every control update)");
       if (c.posture.kp < 0) child.fail("kp = " + detail::formatNumber(c.posture.kp) + "; must be >= 0");
       if (c.posture.kd < 0) child.fail("kd = " + detail::formatNumber(c.posture.kd) + "; must be >= 0");
       const bool weighted = c.posture.potential == PostureSpec::Potential::GravityBounds ||

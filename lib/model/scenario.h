@@ -121,6 +121,12 @@ struct PostureSpec {
   };
   Potential potential = Potential::GravityEffort;
   double kp = 0.3, kd = 3.0;
+  /// Joint: Gamma_p's damping is -kd qdot (Eq 39; kd in N m s/rad). Inertial: -kd A qdot
+  /// (kd in 1/s), the same damping rate on every dof (control/posture.h PostureGains).
+  enum class Damping { Joint, Inertial } damping = Damping::Joint;
+  /// How often grad U_p is recomputed, Hz (0: at every control update); held in between
+  /// (TaskControllerOptions::posture_gradient_period).
+  double gradient_rate = 0;
   /// w_i >= 0 by coordinate, default 1: of Eq 32 (the coordinate's generalized speed; it
   /// must be one the muscles act on) or of joint centering. Eq 33 and None have none.
   std::map<std::string, double> weights;
@@ -145,6 +151,11 @@ struct ControllerSpec {
   /// Control updates per second (zero-order hold between updates, each update an
   /// integration boundary). 0: continuous, inside the right-hand side (torques only).
   double rate = 1000;
+  /// Start with the muscles at the activations the controller asks for at the start time
+  /// (its activation solve, three passes with the fibres in equilibrium at each), instead of
+  /// the scenario's initial activations: a posture the muscles must hold (standing) does
+  /// not sag while the activations rise. Muscle actuation only.
+  bool settle = false;
   std::vector<TaskSpec> tasks;
   PostureSpec posture;
   /// Effort weights w_i of the activation solve (sum w_i a_i^2), by muscle; default 1.

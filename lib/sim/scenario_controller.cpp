@@ -1,6 +1,7 @@
 #include "sim/scenario_controller.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -211,6 +212,7 @@ struct ScenarioController::Impl {
   PosturePotential potential;
   VectorX q, u, activation, excitation, x_desired, xdot_desired, xddot_desired, error;
   double period = 0;
+  double excitation_seconds = 0;  // excitation synthesis
 
   Impl(const ControllerSpec& s, MusculoskeletalPlant& p) : plant(p), workspace(p.skeleton().newWorkspace()), spec(s) {}
 
@@ -268,6 +270,8 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
   options.mode = muscles ? ActuationMode::Muscles : ActuationMode::IdealTorque;
   options.posture.stiffness = spec.posture.kp;
   options.posture.damping = spec.posture.kd;
+  options.posture.inertial_damping = spec.posture.damping == PostureSpec::Damping::Inertial;
+  options.posture_gradient_period = spec.posture.gradient_rate > 0 ? 1.0 / spec.posture.gradient_rate : 0.0;
   options.posture_gravity_compensation = true;
   if (muscles) {
     options.effort_weights = VectorX::Ones(static_cast<Eigen::Index>(model.muscles().size()));
@@ -366,11 +370,31 @@ void ScenarioController::update(double t, const VectorX& y) {
   im.activation = y.segment(L.a_begin(), L.num_muscles);
   VectorX desired = out.activations.cwiseMax(0.0).cwiseMin(1.0);
   VectorX current = im.activation.cwiseMax(0.0).cwiseMin(1.0);
+  const auto start = std::chrono::steady_clock::now();
   calcExcitations(im.activation_models, current, desired, im.period, im.excitation);
+  im.excitation_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   im.plant.setHeldExcitations(im.excitation);
   // reserve actuators act at once (no activation dynamics), held until the next update
   if (im.reserves) im.plant.actuators().setControlOverrides(im.reserves->indices(), out.reserve_controls);
 }
+
+VectorX ScenarioController::settleActivations(double t, const VectorX& y0) {
+  Impl& im = *m_impl;
+  const PlantLayout& L = im.plant.layout();
+  VectorX y = y0;
+  constexpr int kSettlePasses = 3;  // the incremental actuation anchors at the plant's torque
+  for (int pass = 0; pass < kSettlePasses; ++pass) {
+    im.plant.evaluate(t, y);
+    im.setState(t, y);
+    const VectorX desired = im.controller->compute(t).activations.cwiseMax(0.0).cwiseMin(1.0);
+    y = im.plant.makeInitialState(t, y.segment(L.q_begin(), L.nq), y.segment(L.u_begin(), L.nu), desired);
+  }
+  return y;
+}
+
+const TaskController::Profile& ScenarioController::profile() const { return m_impl->controller->getProfile(); }
+
+double ScenarioController::excitationSeconds() const { return m_impl->excitation_seconds; }
 
 int ScenarioController::findTask(const std::string& name) const {
   const std::vector<TaskSpec>& tasks = m_impl->spec.tasks;

@@ -40,6 +40,9 @@ class ScenarioController {
 
   /// Control update times in (start, end): start + k / rate (none when continuous).
   std::vector<double> updateTimes(double start, double end) const;
+  /// ControllerSpec::settle: y0 with the activations the controller asks for at (t, y0)
+  /// and the fibres in equilibrium with them (three passes, each solve at the last state).
+  VectorX settleActivations(double t, const VectorX& y0);
   /// Computes the control at (t, y) and holds it in the plant.
   void update(double t, const VectorX& y);
 
@@ -52,6 +55,11 @@ class ScenarioController {
   /// goals of the scenario that start after `start` are dropped. Takes effect at the next
   /// update(). @pre 0 <= task < number of tasks, value.size() == taskDimension(task).
   void setTaskGoal(int task, double start, const VectorX& value, double duration);
+
+  /// Wall seconds of the controller's computations so far (TaskController::Profile) and of
+  /// its excitation synthesis.
+  const TaskController::Profile& profile() const;
+  double excitationSeconds() const;
 
   /// Output column names: per task T its coordinates (T.x, T.y, T.z; orientation T.rx,
   /// T.ry, T.rz; coordinate T.value), the targets (T.target_x, ...), T.error; then

@@ -29,13 +29,26 @@ std::string RunStatistics::summary() const {
 
 std::string RunStatistics::profile() const {
   const double total = wall_seconds > 0 ? wall_seconds : 1;
-  const double rest = wall_seconds - skeleton_seconds - paths_seconds - muscles_seconds - jacobian_seconds - output_seconds;
-  char line[300];
+  const double control = controlSeconds();
+  const double rest =
+      wall_seconds - skeleton_seconds - paths_seconds - muscles_seconds - jacobian_seconds - output_seconds - control;
+  char line[400];
+  std::string control_part;
+  if (control > 0) {
+    char part[200];
+    std::snprintf(part, sizeof part,
+                  "control %.0f%% (posture gradient %.0f%%, operational space %.0f%%, activation solve %.0f%%, "
+                  "excitations %.0f%%), ",
+                  100 * control / total, 100 * posture_gradient_seconds / total, 100 * operational_space_seconds / total,
+                  100 * activation_solve_seconds / total, 100 * excitation_seconds / total);
+    control_part = part;
+  }
   std::snprintf(line, sizeof line,
-                "time: skeleton %.0f%%, paths %.0f%%, muscles %.0f%%, Jacobians %.0f%%, output %.0f%%, "
+                "time: skeleton %.0f%%, paths %.0f%%, muscles %.0f%%, Jacobians %.0f%%, %soutput %.0f%%, "
                 "integrator and linear solves %.0f%%",
                 100 * skeleton_seconds / total, 100 * paths_seconds / total, 100 * muscles_seconds / total,
-                100 * jacobian_seconds / total, 100 * output_seconds / total, 100 * std::max(rest, 0.0) / total);
+                100 * jacobian_seconds / total, control_part.c_str(), 100 * output_seconds / total,
+                100 * std::max(rest, 0.0) / total);
   return line;
 }
 
@@ -431,12 +444,13 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
   const Scenario& s = im.scenario;
   RunOutcome outcome;
   outcome.columns = im.columns;
-  const VectorX y0 = im.initialState();
+  VectorX y0 = im.initialState();
   std::vector<double> boundaries = im.boundaries();
   BoundaryCallback on_boundary;
   if (s.controller.enabled) {
     // the task-level controller: an update at the start and at every control time
     im.controller = std::make_unique<ScenarioController>(s.controller, im.plant, s.start_time, y0);
+    if (s.controller.settle) y0 = im.controller->settleActivations(s.start_time, y0);
     for (const std::string& c : im.controller->columns()) outcome.columns.push_back(c);
     requireUniqueColumns(outcome.columns, s);
     const std::vector<double> updates = im.controller->updateTimes(s.start_time, s.end_time);
@@ -516,7 +530,8 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
   r.newton_convergence_failures = c.newton_convergence_failures;
   r.error_test_failures = c.error_test_failures;
   r.restarts = c.reinitializations;
-  r.wall_seconds = c.wall_time;
+  // the whole integration: its steps, the output rows and the controller updates between
+  r.wall_seconds = wall();
   r.simulated_seconds = last_time - s.start_time;
   const MusculoskeletalPlant::Profile& p = im.plant.profile();
   r.skeleton_seconds = p.skeleton - output_time.stages.skeleton;
@@ -524,6 +539,15 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
   r.muscles_seconds = p.muscles - output_time.stages.muscles;
   r.jacobian_seconds = p.jacobian;
   r.output_seconds = output_time.seconds;
+  if (im.controller) {
+    // the updates inside the integration (the one at the start and the settling are not
+    // in wall_seconds; so small a share is left in)
+    const TaskController::Profile& cp = im.controller->profile();
+    r.posture_gradient_seconds = cp.posture_gradient;
+    r.operational_space_seconds = cp.operational_space;
+    r.activation_solve_seconds = cp.activation;
+    r.excitation_seconds = im.controller->excitationSeconds();
+  }
   sink.end(outcome.complete, outcome.failure);
   return outcome;
 }
@@ -545,6 +569,7 @@ void Simulation::begin() {
     im.controller = std::make_unique<ScenarioController>(s.controller, im.plant, s.start_time, st.y);
     for (const std::string& c : im.controller->columns()) st.columns.push_back(c);
     requireUniqueColumns(st.columns, s);
+    if (s.controller.settle) st.y = im.controller->settleActivations(s.start_time, st.y);
     im.controller->update(s.start_time, st.y);
   }
   im.plant.setProjectionUnit(s.integrator.absolute_tolerance);

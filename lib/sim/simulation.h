@@ -39,13 +39,22 @@ struct RunStatistics {
   long newton_convergence_failures = 0;
   long error_test_failures = 0;
   long restarts = 0;                     ///< integration boundaries (restarts), the first included
-  double wall_seconds = 0;               ///< wall time of the integration
+  double wall_seconds = 0;               ///< wall time of the integration (with outputs and control updates)
   double simulated_seconds = 0;          ///< end - start reached
   /// Where the wall time went, s: right-hand sides (outside Jacobians) in the skeleton
   /// (state, torques, forward dynamics), the muscle paths (with wrapping) and the muscles;
   /// the Jacobians as a whole; the output rows (evaluation and the sink). The rest of
   /// wall_seconds is the integrator itself (the linear solves, Newton, error control).
   double skeleton_seconds = 0, paths_seconds = 0, muscles_seconds = 0, jacobian_seconds = 0, output_seconds = 0;
+  /// The task-level controller's updates, s (zero without one): the posture gradient, the
+  /// operational-space terms with the servos, the activation solve with the muscle gains,
+  /// and the excitation synthesis; the plant evaluation an update starts with is counted
+  /// in the plant's stages above.
+  double posture_gradient_seconds = 0, operational_space_seconds = 0, activation_solve_seconds = 0,
+         excitation_seconds = 0;
+  double controlSeconds() const {
+    return posture_gradient_seconds + operational_space_seconds + activation_solve_seconds + excitation_seconds;
+  }
 
   /// One line for people: "steps 812, rhs 1650 (+ 240 for 12 Jacobians), ...".
   std::string summary() const;

@@ -13,3 +13,8 @@ target_link_libraries(plant_bench PRIVATE myospace_sim myospace_warnings)
 # Wrap surfaces per kind and a wrapped real model with and without its wrapping (issue "Step 7")
 add_executable(wrap_bench wrap_bench.cpp)
 target_link_libraries(wrap_bench PRIVATE myospace_sim myospace_convert myospace_warnings)
+
+# Closed-loop real-time factors of task-level control (issue "Step 12")
+add_executable(closed_loop_bench closed_loop_bench.cpp)
+target_link_libraries(closed_loop_bench PRIVATE myospace_sim myospace_warnings)
+target_compile_definitions(closed_loop_bench PRIVATE MYOSPACE_SOURCE_ROOT="${MYOSPACE_SOURCE_ROOT}")

@@ -73,6 +73,9 @@ struct IntegratorSettings {
   double absolute_tolerance = 1e-6;  ///< scaled per state by its typical size
   double max_step = 0.01;            ///< s (0 = unlimited)
   std::string jacobian = "grouped";  ///< "grouped" (structured FD) or "dense" (CVODE DQ)
+  /// At the restarts of a controlled run (one per control update), start from the last
+  /// Jacobian instead of a new one (CvodeSettings::reuse_jacobian_across_restarts).
+  bool reuse_jacobian = true;
   long max_steps = 100000;           ///< most internal steps between two outputs or boundaries
 };
 

@@ -51,6 +51,51 @@ std::string cvodeFlagName(int flag) {
   return result;
 }
 
+#ifdef MYOSPACE_HAVE_KLU
+// KLU with its symbolic analysis kept across restarts. CVODE initialises its linear solver
+// at the first step after every CVodeReInit, and SUNDIALS' KLU then analyses the pattern and
+// factors from scratch (klu_analyze + klu_factor with pivoting) instead of refactoring on the
+// pivots it has (klu_refactor). The pattern never changes here, so this wrapper passes only
+// the first initialisation on: on the 30-link, 144-muscle chain under 1 kHz control (a
+// restart per update) the analyses and full factorisations were 27% of the run.
+struct KeptKluContent {
+  SUNLinearSolver klu = nullptr;
+  bool initialized = false;
+};
+
+KeptKluContent* keptKlu(SUNLinearSolver s) { return static_cast<KeptKluContent*>(s->content); }
+
+SUNLinearSolver makeKeptKlu(SUNLinearSolver klu, SUNContext context) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(context);
+  if (!s) return nullptr;
+  s->content = new KeptKluContent{klu, false};
+  s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_KLU; };
+  s->ops->initialize = [](SUNLinearSolver self) -> int {
+    KeptKluContent* c = keptKlu(self);
+    if (c->initialized) return SUNLS_SUCCESS;
+    c->initialized = true;
+    return SUNLinSolInitialize(c->klu);
+  };
+  s->ops->setup = [](SUNLinearSolver self, SUNMatrix A) { return SUNLinSolSetup(keptKlu(self)->klu, A); };
+  s->ops->solve = [](SUNLinearSolver self, SUNMatrix A, N_Vector x, N_Vector b, realtype tolerance) {
+    return SUNLinSolSolve(keptKlu(self)->klu, A, x, b, tolerance);
+  };
+  s->ops->lastflag = [](SUNLinearSolver self) { return SUNLinSolLastFlag(keptKlu(self)->klu); };
+  s->ops->free = [](SUNLinearSolver self) -> int {
+    if (!self) return SUNLS_SUCCESS;
+    if (self->content) {
+      SUNLinSolFree(keptKlu(self)->klu);
+      delete keptKlu(self);
+      self->content = nullptr;
+    }
+    SUNLinSolFreeEmpty(self);
+    return SUNLS_SUCCESS;
+  };
+  return s;
+}
+#endif
+
 std::string jacobianMethodName(JacobianMethod method) {
   switch (method) {
     case JacobianMethod::CvodeDifferenceQuotient: return "CvodeDifferenceQuotient";
@@ -297,6 +342,8 @@ void CvodeIntegrator::Impl::setUpLinearSolver() {
     // structure is nearly symmetric; ~7% faster than KLU's default COLAMD in the bench
     constexpr int kKluOrderingAmd = 0;
     check(SUNLinSol_KLUSetOrdering(linear_solver, kKluOrderingAmd), "SUNLinSol_KLUSetOrdering");
+    linear_solver = makeKeptKlu(linear_solver, context);
+    MYO_DEMAND(linear_solver, "SUNLinSolNewEmpty failed");
     if (settings.jacobian == JacobianMethod::Analytic) analytic_scratch = MatrixX::Zero(n, n);
 #endif
   } else {

@@ -1,6 +1,7 @@
 #include "sim/simulation.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -392,7 +393,8 @@ struct Simulation::Impl {
     c.max_step = s.max_step;
     c.max_steps = s.max_steps;
     // control updates restart CVODE every few steps (zero-order hold): keep the Jacobian
-    c.reuse_jacobian_across_restarts = scenario.controller.enabled && scenario.controller.rate > 0;
+    c.reuse_jacobian_across_restarts =
+        s.reuse_jacobian && scenario.controller.enabled && scenario.controller.rate > 0;
     // "grouped": the plant's structured Jacobian with KLU on its sparsity pattern (the
     // dense LU dominates the cost beyond ~100 states); "dense": CVODE's own difference
     // quotient and dense LU, the baseline.

@@ -188,3 +188,44 @@ TEST_CASE("The reaching arm settles at the effort minimum of its self-motion man
   CHECK(distal.final_q[0] - nominal.final_q[0] > 1.0 * degree);
   CHECK(nominal.final_q[0] - proximal.final_q[0] > 1.0 * degree);
 }
+
+TEST_CASE("Restarts that keep their Jacobian reproduce the zero-order-hold reach within 1% of the control period's effect",
+          "[controller]") {
+  // The 3 s reach at 200 Hz restarts CVODE at each of its 600 control updates. Kept
+  // Jacobians (the default) against a new one per restart (reuse_jacobian = false, the old
+  // scheme): both integrate the same held-excitation ODE to rtol 1e-5, so they differ by
+  // integration error only. The bound is the effect of the control period itself, the same
+  // reach at 400 Hz: measured 7.3e-6 m against 1.5e-3 m; 1% of it is a bound with a margin
+  // of 2 that still fails if kept Jacobians changed the control (a step-size or state error
+  // at the restarts would be of the order of the period's effect).
+  const Scenario base = readScenarioXml(test::repoPath("data/scenarios/reach.xml"));
+  const Model model = readModelXml(base.model_file);
+  auto run = [&](bool reuse, double rate, RunStatistics& stats) {
+    Scenario s = base;
+    s.integrator.reuse_jacobian = reuse;
+    s.controller.rate = rate;
+    Simulation simulation(model, s);
+    Trajectory t = simulation.run();
+    REQUIRE(t.complete);
+    stats = simulation.statistics();
+    return t;
+  };
+  RunStatistics kept, fresh, faster;
+  const Trajectory a = run(true, 200, kept), b = run(false, 200, fresh), c = run(true, 400, faster);
+  auto handDifference = [](const Trajectory& x, const Trajectory& y) {
+    const auto x1 = x.column("hand.actual_x"), y1 = x.column("hand.actual_y");
+    const auto x2 = y.column("hand.actual_x"), y2 = y.column("hand.actual_y");
+    REQUIRE(x1.size() == x2.size());
+    double worst = 0;
+    for (size_t i = 0; i < x1.size(); ++i) worst = std::max(worst, std::hypot(x1[i] - x2[i], y1[i] - y2[i]));
+    return worst;
+  };
+  const double scheme = handDifference(a, b), period = handDifference(a, c);
+  INFO("kept vs new Jacobians " << scheme << " m; 200 vs 400 Hz " << period << " m; Jacobians " << kept.jacobian_evaluations
+                                << " vs " << fresh.jacobian_evaluations);
+  CHECK(period > 1e-4);  // the control period matters at all (else the bound means nothing)
+  CHECK(scheme < 0.01 * period);
+  CHECK(fresh.jacobian_evaluations >= 600);  // one per restart
+  CHECK(kept.jacobian_evaluations * 10 < fresh.jacobian_evaluations);
+  CHECK(kept.restarts == fresh.restarts);
+}

@@ -195,3 +195,50 @@ TEST_CASE("a minimum-jerk rotation turns about one axis with angular velocity s'
 }
 
 }  // namespace myospace
+
+TEST_CASE("inertial posture damping is -K_d A u projected into the null space") {
+  // no potential, no gravity compensation: Gamma_p = -K_d A u, then N^T (Eq 26), against A
+  // and N^T formed here from the controller's own operational space
+  Skeleton skeleton(test::buildControlPlanarChain(4));
+  TaskControllerOptions options;
+  options.posture = {0.0, 3.0};
+  options.posture.inertial_damping = true;
+  TaskController controller(skeleton, options);
+  const auto tip = StationTask::fromStation(skeleton, "tip", {0, 1});
+  const VectorX x0 = (VectorX(2) << 0.9, 0.6).finished();
+  controller.addTask(tip, ServoGains::scalar(2, 100, 20), std::make_shared<FixedTarget>(x0));
+  std::mt19937 rng(41);
+  for (int trial = 0; trial < 5; ++trial) {
+    test::setRandomState(skeleton, rng);
+    const ControlOutput& out = controller.compute(0.0);
+    MatrixX A;
+    skeleton.calcMassMatrix(A);
+    const VectorX expected =
+        controller.getOperationalSpace().getNullspaceProjectorTranspose() * (-3.0 * (A * skeleton.u()));
+    // one matrix product apart: roundoff of A's entries times |u|
+    CHECK(maxAbs(out.posture_torque - expected) <= 1e-12 * (1 + maxAbs(expected)));
+  }
+}
+
+TEST_CASE("a posture gradient period holds grad U_p between its recomputations") {
+  // a potential that counts its evaluations: central differences cost 2 nu per gradient
+  Skeleton skeleton(test::buildControlPlanarChain(3));
+  TaskControllerOptions options;
+  options.posture = {0.3, 3.0};
+  options.posture_gradient_period = 0.05;
+  TaskController controller(skeleton, options);
+  const auto tip = StationTask::fromStation(skeleton, "tip", {0});
+  controller.addTask(tip, ServoGains::scalar(1, 100, 20),
+                     std::make_shared<FixedTarget>((VectorX(1) << 0.9).finished()));
+  const JointCenteringPotential centering(skeleton);
+  const PosturePotential inner = centering.asPotential();
+  int evaluations = 0;
+  controller.setPosturePotential([&](const VectorX& q) {
+    ++evaluations;
+    return inner(q);
+  });
+  skeleton.setState(skeleton.defaultQ(), skeleton.defaultU());
+  // control updates every 10 ms for 0.1 s: gradients at 0, 0.05 and 0.1 s only
+  for (int k = 0; k <= 10; ++k) controller.compute(0.01 * k);
+  CHECK(evaluations == 3 * 2 * skeleton.nu());
+}

@@ -229,3 +229,36 @@ TEST_CASE("Restarts that keep their Jacobian reproduce the zero-order-hold reach
   CHECK(kept.jacobian_evaluations * 10 < fresh.jacobian_evaluations);
   CHECK(kept.restarts == fresh.restarts);
 }
+
+TEST_CASE("A settled start holds the posture from the first instant", "[controller]") {
+  // The arm of reach.xml holding its initial hand position (no targets) for 0.3 s. Without
+  // settle the muscles start at the scenario's initial activation (a_min: the controller
+  // gives no excitations before the run) and the arm sags until they have risen; settled,
+  // they start at the activations the controller asks for, which hold the arm.
+  Scenario s = readScenarioXml(test::repoPath("data/scenarios/reach.xml"));
+  const Model model = readModelXml(s.model_file);
+  s.end_time = 0.3;
+  for (TaskSpec& t : s.controller.tasks) t.goals.clear();
+  auto worstError = [&](bool settle, double& first_activation_gap) {
+    Scenario run = s;
+    run.controller.settle = settle;
+    Simulation simulation(model, run);
+    const Trajectory t = simulation.run();
+    REQUIRE(t.complete);
+    first_activation_gap = 0;
+    for (const Muscle& m : model.muscles())
+      first_activation_gap = std::max(first_activation_gap, std::abs(t.column(m.name + ".activation").front() -
+                                                                     t.column(m.name + ".desired_activation").front()));
+    const auto e = t.column("hand.error");
+    return *std::max_element(e.begin(), e.end());
+  };
+  double gap_settled = 0, gap_unsettled = 0;
+  const double settled = worstError(true, gap_settled), unsettled = worstError(false, gap_unsettled);
+  INFO("worst hand error over 0.3 s: settled " << settled << " m, not settled " << unsettled << " m; activation gaps at t = 0: "
+                                              << gap_settled << ", " << gap_unsettled);
+  // settled: the start activations are the solve's (three passes converge the incremental
+  // model's anchor to roundoff) and the hold stays within 0.1 mm (measured below)
+  CHECK(gap_settled < 1e-6);
+  CHECK(settled < 1e-4);
+  CHECK(unsettled > 10 * settled);
+}

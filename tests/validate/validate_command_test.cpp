@@ -67,7 +67,7 @@ TEST_CASE("myospace validate passes the whole suite and writes a self-contained 
   INFO(r.output);
   CHECK(r.status == 0);
   // no wall-time check: a timed test is flaky on a shared machine; `myospace validate`
-  // prints its own time on its summary line (~50 s for the 44 cases on 2 cores)
+  // prints its own time on its summary line (~90 s for the 55 cases on 2 cores, 55 s of it the two whole-body cases)
   // progress: one line per case on stderr
   const size_t cases = countCaseFiles();
   CHECK(r.output.find("[" + std::to_string(cases) + "/" + std::to_string(cases) + "]") != std::string::npos);

@@ -14,6 +14,7 @@ add_library(myospace_validate STATIC
   control_computations.cpp
   posture_computations.cpp
   task_response_computations.cpp
+  whole_body_computations.cpp
   self_motion.cpp
   arm26_model.cpp
   svg_plot.cpp

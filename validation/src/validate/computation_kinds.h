@@ -23,6 +23,7 @@ ComputationResult computeConvergence(const ValidationCase& c, const std::string&
 ComputationResult computeOpspaceIdentities(const ValidationCase& c, const std::string& root);
 ComputationResult computeReachEffortMinimum(const ValidationCase& c, const std::string& root);
 ComputationResult computeTaskErrorResponse(const ValidationCase& c, const std::string& root);
+ComputationResult computeWholeBodyControl(const ValidationCase& c, const std::string& root);
 
 /// The case's <muscle> element as parameters of `family` with `tendon` (OpenSim defaults
 /// for everything it does not give). Attributes: max_isometric_force (N),

@@ -25,6 +25,7 @@ std::vector<ComputationKindInfo> listComputationKinds() {
       {"opspace_identities", "operational-space identities (Eq 20-27) against Simbody's forward dynamics"},
       {"reach_effort_minimum", "settled reaching postures against the effort minimum of the self-motion manifold (Fig 5, 7)"},
       {"task_error_response", "closed-loop task error in ideal-torque mode against e'' + K_v e' + K_x e = 0 (Eq 30, 38)"},
+      {"whole_body_control", "muscle-driven whole-body control: task errors, balance, push recovery, activation bounds (Fig 9, 10)"},
   };
 }
 
@@ -44,6 +45,7 @@ ComputationResult runComputation(const ValidationCase& c, const std::string& roo
   if (kind == "opspace_identities") return computeOpspaceIdentities(c, root);
   if (kind == "reach_effort_minimum") return computeReachEffortMinimum(c, root);
   if (kind == "task_error_response") return computeTaskErrorResponse(c, root);
+  if (kind == "whole_body_control") return computeWholeBodyControl(c, root);
   std::string kinds;
   for (const ComputationKindInfo& k : listComputationKinds()) kinds += (kinds.empty() ? "" : ", ") + std::string(k.name);
   c.computation.fail("kind = \"" + kind + "\" is not a computation kind; kinds: " + kinds);

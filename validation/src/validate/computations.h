@@ -10,6 +10,7 @@
 /// Control (control_computations.cpp): opspace_identities.
 /// Posture (posture_computations.cpp): reach_effort_minimum.
 /// Task response (task_response_computations.cpp): task_error_response.
+/// Whole body (whole_body_computations.cpp): whole_body_control.
 
 #include <string>
 #include <vector>

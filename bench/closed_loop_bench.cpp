@@ -119,7 +119,15 @@ int main(int argc, char** argv) {
   {
     const Scenario s = readScenarioXml(root + "/data/scenarios/reach.xml");
     const Model model = readModelXml(s.model_file);
-    print("planar arm reach (3 links, 9 muscles)", measure(model, s, repetitions), 100);
+    const Result kept = measure(model, s, repetitions);
+    print("planar arm reach (3 links, 9 muscles)", kept, 100);
+    // the scheme before step 12, for the ratio: a new Jacobian at every restart
+    Scenario old = s;
+    old.integrator.reuse_jacobian = false;
+    const Result fresh = measure(model, old, repetitions);
+    std::printf("  same reach with a new Jacobian at each restart (reuse_jacobian=\"false\"): %.3f s CPU, %ld Jacobians: "
+                "kept Jacobians are %.2fx faster\n",
+                fresh.cpu, fresh.stats.jacobian_evaluations, fresh.cpu / kept.cpu);
   }
   {
     const Model chain = bench::makeChain(30, 144);

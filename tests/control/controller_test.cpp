@@ -194,8 +194,6 @@ TEST_CASE("a minimum-jerk rotation turns about one axis with angular velocity s'
   CHECK(maxAbs(e) <= 1e-12);
 }
 
-}  // namespace myospace
-
 TEST_CASE("inertial posture damping is -K_d A u projected into the null space") {
   // no potential, no gravity compensation: Gamma_p = -K_d A u, then N^T (Eq 26), against A
   // and N^T formed here from the controller's own operational space
@@ -242,3 +240,5 @@ TEST_CASE("a posture gradient period holds grad U_p between its recomputations")
   for (int k = 0; k <= 10; ++k) controller.compute(0.01 * k);
   CHECK(evaluations == 3 * 2 * skeleton.nu());
 }
+
+}  // namespace myospace

@@ -257,7 +257,8 @@ TEST_CASE("A settled start holds the posture from the first instant", "[controll
   INFO("worst hand error over 0.3 s: settled " << settled << " m, not settled " << unsettled << " m; activation gaps at t = 0: "
                                               << gap_settled << ", " << gap_unsettled);
   // settled: the start activations are the solve's (three passes converge the incremental
-  // model's anchor to roundoff) and the hold stays within 0.1 mm (measured below)
+  // model's anchor to roundoff) and the hold stays within 0.1 mm (measured 1.4e-5 m; not
+  // settled 3.4e-3 m, so the factor 10 has a margin of 20)
   CHECK(gap_settled < 1e-6);
   CHECK(settled < 1e-4);
   CHECK(unsettled > 10 * settled);

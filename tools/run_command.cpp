@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -32,7 +34,89 @@ struct RunOptions {
   double progress_interval = 5.0;  ///< s of wall time between progress lines in a log
   bool output_given = false;       ///< -o was on the command line (so "" is an error, not the default)
   bool view = false;               ///< --view: also write the viewer page next to the output
+  bool check_accuracy = false;     ///< --check-accuracy: rerun at a tenth of the tolerances and compare
 };
+
+// Forwards the rows to the output's sink and keeps the coordinate columns (<c>.q) for the
+// accuracy check.
+class CoordinateTee : public TrajectorySink {
+ public:
+  explicit CoordinateTee(TrajectorySink& inner) : m_inner(inner) {}
+  void begin(const std::vector<std::string>& columns) override {
+    for (size_t i = 0; i < columns.size(); ++i)
+      if (columns[i].size() > 2 && columns[i].compare(columns[i].size() - 2, 2, ".q") == 0) m_index.push_back(i);
+    for (size_t i : m_index) m_names.push_back(columns[i]);
+    m_inner.begin(columns);
+  }
+  void addRow(double time, const std::vector<double>& values) override {
+    m_times.push_back(time);
+    for (size_t i : m_index) m_values.push_back(values[i]);
+    m_inner.addRow(time, values);
+  }
+  void end(bool complete, const std::string& failure) override { m_inner.end(complete, failure); }
+  const std::vector<std::string>& names() const { return m_names; }
+  const std::vector<double>& times() const { return m_times; }
+  double value(size_t row, size_t coordinate) const { return m_values[row * m_index.size() + coordinate]; }
+
+ private:
+  TrajectorySink& m_inner;
+  std::vector<size_t> m_index;
+  std::vector<std::string> m_names;
+  std::vector<double> m_times, m_values;
+};
+
+// The global error of the run, estimated against the same scenario at a tenth of its
+// tolerances: with an error that shrinks with the tolerance, the difference is ~0.9 of the
+// run's own error. Reports the largest coordinate difference and warns (with the reason)
+// where it exceeds the bound a run that meets its tolerance keeps: kAccuracyFactor times
+// relative_tolerance, in the coordinates' units (rad, m; O(1) quantities), and never more
+// than kAccuracyCap. Measured global errors of runs that converge: 5-30 x rtol (the reach,
+// the feed-forward arm, gait10dof18musc from 1e-3 to 1e-6); gait2354's toes (mtp) 5000 x
+// rtol and more, at every tolerance to 1e-7: the check flags it. The cap: past 1 cm or
+// 0.6 deg a run is not accurate whatever tolerance it asked for (rtol 1e-2 and 1e-1 on the
+// arm: 0.05 and 2.7 rad).
+constexpr double kAccuracyFactor = 100;
+constexpr double kAccuracyCap = 1e-2;
+
+bool checkAccuracy(const Model& model, const Scenario& scenario, const CoordinateTee& run, bool quiet) {
+  Scenario fine = scenario;
+  fine.integrator.relative_tolerance /= 10;
+  fine.integrator.absolute_tolerance /= 10;
+  Simulation simulation(model, fine);
+  const Trajectory reference = simulation.run();
+  if (!reference.complete) {
+    std::fprintf(stderr, "myospace: accuracy check: the run at a tenth of the tolerances failed: %s\n", reference.failure.c_str());
+    return false;
+  }
+  double worst = 0, worst_time = 0;
+  std::string worst_name;
+  for (size_t c = 0; c < run.names().size(); ++c) {
+    const std::vector<double> q = reference.column(run.names()[c]);
+    for (size_t r = 0; r < run.times().size() && r < q.size(); ++r) {
+      const double d = std::abs(run.value(r, c) - q[r]);
+      if (d > worst) {
+        worst = d;
+        worst_time = run.times()[r];
+        worst_name = run.names()[c];
+      }
+    }
+  }
+  const double rtol = scenario.integrator.relative_tolerance, bound = std::min(kAccuracyFactor * rtol, kAccuracyCap);
+  const bool met = worst <= bound;
+  if (!quiet || !met)
+    std::fprintf(stderr,
+                 "myospace: accuracy check (rerun at relative_tolerance %g, %s): largest coordinate difference %.3g "
+                 "(%s at t = %.4g s)%s\n",
+                 rtol / 10, simulation.statistics().summary().c_str(), worst, worst_name.empty() ? "-" : worst_name.c_str(),
+                 worst_time, met ? ": within its tolerance" : "");
+  if (!met)
+    std::fprintf(stderr,
+                 "myospace: warning: the run does not meet its tolerance: its global error is about %.3g (rad or m), "
+                 "more than min(%g x relative_tolerance, %g) = %.3g; tighten <integrator relative_tolerance> (and "
+                 "absolute_tolerance) until the check passes\n",
+                 worst, kAccuracyFactor, kAccuracyCap, bound);
+  return met;
+}
 
 // one progress line, redrawn in place
 void drawProgress(double t, double t0, double t_end, double wall) {
@@ -106,7 +190,8 @@ int runScenario(const RunOptions& options) {
   // now, not after it); it gets each row as it is computed
   const std::unique_ptr<TrajectorySink> writer =
       format->make_sink(OutputTarget{scenario.output.file, scenario.name, &model});
-  const RunOutcome outcome = simulation.run(*writer, progress);
+  CoordinateTee tee(*writer);
+  const RunOutcome outcome = simulation.run(tee, progress);
   if (terminal) std::fprintf(stderr, "\n");
   std::string written = files[0];
   for (size_t i = 1; i < files.size(); ++i) written += (i + 1 == files.size() ? " and " : ", ") + files[i];
@@ -123,6 +208,7 @@ int runScenario(const RunOptions& options) {
     const std::string page = defaultViewPath(scenario.output.file);
     writeView(model, &scenario, scenario.output.file, page, {}, 60, options.quiet);
   }
+  if (options.check_accuracy) checkAccuracy(model, scenario, tee, options.quiet);
   return 0;
 }
 
@@ -150,6 +236,10 @@ void registerRunCommand(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--view", options->view,
                 "Also write the viewer page (docs/viewer.md) next to the output: <output>.html");
+  cmd->add_flag("--check-accuracy", options->check_accuracy,
+                "After the run, run the scenario again at a tenth of its tolerances and report the largest "
+                "coordinate difference, an estimate of the run's global error; warn where it exceeds "
+                "min(100 x relative_tolerance, 0.01) (the written file is the first run's)");
   cmd->add_flag("--ignore-wrapping", options->ignore_wrapping,
                 "Drop the model's wrap objects (warned): muscle paths are the straight lines "
                 "through their points (any model file type)");

@@ -155,6 +155,21 @@ if [ "$rc" -eq 3 ] && grep -q "CV_TOO_MUCH_WORK" "$work/too_much_work.stderr" &&
    [ "$(grep -vc '^#' "$work/too_much_work.csv")" -gt 2 ]; then ok; else
   bad "too_much_work: exit $rc: $(cat "$work/too_much_work.stderr")"; fi
 
+# --check-accuracy: the feed-forward arm (data/scenarios/arm_feedforward.xml's excitations)
+# at rtol 1e-2 errs by ~0.05 rad (measured against a rerun at 1e-3): warned, exit 0, the
+# file written; at 1e-6 (error ~3e-5 rad, 28 x rtol) within its tolerance, no warning
+for tol in 1e-2 1e-6; do
+  sed "s/relative_tolerance=\"[0-9e.-]*\" absolute_tolerance=\"[0-9e.-]*\"/relative_tolerance=\"$tol\" absolute_tolerance=\"$tol\"/; s#\.\./models/#$root/data/models/#" \
+    "$root/data/scenarios/arm_feedforward.xml" > "$work/accuracy_$tol.xml"
+  "$bin" run "$work/accuracy_$tol.xml" -o "$work/accuracy_$tol.csv" --check-accuracy > /dev/null 2> "$work/accuracy_$tol.stderr"
+  echo $? > "$work/accuracy_$tol.rc"
+done
+if [ "$(cat "$work/accuracy_1e-2.rc")" -eq 0 ] && [ -s "$work/accuracy_1e-2.csv" ] && \
+   grep -q "warning: the run does not meet its tolerance" "$work/accuracy_1e-2.stderr" && \
+   [ "$(cat "$work/accuracy_1e-6.rc")" -eq 0 ] && grep -q "within its tolerance" "$work/accuracy_1e-6.stderr" && \
+   ! grep -q "warning" "$work/accuracy_1e-6.stderr"; then ok; else
+  bad "check-accuracy: $(cat "$work/accuracy_1e-2.stderr" "$work/accuracy_1e-6.stderr")"; fi
+
 "$bin" inspect "$work/nothing_here.xml" > /dev/null 2> "$work/inspect_missing.stderr"
 [ $? -eq 2 ] && grep -q "nothing_here.xml" "$work/inspect_missing.stderr" && ok || bad "inspect missing file"
 

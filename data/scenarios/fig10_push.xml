@@ -1,6 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The paper's Fig 10 (De Sapio et al. 2005, Sect. 6): disturbances during the whole-body reach
-     of fig9_reach_balance.xml (same model, tasks, gains and start). A 60 N forward push on the
+     of fig9_reach_balance.xml (same model, tasks and gains; a straighter stance, knees 0.09 rad
+     after the projection onto the welds, with which both pushes are rejected: from fig9's
+     deeper stance the trunk push drives the knees into their limit). A 60 N forward push on the
      trunk (0.35 m above the lumbar joint, t = 1.6-1.8 s) moves the centre of mass by ~6 mm; a
      15 N lateral push on the right hand (t = 2.6-2.75 s) moves the hand by ~12 cm. The
      feedback controller returns both to their targets (validation case fig10_push:

@@ -16,16 +16,19 @@
   <integrator relative_tolerance="1e-4" absolute_tolerance="1e-4" max_step="0.01"/>
   <output file="fig9_reach_balance.csv" rate="100"/>
   <initial_state>
-    <!-- a relaxed stance, knees flexed 0.15 rad (the knee's range starts at 0, straight) with
-         the hips and ankles flexed half as much, so that the feet stay flat where the welds
-         hold them (the start is projected onto the welds) -->
-    <coordinate name="knee_angle_r" value="0.15"/>
-    <coordinate name="knee_angle_l" value="0.15"/>
-    <coordinate name="hip_flexion_r" value="0.075"/>
-    <coordinate name="hip_flexion_l" value="0.075"/>
-    <coordinate name="ankle_angle_r" value="0.075"/>
-    <coordinate name="ankle_angle_l" value="0.075"/>
-    <coordinate name="pelvis_ty" value="0.92256"/>
+    <!-- a relaxed stance: the knees flexed (their range starts at 0, straight, with the limit
+         force acting within 5 deg of it), hips and ankles with them, the pelvis lower and
+         back. The start is projected onto the foot welds (a least-squares correction of every
+         coordinate), which leaves the knees at 0.22 rad, the hips at 0.16 and the ankles at
+         0.09 rad. -->
+    <coordinate name="pelvis_tx" value="-0.03"/>
+    <coordinate name="pelvis_ty" value="0.91"/>
+    <coordinate name="hip_flexion_r" value="0.175"/>
+    <coordinate name="hip_flexion_l" value="0.175"/>
+    <coordinate name="knee_angle_r" value="0.35"/>
+    <coordinate name="knee_angle_l" value="0.35"/>
+    <coordinate name="ankle_angle_r" value="0.175"/>
+    <coordinate name="ankle_angle_l" value="0.175"/>
   </initial_state>
   <controller actuation="muscles" rate="100" settle="true">
     <task name="balance" kind="center_of_mass" axes="x y z" kx="100" kv="20" priority="0"/>

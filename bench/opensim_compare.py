@@ -17,7 +17,8 @@ use (bench/.venv-opensim, or $MYOSPACE_OSIM_VENV); the product never needs it.
 
 Usage (repository root, ../shared present, myospace built):
     python3 bench/opensim_compare.py [MODEL ...] [--repeats N]
-MODEL: gait10dof18musc leg6dof9musc gait2354 gait2392_thelen gait2392_millard (default: all);
+MODEL: gait10dof18musc leg6dof9musc gait2354 gait2392_thelen gait2392_millard arm26 rajagopal2016
+(default: all; Rajagopal2016 for 0.5 s, the length of its reference, the others 1 s);
 --repeats N: interleaved repetitions of each matched pair (default 3)
 """
 import os
@@ -34,7 +35,12 @@ MODELS = {
     "gait2354": "Gait2354_Simbody/gait2354_simbody.osim",
     "gait2392_thelen": "Gait2392_Simbody/gait2392_thelen2003muscle.osim",
     "gait2392_millard": "Gait2392_Simbody/gait2392_millard2012muscle.osim",
+    "arm26": "Arm26/arm26.osim",
+    "rajagopal2016": "Rajagopal2016/Rajagopal2016.osim",
 }
+# simulated seconds per model: the length of its OpenSim accuracy-1e-8 reference
+# (validation/reference/generate_osim_forward.py END_TIMES)
+END_TIMES = {"rajagopal2016": 0.5}
 OURS_RTOLS = [1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 1e-7, 1e-8]
 END_TIME = 1.0
 
@@ -107,8 +113,8 @@ def error_against(header, rows, ref_header, ref_rows):
     return worst
 
 
-def run_opensim(python, model, accuracy):
-    out = subprocess.run([python, "-c", OPENSIM_RUN, model, str(accuracy), str(END_TIME)],
+def run_opensim(python, model, accuracy, end_time):
+    out = subprocess.run([python, "-c", OPENSIM_RUN, model, str(accuracy), str(end_time)],
                          capture_output=True, text=True, check=True).stdout.splitlines()
     out = [l for l in out if not l.startswith("[")]  # OpenSim's log lines
     first = next(i for i, l in enumerate(out) if l.startswith("cpu "))
@@ -119,14 +125,14 @@ def run_opensim(python, model, accuracy):
     return cpu, activations, header, rows
 
 
-def run_ours(model, activations, rtol, scratch):
+def run_ours(model, activations, rtol, scratch, end_time):
     scenario = os.path.join(scratch, "s.xml")
     initial = "".join('<activation muscle="%s" value="%s"/>' % (m, v) for m, v in activations.items())
     with open(scenario, "w") as f:
         f.write('<scenario name="bench" version="1"><model file="%s"/><time start="0" end="%g"/>'
                 '<integrator relative_tolerance="%g" absolute_tolerance="%g" max_step="0.01"/>'
                 '<output rate="100" muscles="false"/><initial_state>%s</initial_state>'
-                '<excitations default="0.5"/></scenario>' % (model, END_TIME, rtol, rtol, initial))
+                '<excitations default="0.5"/></scenario>' % (model, end_time, rtol, rtol, initial))
     out = os.path.join(scratch, "o.csv")
     r = subprocess.run([os.path.join(ROOT, "build", "tools", "myospace"), "run", scenario, "-o", out],
                        capture_output=True, text=True)
@@ -156,28 +162,37 @@ def main():
     with tempfile.TemporaryDirectory(prefix="myospace_bench_") as scratch:
         for name in names:
             model = os.path.join(SHARED, MODELS[name])
+            end_time = END_TIMES.get(name, END_TIME)
             ref_header, ref_rows = read_csv(os.path.join(ROOT, "validation", "reference",
                                                          "opensim46_forward_%s.csv" % name))
             osim = {}
             activations = None
             for accuracy in (1e-5, 1e-3):
-                cpu, activations, header, rows = run_opensim(python, model, accuracy)
+                cpu, activations, header, rows = run_opensim(python, model, accuracy, end_time)
                 osim[accuracy] = dict(cpu=cpu, error=error_against(header, rows, ref_header, ref_rows))
             ours = {}
             for rtol in OURS_RTOLS:
-                stats, header, rows = run_ours(model, activations, rtol, scratch)
+                stats, header, rows = run_ours(model, activations, rtol, scratch, end_time)
                 ours[rtol] = dict(stats, error=error_against(header, rows, ref_header, ref_rows))
             for accuracy in (1e-5, 1e-3):
                 target = osim[accuracy]["error"]
-                matched = next((r for r in OURS_RTOLS if ours[r]["error"] <= target), OURS_RTOLS[-1])
+                matched = next((r for r in OURS_RTOLS if ours[r]["error"] <= target), None)
+                if matched is None:
+                    # the two differ by more than integration error at every tolerance (the
+                    # unmodified Rajagopal2016: walker knees and double wraps, where OpenSim
+                    # is not exact, docs/validation.md): no matched accuracy exists
+                    print("%-17s OpenSim acc %-5g %.3f s/s (error %.2g) | myospace: no tolerance reaches that error "
+                          "(%.2g at rtol 1e-8): no ratio at equal accuracy"
+                          % (name, accuracy, osim[accuracy]["cpu"] / end_time, target, ours[OURS_RTOLS[-1]]["error"]))
+                    continue
                 best_osim, best_ours = osim[accuracy]["cpu"], ours[matched]["wall"]
                 for _ in range(repeats - 1):  # interleaved repetitions
-                    best_osim = min(best_osim, run_opensim(python, model, accuracy)[0])
-                    best_ours = min(best_ours, run_ours(model, activations, matched, scratch)[0]["wall"])
+                    best_osim = min(best_osim, run_opensim(python, model, accuracy, end_time)[0])
+                    best_ours = min(best_ours, run_ours(model, activations, matched, scratch, end_time)[0]["wall"])
                 o = ours[matched]
                 print("%-17s OpenSim acc %-5g %.3f s/s (error %.2g) | myospace rtol %-5g %.4f s/s (error %.2g) | "
                       "ratio %.1fx | steps %d, rhs %d, Jacobians %d, rejections %d | %s"
-                      % (name, accuracy, best_osim / END_TIME, target, matched, best_ours / END_TIME, o["error"],
+                      % (name, accuracy, best_osim / end_time, target, matched, best_ours / end_time, o["error"],
                          best_osim / best_ours if best_ours > 0 else float("inf"), o["steps"], o["rhs"],
                          o["jacobians"], o["rejections"], o["profile"]))
                 sys.stdout.flush()

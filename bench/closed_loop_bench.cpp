@@ -19,20 +19,16 @@
 #include <fstream>
 #include <string>
 
+#include "bench_clock.h"
 #include "io/model_xml.h"
 #include "io/scenario_xml.h"
 #include "sim/simulation.h"
 #include "synthetic_chain.h"
 
 using namespace myospace;
+using myospace::bench::cpuSeconds;
 
 namespace {
-
-double cpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 

@@ -21,21 +21,17 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.h"
 #include "sim/cvode_integrator.h"
 #include "sim/plant.h"
 #include "sim/simulation.h"
 #include "synthetic_chain.h"
 
 using namespace myospace;
+using myospace::bench::cpuSeconds;
 using myospace::bench::makeChain;
 
 namespace {
-
-double cpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 template <typename F>
 double bestMicroseconds(F&& f, int inner) {

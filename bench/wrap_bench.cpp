@@ -22,20 +22,16 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.h"
 #include "convert/convert.h"
 #include "sim/plant.h"
 #include "sim/simulation.h"
 #include "skeleton/wrap_geometry.h"
 
 using namespace myospace;
+using myospace::bench::cpuSeconds;
 
 namespace {
-
-double cpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 template <class F>
 double bestMicroseconds(F&& f, int inner, int repetitions = 5) {

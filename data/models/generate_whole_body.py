@@ -701,44 +701,31 @@ def main():
     for group in right.values():
         for e in group:
             round_numbers(e)
-    for b in right["bodies"]:
-        bodies.append(b)
-    for b in right["bodies"]:
-        m = copy.deepcopy(b)
-        mirror_body(m)
-        rename(m, to_left)
-        bodies.append(m)
-    for j in right["joints"]:
-        joints.append(j)
-    for j in right["joints"]:
-        m = copy.deepcopy(j)
-        mirror_joint(m)
-        rename(m, to_left)
-        joints.append(m)
-    for c in right["constraints"]:
-        constraints.append(c)
-        m = copy.deepcopy(c)
+    def mirror_constraint(m):
         if m.tag == "point":
             m.set("point1", fv(mp(vec(m.get("point1")))))
             m.set("point2", fv(mp(vec(m.get("point2")))))
         else:
             assert m.tag == "coupler"
-        rename(m, to_left)
-        constraints.append(m)
-    for w in right["wraps"]:
-        wraps.append(w)
-    for w in right["wraps"]:
-        m = copy.deepcopy(w)
-        mirror_wrap_object(m)
-        rename(m, to_left)
-        wraps.append(m)
-    for mu in right["muscles"]:
-        muscles.append(mu)
-    for mu in right["muscles"]:
-        m = copy.deepcopy(mu)
-        mirror_muscle(m)
-        rename(m, to_left)
-        muscles.append(m)
+
+    def append_sides(target, elements, mirror, interleaved=False):
+        """The right elements as they are, and their left mirror images (renamed): all the
+        right ones first, or each right one followed by its left twin."""
+        lefts = []
+        for e in elements:
+            m = copy.deepcopy(e)
+            mirror(m)
+            rename(m, to_left)
+            lefts.append(m)
+        order = [x for pair in zip(elements, lefts) for x in pair] if interleaved else list(elements) + lefts
+        for e in order:
+            target.append(e)
+
+    append_sides(bodies, right["bodies"], mirror_body)
+    append_sides(joints, right["joints"], mirror_joint)
+    append_sides(constraints, right["constraints"], mirror_constraint, interleaved=True)
+    append_sides(wraps, right["wraps"], mirror_wrap_object)
+    append_sides(muscles, right["muscles"], mirror_muscle)
 
     # ---- the feet welded to the ground at the default pose
     for side in "rl":

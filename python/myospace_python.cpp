@@ -218,7 +218,17 @@ py::dict statisticsDict(const RunStatistics& s) {
   d["restarts"] = s.restarts;
   d["wall_seconds"] = s.wall_seconds;
   d["simulated_seconds"] = s.simulated_seconds;
+  d["skeleton_seconds"] = s.skeleton_seconds;
+  d["paths_seconds"] = s.paths_seconds;
+  d["muscles_seconds"] = s.muscles_seconds;
+  d["jacobian_seconds"] = s.jacobian_seconds;
+  d["output_seconds"] = s.output_seconds;
+  d["posture_gradient_seconds"] = s.posture_gradient_seconds;
+  d["operational_space_seconds"] = s.operational_space_seconds;
+  d["activation_solve_seconds"] = s.activation_solve_seconds;
+  d["excitation_seconds"] = s.excitation_seconds;
   d["summary"] = s.summary();
+  d["profile"] = s.profile();
   return d;
 }
 

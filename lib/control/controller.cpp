@@ -57,8 +57,9 @@ void TaskController::addTask(std::shared_ptr<const Task> task, ServoGains gains,
   m_servo_priority.push_back(priority);
 }
 
-void TaskController::setPosturePotential(PosturePotential potential) {
+void TaskController::setPosturePotential(PosturePotential potential, PostureGradient gradient) {
   m_potential = std::move(potential);
+  m_potential_gradient = std::move(gradient);
 }
 
 void TaskController::finalize() {
@@ -134,7 +135,10 @@ const ControlOutput& TaskController::compute(double t) {
     // a gradient held from an earlier compute() is kept until its period is over
     constexpr double kTimeRoundoff = 1e-9;  // s: update times are sums of periods
     if (!(t < m_gradient_time + m_options.posture_gradient_period - kTimeRoundoff) || t < m_gradient_time) {
-      calcPotentialGradient(m_potential, m_skeleton, m_options.gradient_step, m_gradient);
+      if (m_potential_gradient)
+        m_potential_gradient(m_skeleton, m_options.gradient_step, m_gradient);
+      else
+        calcPotentialGradient(m_potential, m_skeleton, m_options.gradient_step, m_gradient);
       m_gradient_time = t;
     }
   } else {

@@ -49,9 +49,9 @@ struct TaskControllerOptions {
   double gradient_step = kPostureGradientStep; ///< central-difference step for grad U_p, rad or m.
   /// grad U_p is recomputed when this much time (s) has passed since it last was, and held
   /// in between (0: at every compute()). Its central differences cost 2 nu evaluations of
-  /// U_p (each with every muscle path): on the whole-body model (nu = 47, 158 wrapped
-  /// muscles) 55 ms, twice the plant's own cost per simulated second at a 100 Hz update
-  /// rate. The posture is the slowest, lowest-priority behaviour; the held gradient is
+  /// U_p (each with the paths of the muscles crossing the perturbed coordinate): on the
+  /// whole-body model (nu = 47, 158 wrapped muscles) 22 ms, as much as the plant's own cost
+  /// per simulated second at a 100 Hz update rate. The posture is the slowest, lowest-priority behaviour; the held gradient is
   /// still projected by the current N^T.
   double posture_gradient_period = 0;
   OperationalSpaceOptions operational_space;
@@ -95,8 +95,10 @@ class TaskController {
   /// compute() only. @throws InputError for mismatched gains or trajectory.
   void addTask(std::shared_ptr<const Task> task, ServoGains gains,
                std::shared_ptr<const TaskTrajectory> trajectory, int priority = 0);
-  /// The posture potential U_p (none: Gamma_p = -K_d u [+ g]).
-  void setPosturePotential(PosturePotential potential);
+  /// The posture potential U_p (none: Gamma_p = -K_d u [+ g]), and optionally a function
+  /// that computes its gradient faster than the generic central differences
+  /// (calcPotentialGradient; e.g. makeMuscleEffortGradient).
+  void setPosturePotential(PosturePotential potential, PostureGradient gradient = nullptr);
 
   /// The control at time t (s) at the skeleton's working state.
   /// @throws SimulationError from the operational-space update or the potentials.
@@ -127,6 +129,7 @@ class TaskController {
   std::vector<std::pair<int, int>> m_servo_slot;  // per servo: level index, row offset
   std::vector<int> m_servo_priority;
   PosturePotential m_potential;
+  PostureGradient m_potential_gradient;
   std::unique_ptr<OperationalSpace> m_operational_space;
   std::unique_ptr<ActivationSolver> m_activation_solver;
   ControlOutput m_output;

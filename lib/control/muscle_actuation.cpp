@@ -30,16 +30,27 @@ void StiffTendonActuation::calcActivationGains(const Skeleton& skeleton, MatrixX
   MYO_DEMAND(&skeleton == &m_paths->skeleton(), "StiffTendonActuation: a different skeleton");
   // l(q), l_dot and L(q), then K_f and f_P of the stiff tendon (Eq 11-14)
   m_paths->update();
-  const VectorX& lengths = m_paths->getLengths();
-  const VectorX& speeds = m_paths->getLengtheningSpeeds();
-  for (int i = 0; i < getNumMuscles(); ++i) {
-    // K_f and f_P do not depend on a (the Thelen f_V is taken at a = 1, stiff_tendon.h)
-    const ContractionInfo info = calcStiffTendonContraction(m_muscles[i], 1.0, lengths(i), speeds(i));
-    m_force_gains(i) = info.force_activation_gain;
-    m_passive_forces(i) = info.passive_force_along_tendon;
-  }
+  for (int i = 0; i < getNumMuscles(); ++i) updateGains(i);
   calcTorqueActivationGain(m_paths->getMuscleJacobian(), m_force_gains, K);  // Eq 15
   calcPassiveTorques(m_paths->getMuscleJacobian(), m_passive_forces, passive);  // Eq 17
+}
+
+void StiffTendonActuation::updateActivationGains(const Skeleton& skeleton, const std::vector<int>& muscles, MatrixX& K,
+                                                 VectorX& passive) {
+  MYO_DEMAND(&skeleton == &m_paths->skeleton(), "StiffTendonActuation: a different skeleton");
+  m_paths->updatePositions(muscles);
+  m_paths->updateSpeeds();
+  for (int i : muscles) updateGains(i);
+  calcTorqueActivationGain(m_paths->getMuscleJacobian(), m_force_gains, K);
+  calcPassiveTorques(m_paths->getMuscleJacobian(), m_passive_forces, passive);
+}
+
+void StiffTendonActuation::updateGains(int i) {
+  // K_f and f_P do not depend on a (the Thelen f_V is taken at a = 1, stiff_tendon.h)
+  const ContractionInfo info = calcStiffTendonContraction(m_muscles[i], 1.0, m_paths->getLengths()(i),
+                                                          m_paths->getLengtheningSpeeds()(i));
+  m_force_gains(i) = info.force_activation_gain;
+  m_passive_forces(i) = info.passive_force_along_tendon;
 }
 
 }  // namespace myospace

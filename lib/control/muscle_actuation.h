@@ -65,8 +65,17 @@ class StiffTendonActuation : public MuscleActuation {
   const VectorX& getMinimumActivations() const override { return m_minimum_activations; }
   void calcActivationGains(const Skeleton& skeleton, MatrixX& torque_activation_gain,
                            VectorX& passive_torques) override;
+  /// calcActivationGains() after a change of the skeleton's working state that only the
+  /// listed muscles can see (it moved coordinates only they cross, MusclePaths::crosses()):
+  /// their paths and stiff-tendon gains are recomputed, the others' are kept from the last
+  /// call; the same K_Gamma and Gamma_P to roundoff, at a fraction of the cost.
+  void updateActivationGains(const Skeleton& skeleton, const std::vector<int>& muscles,
+                             MatrixX& torque_activation_gain, VectorX& passive_torques);
+  /// The paths the gains are computed on (for crosses()).
+  const MusclePaths& paths() const { return *m_paths; }
 
  private:
+  void updateGains(int i);
   std::unique_ptr<MusclePaths> m_paths;
   std::vector<Musculotendon> m_muscles;
   VectorX m_minimum_activations, m_force_gains, m_passive_forces;

@@ -1,19 +1,20 @@
 #include "control/posture.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
 #include "common/error.h"
+#include "skeleton/muscle_path.h"
 
 namespace myospace {
 
-void calcPotentialGradient(const PosturePotential& potential, Skeleton& skeleton, double step,
-                           VectorX& gradient) {
-  MYO_DEMAND(step > 0, "calcPotentialGradient: step must be > 0");
-  const VectorX q0 = skeleton.q(), u0 = skeleton.u();
+namespace {
+
+// q-space direction of each generalized speed at the working q: d_i = N(q) e_i
+MatrixX speedDirections(Skeleton& skeleton) {
   const int nu = skeleton.nu();
-  // q-space direction of each generalized speed: d_i = N(q) e_i
   MatrixX directions(skeleton.nq(), nu);
   VectorX unit = VectorX::Zero(nu), qdot;
   for (int i = 0; i < nu; ++i) {
@@ -23,6 +24,17 @@ void calcPotentialGradient(const PosturePotential& potential, Skeleton& skeleton
     directions.col(i) = qdot;
     unit(i) = 0.0;
   }
+  return directions;
+}
+
+}  // namespace
+
+void calcPotentialGradient(const PosturePotential& potential, Skeleton& skeleton, double step,
+                           VectorX& gradient) {
+  MYO_DEMAND(step > 0, "calcPotentialGradient: step must be > 0");
+  const VectorX q0 = skeleton.q(), u0 = skeleton.u();
+  const int nu = skeleton.nu();
+  const MatrixX directions = speedDirections(skeleton);
   // central differences along each direction
   gradient.resize(nu);
   for (int i = 0; i < nu; ++i) {
@@ -159,6 +171,70 @@ PosturePotential makeMuscleEffortPotential(Skeleton& skeleton, MuscleActuation& 
     calcMuscleTorqueBounds(scratch->K, scratch->passive, act->getMinimumActivations(),
                            scratch->bounds);
     return calcJointStrengthEffort(scratch->gravity, scratch->bounds, scratch->weights);
+  };
+}
+
+PostureGradient makeMuscleEffortGradient(Skeleton& skeleton, StiffTendonActuation& muscles,
+                                         MuscleEffortMeasure measure, const VectorX& dof_weights) {
+  struct Scratch {
+    MatrixX K;
+    VectorX passive, gravity, weights, zero_u;
+    MuscleTorqueBounds bounds;
+    std::vector<int> dofs;
+    std::vector<std::vector<int>> crossing;  // per u index: the muscles its coordinates move
+  };
+  const int nu = skeleton.nu();
+  auto scratch = std::make_shared<Scratch>();
+  // the same dofs and weights as makeMuscleEffortPotential()
+  scratch->dofs = findActuatedDofs(skeleton, muscles);
+  scratch->weights = VectorX::Zero(nu);
+  for (int i : scratch->dofs) scratch->weights(i) = dof_weights.size() == 0 ? 1.0 : dof_weights(i);
+  scratch->zero_u = VectorX::Zero(nu);
+  scratch->crossing.resize(nu);
+  const Model& model = skeleton.model();
+  for (int c = 0; c < model.numCoordinates(); ++c) {
+    const int u = skeleton.coordinateUIndex(c);
+    if (u < 0) continue;
+    for (int m : muscles.paths().findMusclesCrossing(c)) scratch->crossing[u].push_back(m);
+  }
+  for (std::vector<int>& list : scratch->crossing) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  Skeleton* skel = &skeleton;
+  StiffTendonActuation* act = &muscles;
+  return [scratch, skel, act, measure](Skeleton& s, double step, VectorX& gradient) {
+    MYO_DEMAND(&s == skel, "makeMuscleEffortGradient: a different skeleton");
+    MYO_DEMAND(step > 0, "makeMuscleEffortGradient: step must be > 0");
+    Scratch& w = *scratch;
+    auto value = [&] {
+      skel->calcGravity(w.gravity);
+      if (measure == MuscleEffortMeasure::MuscleEffort) return calcMuscleEffort(w.gravity, w.K, w.dofs);
+      calcMuscleTorqueBounds(w.K, w.passive, act->getMinimumActivations(), w.bounds);
+      return calcJointStrengthEffort(w.gravity, w.bounds, w.weights);
+    };
+    const VectorX q0 = skel->q(), u0 = skel->u();
+    const int n = skel->nu();
+    const MatrixX directions = speedDirections(*skel);
+    // every muscle at the posture, then per dof only the muscles the perturbation moves
+    skel->setState(q0, w.zero_u);
+    act->calcActivationGains(*skel, w.K, w.passive);
+    gradient.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const std::vector<int>& moved = w.crossing[static_cast<size_t>(i)];
+      double sides[2];
+      for (int side = 0; side < 2; ++side) {
+        skel->setState(q0 + (side == 0 ? step : -step) * directions.col(i), w.zero_u);
+        if (!moved.empty()) act->updateActivationGains(*skel, moved, w.K, w.passive);
+        sides[side] = value();
+      }
+      gradient(i) = (sides[0] - sides[1]) / (2 * step);
+      if (!moved.empty()) {  // those muscles back at the posture for the next dof
+        skel->setState(q0, w.zero_u);
+        act->updateActivationGains(*skel, moved, w.K, w.passive);
+      }
+    }
+    skel->setState(q0, u0);
   };
 }
 

@@ -115,6 +115,22 @@ std::vector<int> findActuatedDofs(Skeleton& skeleton, MuscleActuation& muscles);
 PosturePotential makeMuscleEffortPotential(Skeleton& skeleton, MuscleActuation& muscles,
                                            MuscleEffortMeasure measure, const VectorX& dof_weights = VectorX());
 
+/// grad U_p (size nu, u space) at the skeleton's working state, as calcPotentialGradient()
+/// defines it; restores q and u. A potential may come with one that computes the same
+/// numbers faster (makeMuscleEffortGradient).
+using PostureGradient = std::function<void(Skeleton& skeleton, double step, VectorX& gradient)>;
+
+/// The gradient of makeMuscleEffortPotential(skeleton, muscles, measure, dof_weights) by the
+/// same central differences along d_i = N(q) e_i, but with each perturbed posture evaluated
+/// incrementally: a perturbation of u_i moves only the coordinate(s) of u_i, so only the
+/// muscles that cross them (MusclePaths::crosses()) get new paths and gains
+/// (StiffTendonActuation::updateActivationGains); g is recomputed whole. The same gradient
+/// to roundoff (test: 1e-12 relative against calcPotentialGradient on a wrapped arm and the
+/// planar arm) at 3 |crossing(i)| instead of 2 r path evaluations per dof: on the whole-body
+/// model, ~20 muscles cross a coordinate, 158 in all.
+PostureGradient makeMuscleEffortGradient(Skeleton& skeleton, StiffTendonActuation& muscles,
+                                         MuscleEffortMeasure measure, const VectorX& dof_weights = VectorX());
+
 /// Posture servo gains of Eq 35/39.
 struct PostureGains {
   double stiffness = 0;  ///< K_p, generalized force per unit of grad U_p (dimensionless scale).

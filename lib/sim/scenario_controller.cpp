@@ -210,6 +210,7 @@ struct ScenarioController::Impl {
   std::vector<TaskKinematics> kinematics;
   std::vector<ActivationModel> activation_models;
   PosturePotential potential;
+  PostureGradient potential_gradient;  // its fast gradient, where it has one
   VectorX q, u, activation, excitation, x_desired, xdot_desired, xddot_desired, error;
   double period = 0;
   double excitation_seconds = 0;  // excitation synthesis
@@ -307,18 +308,22 @@ ScenarioController::ScenarioController(const ControllerSpec& spec, Musculoskelet
   switch (spec.posture.potential) {
     case PostureSpec::Potential::None:
       break;
-    case PostureSpec::Potential::GravityBounds:
-      im.potential = makeMuscleEffortPotential(skeleton, *im.actuation, MuscleEffortMeasure::JointStrength,
-                                               jointStrengthWeights(spec.posture, skeleton, *im.actuation));
+    case PostureSpec::Potential::GravityBounds: {
+      const VectorX weights = jointStrengthWeights(spec.posture, skeleton, *im.actuation);
+      im.potential = makeMuscleEffortPotential(skeleton, *im.actuation, MuscleEffortMeasure::JointStrength, weights);
+      im.potential_gradient =
+          makeMuscleEffortGradient(skeleton, *im.actuation, MuscleEffortMeasure::JointStrength, weights);
       break;
+    }
     case PostureSpec::Potential::GravityEffort:
       im.potential = makeMuscleEffortPotential(skeleton, *im.actuation, MuscleEffortMeasure::MuscleEffort);
+      im.potential_gradient = makeMuscleEffortGradient(skeleton, *im.actuation, MuscleEffortMeasure::MuscleEffort);
       break;
     case PostureSpec::Potential::JointCentering:
       im.potential = JointCenteringPotential(skeleton, centeringWeights(spec.posture, skeleton)).asPotential();
       break;
   }
-  if (im.potential) im.controller->setPosturePotential(im.potential);
+  if (im.potential) im.controller->setPosturePotential(im.potential, im.potential_gradient);
   m_columns.push_back("posture.effort");
   m_columns.push_back("control.torque_shortfall");
   if (muscles)

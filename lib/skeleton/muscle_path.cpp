@@ -450,6 +450,15 @@ void MusclePaths::updatePositions() {
   for (int i = 0; i < numMuscles(); ++i) updateMuscle(i);
 }
 
+void MusclePaths::updatePositions(const std::vector<int>& muscles) {
+  for (int b : m_used_bodies) m_poses[b] = m_skeleton->bodyPose(b);
+  updateSpatialColumns();
+  for (int i : muscles) {
+    MYO_DEMAND(i >= 0 && i < numMuscles(), "MusclePaths::updatePositions: muscle index out of range");
+    updateMuscle(i);
+  }
+}
+
 void MusclePaths::updateMuscle(int i) {
   const int n = collectActivePoints(i);
   if (m_muscles[i].wraps.empty())

@@ -136,6 +136,11 @@ class MusclePaths {
   /// Recomputes l(q) and L(q) (and the active points) at the Skeleton's working q, then
   /// l_dot. Requires nothing but a set state. Allocates nothing itself.
   void updatePositions();
+  /// updatePositions() for the listed muscles only (indices), at the Skeleton's working q;
+  /// the others keep what the last update gave them, which is still exact where the state
+  /// changed only in coordinates they do not cross (crosses(): their length and L row depend
+  /// on those alone). For finite differences that move one coordinate at a time.
+  void updatePositions(const std::vector<int>& muscles);
   /// Recomputes l_dot = L u (Eq 2 divided by dt) from the working u; valid after
   /// updatePositions() at the same q (Skeleton::setSpeeds keeps q). Allocates nothing.
   void updateSpeeds();

@@ -263,3 +263,33 @@ TEST_CASE("A settled start holds the posture from the first instant", "[controll
   CHECK(settled < 1e-4);
   CHECK(unsettled > 10 * settled);
 }
+
+TEST_CASE("The incremental muscle-effort gradient equals the generic central differences", "[controller]") {
+  // makeMuscleEffortGradient re-evaluates only the muscles crossing the perturbed
+  // coordinate; calcPotentialGradient re-evaluates every muscle at every perturbed posture.
+  // Same formula, same steps: they agree to roundoff, on a wrapped path (the elbow over its
+  // cylinder) and on the planar arm's muscles crossing one to three joints, for Eq 33 and 32.
+  for (const char* file : {"data/models/elbow_wrap.xml", "data/models/planar_arm.xml"}) {
+    const Model model = readModelXml(test::repoPath(file));
+    Skeleton skeleton(model);
+    StiffTendonActuation muscles(skeleton);
+    VectorX q = skeleton.defaultQ();
+    for (int i = 0; i < q.size(); ++i) q[i] += 0.1 * (i + 1);  // away from the defaults
+    skeleton.setState(q, VectorX::Zero(skeleton.nu()));
+    for (MuscleEffortMeasure measure : {MuscleEffortMeasure::MuscleEffort, MuscleEffortMeasure::JointStrength}) {
+      const PosturePotential potential = makeMuscleEffortPotential(skeleton, muscles, measure);
+      const PostureGradient fast = makeMuscleEffortGradient(skeleton, muscles, measure);
+      VectorX generic, incremental;
+      calcPotentialGradient(potential, skeleton, kPostureGradientStep, generic);
+      fast(skeleton, kPostureGradientStep, incremental);
+      INFO(file << ": generic " << generic.transpose() << ", incremental " << incremental.transpose());
+      REQUIRE(generic.size() == incremental.size());
+      // differences of U values that agree to a few ulp, divided by 2h = 2e-5: ~1e-11
+      // relative to |U| / h; 1e-9 of the gradient's scale leaves a margin of 100
+      CHECK((generic - incremental).cwiseAbs().maxCoeff() <= 1e-9 * (1 + generic.cwiseAbs().maxCoeff()));
+      CHECK(generic.cwiseAbs().maxCoeff() > 0);
+      // the working state is restored
+      CHECK((skeleton.q() - q).cwiseAbs().maxCoeff() == 0);
+    }
+  }
+}

@@ -57,7 +57,8 @@ std::string cvodeFlagName(int flag) {
 // factors from scratch (klu_analyze + klu_factor with pivoting) instead of refactoring on the
 // pivots it has (klu_refactor). The pattern never changes here, so this wrapper passes only
 // the first initialisation on: on the 30-link, 144-muscle chain under 1 kHz control (a
-// restart per update) the analyses and full factorisations were 27% of the run.
+// restart per update) the analyses and full factorisations were 14% of the run (profile:
+// klu_kernel and btf), the time went from 7.6 to 6.3 s.
 struct KeptKluContent {
   SUNLinearSolver klu = nullptr;
   bool initialized = false;

@@ -104,8 +104,10 @@ add_subdirectory(tools)
 # ../shared by data/models/generate_whole_body.py with the myospace command; the sources'
 # licences keep them, and this model made from their numbers, out of the repository
 set(myospace_shared_models ${MYOSPACE_SOURCE_ROOT}/../shared/models/opensim)
-if(EXISTS ${myospace_shared_models}/Rajagopal2016/Rajagopal2016.osim)
-  find_program(myospace_python3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(myospace_python3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT myospace_python3)
+  message(STATUS "myospace: no /usr/bin/python3: data/models/whole_body.xml is not generated")
+elseif(EXISTS ${myospace_shared_models}/Rajagopal2016/Rajagopal2016.osim)
   set(myospace_whole_body ${MYOSPACE_SOURCE_ROOT}/data/models/whole_body.xml)
   add_custom_command(
     OUTPUT ${myospace_whole_body}

@@ -37,19 +37,19 @@ struct RunOptions {
   bool check_accuracy = false;     ///< --check-accuracy: rerun at a tenth of the tolerances and compare
 };
 
-// Forwards the rows to the output's sink and keeps the coordinate columns (<c>.q) for the
-// accuracy check.
+// Forwards the rows to the output's sink and, when `keep`, keeps the coordinate columns
+// (<c>.q) for the accuracy check.
 class CoordinateTee : public TrajectorySink {
  public:
-  explicit CoordinateTee(TrajectorySink& inner) : m_inner(inner) {}
+  CoordinateTee(TrajectorySink& inner, bool keep) : m_inner(inner), m_keep(keep) {}
   void begin(const std::vector<std::string>& columns) override {
-    for (size_t i = 0; i < columns.size(); ++i)
+    for (size_t i = 0; m_keep && i < columns.size(); ++i)
       if (columns[i].size() > 2 && columns[i].compare(columns[i].size() - 2, 2, ".q") == 0) m_index.push_back(i);
     for (size_t i : m_index) m_names.push_back(columns[i]);
     m_inner.begin(columns);
   }
   void addRow(double time, const std::vector<double>& values) override {
-    m_times.push_back(time);
+    if (m_keep) m_times.push_back(time);
     for (size_t i : m_index) m_values.push_back(values[i]);
     m_inner.addRow(time, values);
   }
@@ -60,6 +60,7 @@ class CoordinateTee : public TrajectorySink {
 
  private:
   TrajectorySink& m_inner;
+  bool m_keep;
   std::vector<size_t> m_index;
   std::vector<std::string> m_names;
   std::vector<double> m_times, m_values;
@@ -190,7 +191,7 @@ int runScenario(const RunOptions& options) {
   // now, not after it); it gets each row as it is computed
   const std::unique_ptr<TrajectorySink> writer =
       format->make_sink(OutputTarget{scenario.output.file, scenario.name, &model});
-  CoordinateTee tee(*writer);
+  CoordinateTee tee(*writer, options.check_accuracy);
   const RunOutcome outcome = simulation.run(tee, progress);
   if (terminal) std::fprintf(stderr, "\n");
   std::string written = files[0];

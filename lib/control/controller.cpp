@@ -209,7 +209,8 @@ const ControlOutput& TaskController::compute(double t) {
     // orthonormal basis of null(G)
     m_constraint_qr.compute(os.getConstraintJacobian().transpose());
     const int free = m_skeleton.nu() - static_cast<int>(m_constraint_qr.rank());
-    m_Z = MatrixX(m_constraint_qr.householderQ()).rightCols(free).transpose();
+    m_Q = m_constraint_qr.householderQ();  // same size each update: no reallocation
+    m_Z.noalias() = m_Q.rightCols(free).transpose();
     if (free == 0) {  // the constraints fix every dof: no torque to realise
       m_solution = m_lower;
       m_output.activation_report = ActivationSolverReport();

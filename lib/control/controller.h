@@ -140,7 +140,7 @@ class TaskController {
   // with constraints: the solve on null(G) (compute())
   Eigen::ColPivHouseholderQR<MatrixX> m_constraint_qr;
   std::unique_ptr<ActivationSolver> m_constrained_solver;
-  MatrixX m_Z, m_K_free;
+  MatrixX m_Q, m_Z, m_K_free;
   VectorX m_target_free;
 };
 

@@ -74,25 +74,25 @@ void OperationalSpace::updateConstraints(const Skeleton& skeleton) {
   const int m = static_cast<int>(m_G.rows());
   m_Ainv_Gt = m_G.transpose();
   m_llt.solveInPlace(m_Ainv_Gt);
-  MatrixX S = m_G * m_Ainv_Gt;
-  S = 0.5 * (S + S.transpose()).eval();
-  // scale-free truncated inverse: the equations mix m and rad
-  VectorX scale(m);
-  for (int i = 0; i < m; ++i) scale[i] = S(i, i) > 0 ? 1.0 / std::sqrt(S(i, i)) : 0.0;
-  const MatrixX S_scaled = scale.asDiagonal() * S * scale.asDiagonal();
-  const Eigen::SelfAdjointEigenSolver<MatrixX> eigen(S_scaled);
-  const VectorX& s = eigen.eigenvalues();
-  const MatrixX& V = eigen.eigenvectors();
+  // S = G A^-1 G^T, scaled to unit diagonal (the equations mix m and rad) for a scale-free
+  // truncated inverse
+  m_S.noalias() = m_G * m_Ainv_Gt;
+  m_constraint_scale.resize(m);
+  for (int i = 0; i < m; ++i) m_constraint_scale[i] = m_S(i, i) > 0 ? 1.0 / std::sqrt(m_S(i, i)) : 0.0;
+  m_S = m_constraint_scale.asDiagonal() * (0.5 * (m_S + m_S.transpose())) * m_constraint_scale.asDiagonal();
+  m_constraint_eigen.compute(m_S);
+  const VectorX& s = m_constraint_eigen.eigenvalues();
+  const MatrixX& V = m_constraint_eigen.eigenvectors();
   // eigenvalues of a unit-diagonal matrix are O(1); a redundant equation gives roundoff
   constexpr double kRedundantConstraint = 1e-10;
-  MatrixX inverse = MatrixX::Zero(m, m);
+  m_Sinv.setZero(m, m);
   m_constraint_rank = 0;
   for (int i = 0; i < m; ++i)
     if (s[i] > kRedundantConstraint) {
       ++m_constraint_rank;
-      inverse.noalias() += (1.0 / s[i]) * V.col(i) * V.col(i).transpose();
+      m_Sinv.noalias() += (1.0 / s[i]) * V.col(i) * V.col(i).transpose();
     }
-  m_Sinv = scale.asDiagonal() * inverse * scale.asDiagonal();
+  m_Sinv = m_constraint_scale.asDiagonal() * m_Sinv * m_constraint_scale.asDiagonal();
   m_constraint_acceleration.noalias() = m_Ainv_Gt * (m_Sinv * m_c);
 }
 

@@ -159,8 +159,9 @@ class OperationalSpace {
   VectorX m_b, m_g, m_Ainv_b, m_Ainv_g, m_passive_load;
   Eigen::LLT<MatrixX> m_llt;
   // constraints: G, c, A^-1 G^T, S^+, d = A^-1 G^T S^+ c (file comment)
-  MatrixX m_G, m_Ainv_Gt, m_Sinv;
-  VectorX m_c, m_constraint_acceleration;
+  MatrixX m_G, m_Ainv_Gt, m_Sinv, m_S;
+  VectorX m_c, m_constraint_acceleration, m_constraint_scale;
+  Eigen::SelfAdjointEigenSolver<MatrixX> m_constraint_eigen;
   int m_constraint_rank = 0;
   mutable VectorX m_scratch_nu, m_scratch_nu2;
   std::vector<TaskKinematics> m_task_kin;  // one per task, all levels in order

@@ -140,56 +140,60 @@ std::vector<int> findActuatedDofs(Skeleton& skeleton, MuscleActuation& muscles) 
   return dofs;
 }
 
+namespace {
+
+// What the muscle-effort potential and its gradient share: the actuated dofs (from the gains
+// at the working state), Eq 32's w_i on them, and the scratch of an evaluation.
+struct EffortScratch {
+  MatrixX K;
+  VectorX passive, gravity, weights, zero_u;
+  MuscleTorqueBounds bounds;
+  std::vector<int> dofs;
+
+  EffortScratch(Skeleton& skeleton, MuscleActuation& muscles, const VectorX& dof_weights) {
+    const int nu = skeleton.nu();
+    MYO_DEMAND(dof_weights.size() == 0 || dof_weights.size() == nu, "makeMuscleEffortPotential: one weight per dof");
+    dofs = findActuatedDofs(skeleton, muscles);
+    weights = VectorX::Zero(nu);
+    for (int i : dofs) weights(i) = dof_weights.size() == 0 ? 1.0 : dof_weights(i);
+    if (dof_weights.size() != 0)
+      for (int i = 0; i < nu; ++i)
+        MYO_DEMAND(dof_weights(i) >= 0 && (dof_weights(i) == 0 || weights(i) == dof_weights(i)),
+                   "makeMuscleEffortPotential: a weight < 0, or > 0 on a dof no muscle acts on");
+    zero_u = VectorX::Zero(nu);
+  }
+
+  // U_p at the skeleton's working q from the gains in K and passive (Eq 32 or 33)
+  double value(const Skeleton& skeleton, const MuscleActuation& muscles, MuscleEffortMeasure measure) {
+    skeleton.calcGravity(gravity);
+    if (measure == MuscleEffortMeasure::MuscleEffort) return calcMuscleEffort(gravity, K, dofs);
+    calcMuscleTorqueBounds(K, passive, muscles.getMinimumActivations(), bounds);
+    return calcJointStrengthEffort(gravity, bounds, weights);
+  }
+};
+
+}  // namespace
+
 PosturePotential makeMuscleEffortPotential(Skeleton& skeleton, MuscleActuation& muscles,
                                            MuscleEffortMeasure measure, const VectorX& dof_weights) {
-  struct Scratch {
-    MatrixX K;
-    VectorX passive, gravity, weights, zero_u;
-    MuscleTorqueBounds bounds;
-    std::vector<int> dofs;
-  };
-  const int nu = skeleton.nu();
-  MYO_DEMAND(dof_weights.size() == 0 || dof_weights.size() == nu, "makeMuscleEffortPotential: one weight per dof");
-  auto scratch = std::make_shared<Scratch>();
-  // the actuated dofs, from the gains at the working state; Eq 32's w_i on them only
-  scratch->dofs = findActuatedDofs(skeleton, muscles);
-  scratch->weights = VectorX::Zero(nu);
-  for (int i : scratch->dofs) scratch->weights(i) = dof_weights.size() == 0 ? 1.0 : dof_weights(i);
-  if (dof_weights.size() != 0)
-    for (int i = 0; i < nu; ++i)
-      MYO_DEMAND(dof_weights(i) >= 0 && (dof_weights(i) == 0 || scratch->weights(i) == dof_weights(i)),
-                 "makeMuscleEffortPotential: a weight < 0, or > 0 on a dof no muscle acts on");
-  scratch->zero_u = VectorX::Zero(skeleton.nu());
+  auto scratch = std::make_shared<EffortScratch>(skeleton, muscles, dof_weights);
   Skeleton* skel = &skeleton;
   MuscleActuation* act = &muscles;
   return [scratch, skel, act, measure](const VectorX& q) {
     skel->setState(q, scratch->zero_u);
-    skel->calcGravity(scratch->gravity);
     act->calcActivationGains(*skel, scratch->K, scratch->passive);
-    if (measure == MuscleEffortMeasure::MuscleEffort)
-      return calcMuscleEffort(scratch->gravity, scratch->K, scratch->dofs);
-    calcMuscleTorqueBounds(scratch->K, scratch->passive, act->getMinimumActivations(),
-                           scratch->bounds);
-    return calcJointStrengthEffort(scratch->gravity, scratch->bounds, scratch->weights);
+    return scratch->value(*skel, *act, measure);
   };
 }
 
 PostureGradient makeMuscleEffortGradient(Skeleton& skeleton, StiffTendonActuation& muscles,
                                          MuscleEffortMeasure measure, const VectorX& dof_weights) {
-  struct Scratch {
-    MatrixX K;
-    VectorX passive, gravity, weights, zero_u;
-    MuscleTorqueBounds bounds;
-    std::vector<int> dofs;
+  struct Scratch : EffortScratch {
+    using EffortScratch::EffortScratch;
     std::vector<std::vector<int>> crossing;  // per u index: the muscles its coordinates move
   };
   const int nu = skeleton.nu();
-  auto scratch = std::make_shared<Scratch>();
-  // the same dofs and weights as makeMuscleEffortPotential()
-  scratch->dofs = findActuatedDofs(skeleton, muscles);
-  scratch->weights = VectorX::Zero(nu);
-  for (int i : scratch->dofs) scratch->weights(i) = dof_weights.size() == 0 ? 1.0 : dof_weights(i);
-  scratch->zero_u = VectorX::Zero(nu);
+  auto scratch = std::make_shared<Scratch>(skeleton, muscles, dof_weights);
   scratch->crossing.resize(nu);
   const Model& model = skeleton.model();
   for (int c = 0; c < model.numCoordinates(); ++c) {
@@ -207,12 +211,6 @@ PostureGradient makeMuscleEffortGradient(Skeleton& skeleton, StiffTendonActuatio
     MYO_DEMAND(&s == skel, "makeMuscleEffortGradient: a different skeleton");
     MYO_DEMAND(step > 0, "makeMuscleEffortGradient: step must be > 0");
     Scratch& w = *scratch;
-    auto value = [&] {
-      skel->calcGravity(w.gravity);
-      if (measure == MuscleEffortMeasure::MuscleEffort) return calcMuscleEffort(w.gravity, w.K, w.dofs);
-      calcMuscleTorqueBounds(w.K, w.passive, act->getMinimumActivations(), w.bounds);
-      return calcJointStrengthEffort(w.gravity, w.bounds, w.weights);
-    };
     const VectorX q0 = skel->q(), u0 = skel->u();
     const int n = skel->nu();
     const MatrixX directions = speedDirections(*skel);
@@ -226,7 +224,7 @@ PostureGradient makeMuscleEffortGradient(Skeleton& skeleton, StiffTendonActuatio
       for (int side = 0; side < 2; ++side) {
         skel->setState(q0 + (side == 0 ? step : -step) * directions.col(i), w.zero_u);
         if (!moved.empty()) act->updateActivationGains(*skel, moved, w.K, w.passive);
-        sides[side] = value();
+        sides[side] = w.value(*skel, *act, measure);
       }
       gradient(i) = (sides[0] - sides[1]) / (2 * step);
       if (!moved.empty()) {  // those muscles back at the posture for the next dof

@@ -542,8 +542,8 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
   r.jacobian_seconds = p.jacobian;
   r.output_seconds = output_time.seconds;
   if (im.controller) {
-    // the updates inside the integration (the one at the start and the settling are not
-    // in wall_seconds; so small a share is left in)
+    // every compute() of the controller: the updates of the run, and the few passes of a
+    // settled start, which come before the wall clock starts (a small share, left in)
     const TaskController::Profile& cp = im.controller->profile();
     r.posture_gradient_seconds = cp.posture_gradient;
     r.operational_space_seconds = cp.operational_space;

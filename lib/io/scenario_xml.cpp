@@ -320,12 +320,15 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
     const std::string tag = child.tag();
     if (tag == "integrator") {
       child.allowAttributes(
-          {"relative_tolerance", "absolute_tolerance", "max_step", "jacobian", "max_steps", "reuse_jacobian"});
+          {"relative_tolerance", "absolute_tolerance", "max_step", "jacobian", "max_steps", "reuse_jacobian", "method"});
       IntegratorSettings& s = scenario.integrator;
       s.relative_tolerance = child.number("relative_tolerance", s.relative_tolerance);
       s.absolute_tolerance = child.number("absolute_tolerance", s.absolute_tolerance);
       s.max_step = child.number("max_step", s.max_step);
       s.jacobian = child.string("jacobian", s.jacobian);
+      s.method = child.string("method", s.method);
+      if (s.method != "bdf" && s.method != "ros2")
+        child.fail("method = \"" + s.method + "\" is not an integration method; allowed: bdf, ros2");
       s.reuse_jacobian = child.boolean("reuse_jacobian", s.reuse_jacobian);
       const double max_steps = child.number("max_steps", static_cast<double>(s.max_steps));
       if (max_steps < 1 || max_steps != std::floor(max_steps))

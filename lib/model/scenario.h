@@ -77,6 +77,10 @@ struct IntegratorSettings {
   /// Jacobian instead of a new one (CvodeSettings::reuse_jacobian_across_restarts).
   bool reuse_jacobian = true;
   long max_steps = 100000;           ///< most internal steps between two outputs or boundaries
+  /// "bdf": CVODE's variable-order BDF (sim/cvode_integrator.h); "ros2": the linearly
+  /// implicit Rosenbrock-W method of order 2 (sim/rosenbrock_integrator.h), whose steps a
+  /// control update does not interrupt.
+  std::string method = "bdf";
 };
 
 /// Output selection. Empty lists mean "all".

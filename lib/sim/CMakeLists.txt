@@ -20,7 +20,7 @@ if(TARGET SUNDIALS::sunlinsolklu_static AND TARGET SUNDIALS::KLU)
 endif()
 
 myospace_module(sim
-  SOURCES ode_system.cpp difference_quotient_jacobian.cpp cvode_integrator.cpp plant.cpp actuator_forces.cpp scenario_controller.cpp simulation.cpp metabolics_outputs.cpp
+  SOURCES ode_system.cpp difference_quotient_jacobian.cpp cvode_integrator.cpp rosenbrock_integrator.cpp plant.cpp actuator_forces.cpp scenario_controller.cpp simulation.cpp metabolics_outputs.cpp
   DEPS ${myospace_sim_klu} SUNDIALS::cvode_static myospace_model myospace_io myospace_control)
 target_link_options(myospace_sim PUBLIC LINKER:--exclude-libs,ALL)
 if(myospace_sim_klu)

@@ -117,7 +117,7 @@ struct CvodeIntegrator::Impl {
   void setUpLinearSolver();
   void check(int flag, const char* call) const;
   void foldCounters();
-  CvodeStatistics readCvodeCounters() const;
+  IntegratorStatistics readCvodeCounters() const;
   [[noreturn]] void fail(int flag, double t_fail);
   void emit(double t_output, const OutputCallback& on_output);
   void deliverOutputs(std::vector<double>::const_iterator& it,
@@ -181,7 +181,7 @@ struct CvodeIntegrator::Impl {
   double unrecoverable_rhs_time = std::numeric_limits<double>::quiet_NaN();
 
   // counters
-  CvodeStatistics folded;   // CVODE's counters of earlier segments (ReInit resets them)
+  IntegratorStatistics folded;   // CVODE's counters of earlier segments (ReInit resets them)
   long own_jacobian_rhs = 0;
   long reinitializations = 0;
   double wall_time = 0;
@@ -492,8 +492,8 @@ void CvodeIntegrator::Impl::errorHandler(int code, const char* module, const cha
                         (function ? function : "?") + ": " + (message ? message : "");
 }
 
-CvodeStatistics CvodeIntegrator::Impl::readCvodeCounters() const {
-  CvodeStatistics s;
+IntegratorStatistics CvodeIntegrator::Impl::readCvodeCounters() const {
+  IntegratorStatistics s;
   CVodeGetNumSteps(cvode, &s.steps);
   CVodeGetNumRhsEvals(cvode, &s.rhs_evaluations);
   CVodeGetNumJacEvals(cvode, &s.jacobian_evaluations);
@@ -512,7 +512,7 @@ CvodeStatistics CvodeIntegrator::Impl::readCvodeCounters() const {
 }
 
 void CvodeIntegrator::Impl::foldCounters() {
-  const CvodeStatistics current = readCvodeCounters();
+  const IntegratorStatistics current = readCvodeCounters();
   folded.steps += current.steps;
   folded.rhs_evaluations += current.rhs_evaluations;
   folded.jacobian_evaluations += current.jacobian_evaluations;
@@ -725,11 +725,11 @@ double CvodeIntegrator::getTime() const { return m_impl->t; }
 
 const VectorX& CvodeIntegrator::getState() const { return m_impl->state; }
 
-CvodeStatistics CvodeIntegrator::getStatistics() const {
+IntegratorStatistics CvodeIntegrator::getStatistics() const {
   const Impl& impl = *m_impl;
-  CvodeStatistics s = impl.folded;
+  IntegratorStatistics s = impl.folded;
   if (impl.initialized) {
-    const CvodeStatistics current = impl.readCvodeCounters();
+    const IntegratorStatistics current = impl.readCvodeCounters();
     s.steps += current.steps;
     s.rhs_evaluations += current.rhs_evaluations;
     s.jacobian_evaluations += current.jacobian_evaluations;

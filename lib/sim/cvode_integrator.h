@@ -56,6 +56,7 @@
 #include <vector>
 
 #include "common/math.h"
+#include "sim/integrator.h"
 #include "sim/ode_system.h"
 
 namespace myospace {
@@ -119,42 +120,14 @@ struct CvodeSettings {
   int reported_components = 3;
 };
 
-/// Work counters, cumulative since construction (across reinitializations).
-struct CvodeStatistics {
-  long steps = 0;                        ///< internal steps taken.
-  long rhs_evaluations = 0;              ///< f evaluations by steps and Newton iterations.
-  long jacobian_evaluations = 0;         ///< Jacobians computed.
-  long jacobian_reuses = 0;              ///< restarts that reused the last Jacobian instead.
-  long jacobian_rhs_evaluations = 0;     ///< f evaluations spent on difference quotients.
-  long linear_solver_setups = 0;         ///< factorisations of I - gamma J.
-  long newton_iterations = 0;            ///< nonlinear (Newton) iterations.
-  long newton_convergence_failures = 0;  ///< Newton iterations that did not converge.
-  long error_test_failures = 0;          ///< steps rejected by the local error test.
-  long projection_evaluations = 0;       ///< calls of OdeSystem::project().
-  long projection_failures = 0;          ///< projection failures.
-  long reinitializations = 0;            ///< reinitialize() calls (the first included).
-  double wall_time = 0;                  ///< s spent inside advanceTo()/integrate().
-  int last_order = 0;                    ///< BDF order of the last step.
-  double last_step = 0;                  ///< s, size of the last step.
-
-  /// All f evaluations: rhs_evaluations + jacobian_rhs_evaluations.
-  long getTotalRhsEvaluations() const { return rhs_evaluations + jacobian_rhs_evaluations; }
-};
-
-/// Receives the state at an output time. y is valid only during the call.
-using OutputCallback = std::function<void(double t, const VectorX& y)>;
-/// Called at a boundary time with the state reached (left limit); may change the state
-/// (an impulse) and whatever inputs the system reads. Integration restarts from there.
-using BoundaryCallback = std::function<void(double t, VectorX& y)>;
-
 /// CVODE BDF/Newton integrator of an OdeSystem. See the file comment.
-class CvodeIntegrator {
+class CvodeIntegrator : public Integrator {
  public:
   /// Sets up CVODE for the system (which must outlive the integrator).
   /// @throws InputError for inconsistent settings (tolerances <= 0, a sparse solver
   ///   without a pattern, an Analytic method without calcJacobian, ...).
   CvodeIntegrator(OdeSystem& system, const CvodeSettings& settings = CvodeSettings());
-  ~CvodeIntegrator();
+  ~CvodeIntegrator() override;
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
@@ -186,14 +159,14 @@ class CvodeIntegrator {
   void integrate(double t0, const ConstVectorRef& y0, double t_end,
                  const std::vector<double>& output_times,
                  const std::vector<double>& boundary_times, const OutputCallback& on_output,
-                 const BoundaryCallback& on_boundary = nullptr);
+                 const BoundaryCallback& on_boundary = nullptr) override;
 
   /// Current time, s (after the last advanceTo, or of the last successful step).
-  double getTime() const;
+  double getTime() const override;
   /// Current state (size n).
-  const VectorX& getState() const;
+  const VectorX& getState() const override;
   /// Counters so far.
-  CvodeStatistics getStatistics() const;
+  IntegratorStatistics getStatistics() const override;
   /// Number of f evaluations one ColoredDifferenceQuotient Jacobian costs (column
   /// groups), or n for the other methods' difference quotients, 0 for Analytic.
   int getJacobianGroupCount() const;

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "sim/cvode_integrator.h"
+#include "sim/rosenbrock_integrator.h"
 #include "sim/metabolics_outputs.h"
 #include "sim/plant.h"
 #include "sim/scenario_controller.h"
@@ -209,7 +210,7 @@ struct Simulation::Impl {
     double t = 0;
     VectorX y;
     std::vector<std::string> columns;
-    std::unique_ptr<CvodeIntegrator> integrator;
+    std::unique_ptr<Integrator> integrator;
     std::vector<ExternalForce> forces;  // the scenario's and the added ones
     long next_update = 1;               // index k of the next control update start + k period
   } stepped;
@@ -412,6 +413,22 @@ struct Simulation::Impl {
     }
     return c;
   }
+
+  // the scenario's integrator: CVODE's BDF, or the linearly implicit ROS2 (closed loops)
+  std::unique_ptr<Integrator> makeIntegrator() {
+    const IntegratorSettings& s = scenario.integrator;
+    if (s.method == "ros2") {
+      RosenbrockSettings r;
+      r.relative_tolerance = s.relative_tolerance;
+      r.absolute_tolerance = s.absolute_tolerance;
+      r.absolute_tolerances = s.absolute_tolerance * plant.toleranceScale();
+      // no step limit: the first step tried spans the run, the error test cuts it
+      r.max_step = s.max_step > 0 ? s.max_step : std::max(scenario.end_time - scenario.start_time, 1e-6);
+      r.max_steps = s.max_steps;
+      return std::make_unique<RosenbrockIntegrator>(plant, r);
+    }
+    return std::make_unique<CvodeIntegrator>(plant, settings());
+  }
 };
 
 namespace {
@@ -498,10 +515,10 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
       total.stages.muscles += after.muscles - before.muscles;
     }
   };
-  std::unique_ptr<CvodeIntegrator> integrator;
+  std::unique_ptr<Integrator> integrator;
   try {
     if (im.controller) im.controller->update(s.start_time, y0);
-    integrator = std::make_unique<CvodeIntegrator>(im.plant, im.settings());
+    integrator = im.makeIntegrator();
     integrator->integrate(s.start_time, y0, s.end_time, output_times, boundaries,
                           [&](double t, const VectorX& y) {
                             const OutputClock clock(im.plant, output_time);
@@ -522,7 +539,7 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
     outcome.complete = false;
     outcome.failure = e.what();
   }
-  const CvodeStatistics c = integrator ? integrator->getStatistics() : CvodeStatistics{};
+  const IntegratorStatistics c = integrator ? integrator->getStatistics() : IntegratorStatistics{};
   RunStatistics& r = im.statistics;
   r.steps = c.steps;
   r.rhs_evaluations = c.rhs_evaluations;
@@ -575,7 +592,7 @@ void Simulation::begin() {
     im.controller->update(s.start_time, st.y);
   }
   im.plant.setProjectionUnit(s.integrator.absolute_tolerance);
-  st.integrator = std::make_unique<CvodeIntegrator>(im.plant, im.settings());
+  st.integrator = im.makeIntegrator();
   st.begun = true;
 }
 

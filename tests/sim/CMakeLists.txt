@@ -1,2 +1,2 @@
-myospace_test(test_sim SOURCES cvode_integrator_test.cpp DEPS myospace_sim)
+myospace_test(test_sim SOURCES cvode_integrator_test.cpp rosenbrock_integrator_test.cpp DEPS myospace_sim)
 myospace_test(test_actuators SOURCES actuator_forces_test.cpp DEPS myospace_sim myospace_convert)

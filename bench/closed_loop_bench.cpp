@@ -14,6 +14,7 @@
 // Usage: closed_loop_bench [--quick]   (--quick: one repetition, no Fig 9)
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <fstream>
@@ -40,8 +41,9 @@ struct Result {
   std::string failure;
 };
 
-Result measure(const Model& model, const Scenario& scenario, int repetitions) {
+Result measure(const Model& model, const Scenario& scenario_in, int repetitions) {
   Result best;
+  const Scenario& scenario = scenario_in;
   for (int rep = 0; rep < repetitions; ++rep) {
     Simulation simulation(model, scenario);
     const double t0 = cpuSeconds();
@@ -56,6 +58,19 @@ Result measure(const Model& model, const Scenario& scenario, int repetitions) {
     }
   }
   return best;
+}
+
+// The same scenario with the linearly implicit ROS2 integrator (steps not interrupted by the
+// control updates) against its CVODE BDF run: CPU ratio and steps.
+void compareRos2(const Model& model, const Scenario& s, const Result& bdf, int repetitions) {
+  Scenario r = s;
+  r.integrator.method = "ros2";
+  const Result ros2 = measure(model, r, repetitions);
+  std::printf("  same with method=\"ros2\": %.3f s CPU (%.2fx real time, %.2fx the BDF run's speed), steps %ld, "
+              "right-hand sides %ld (+%ld in %ld Jacobians), rejected %ld%s\n",
+              ros2.cpu, ros2.simulated / ros2.cpu, bdf.cpu / ros2.cpu, ros2.stats.steps, ros2.stats.rhs_evaluations,
+              ros2.stats.jacobian_rhs_evaluations, ros2.stats.jacobian_evaluations, ros2.stats.error_test_failures,
+              ros2.complete ? "" : (" (incomplete: " + ros2.failure + ")").c_str());
 }
 
 void print(const char* name, const Result& r, double target) {
@@ -124,10 +139,14 @@ int main(int argc, char** argv) {
     std::printf("  same reach with a new Jacobian at each restart (reuse_jacobian=\"false\"): %.3f s CPU, %ld Jacobians: "
                 "kept Jacobians are %.2fx faster\n",
                 fresh.cpu, fresh.stats.jacobian_evaluations, fresh.cpu / kept.cpu);
+    compareRos2(model, s, kept, repetitions);
   }
   {
     const Model chain = bench::makeChain(30, 144);
-    print("chain 30 links, 144 muscles, 1 kHz", measure(chain, chainScenario(chain), repetitions), 5);
+    const Scenario s = chainScenario(chain);
+    const Result bdf = measure(chain, s, repetitions);
+    print("chain 30 links, 144 muscles, 1 kHz", bdf, 5);
+    compareRos2(chain, s, bdf, repetitions);
   }
   const std::string fig9 = root + "/data/scenarios/fig9_reach_balance.xml";
   const std::string body = root + "/data/models/whole_body.xml";
@@ -138,7 +157,9 @@ int main(int argc, char** argv) {
   } else {
     const Scenario s = readScenarioXml(fig9);
     const Model model = readModelXml(s.model_file);
-    print("Fig 9 whole body (158 muscles)", measure(model, s, 1), 1);
+    const Result bdf = measure(model, s, 1);
+    print("Fig 9 whole body (158 muscles)", bdf, 1);
+    compareRos2(model, s, bdf, 1);
   }
   return 0;
 }

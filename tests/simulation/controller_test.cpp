@@ -230,6 +230,47 @@ TEST_CASE("Restarts that keep their Jacobian reproduce the zero-order-hold reach
   CHECK(kept.restarts == fresh.restarts);
 }
 
+TEST_CASE("The ROS2 integrator reproduces the zero-order-hold reach within a tenth of the control period's effect",
+          "[controller][rosenbrock]") {
+  // The same held-excitation ODE (reach.xml, 200 Hz) integrated by ROS2 at rtol 1e-6, whose
+  // steps go on across the control updates, and by CVODE's BDF at the scenario's 1e-5,
+  // restarted at each: they differ by integration error only (measured 1.7e-5 m; ROS2 at 1e-5,
+  // of order 2, is 1.2e-4 m away). The bound is a tenth of the control period's own effect (the
+  // reach at 400 Hz, 1.5e-3 m): it fails a scheme that changed what the controller sees (a
+  // state error at the updates is of the order of the period's effect).
+  const Scenario base = readScenarioXml(test::repoPath("data/scenarios/reach.xml"));
+  const Model model = readModelXml(base.model_file);
+  auto run = [&](const char* method, double rate, RunStatistics& stats) {
+    Scenario s = base;
+    s.integrator.method = method;
+    // ROS2 at a tenth of the tolerance: order 2 needs it for BDF's accuracy at 1e-5
+    if (s.integrator.method == "ros2") s.integrator.relative_tolerance = s.integrator.absolute_tolerance = 1e-6;
+    s.controller.rate = rate;
+    Simulation simulation(model, s);
+    Trajectory t = simulation.run();
+    REQUIRE(t.complete);
+    stats = simulation.statistics();
+    return t;
+  };
+  RunStatistics bdf, ros2, faster;
+  const Trajectory a = run("bdf", 200, bdf), b = run("ros2", 200, ros2), c = run("bdf", 400, faster);
+  auto handDifference = [](const Trajectory& x, const Trajectory& y) {
+    const auto x1 = x.column("hand.actual_x"), y1 = x.column("hand.actual_y");
+    const auto x2 = y.column("hand.actual_x"), y2 = y.column("hand.actual_y");
+    REQUIRE(x1.size() == x2.size());
+    double worst = 0;
+    for (size_t i = 0; i < x1.size(); ++i) worst = std::max(worst, std::hypot(x1[i] - x2[i], y1[i] - y2[i]));
+    return worst;
+  };
+  const double scheme = handDifference(a, b), period = handDifference(a, c);
+  INFO("ROS2 vs BDF " << scheme << " m; 200 vs 400 Hz " << period << " m; ROS2 steps " << ros2.steps << ", Jacobians "
+                      << ros2.jacobian_evaluations << ", Newton iterations " << ros2.newton_iterations);
+  CHECK(period > 1e-4);
+  CHECK(scheme < 0.1 * period);
+  CHECK(ros2.newton_iterations == 0);  // linearly implicit: no Newton iteration
+  CHECK(ros2.jacobian_evaluations < 600 / 2);  // not one per control update
+}
+
 TEST_CASE("A settled start holds the posture from the first instant", "[controller]") {
   // The arm of reach.xml holding its initial hand position (no targets) for 0.3 s. Without
   // settle the muscles start at the scenario's initial activation (a_min: the controller

@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
       std::printf("%-32s failed: %s\n", strategy.name, error.what());
       continue;
     }
-    const CvodeStatistics s = integrator.getStatistics();
+    const IntegratorStatistics s = integrator.getStatistics();
     if (reference.size() == 0) reference = integrator.getState();
     const double difference = (integrator.getState() - reference).cwiseAbs().maxCoeff();
     std::printf("%-32s %7ld %7d %9ld %9ld %7ld %7ld %9ld %10.4f  (|y - y_ref| %.1e; full f %ld)\n",

@@ -339,6 +339,9 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
       if (s.max_step < 0) child.fail("max_step = " + detail::formatNumber(s.max_step) + "; must be >= 0");
       if (s.jacobian != "grouped" && s.jacobian != "dense")
         child.fail("jacobian = \"" + s.jacobian + "\" is not a Jacobian strategy; allowed: grouped, dense");
+      if (s.method == "ros2" && s.jacobian == "dense")
+        child.fail("jacobian = \"dense\" is CVODE's own difference quotient; method = \"ros2\" uses the structured "
+                   "Jacobian (jacobian = \"grouped\")");
     } else if (tag == "output") {
       child.allowAttributes({"file", "format", "rate", "coordinates", "muscles", "stations", "actuators"});
       OutputSettings& o = scenario.output;

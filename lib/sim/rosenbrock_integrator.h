@@ -5,24 +5,34 @@
 /// aligned with the boundaries (control updates), and one Jacobian and one factorisation
 /// of W = I - gamma h J kept for many steps.
 ///
-/// One step of size h from (t, y), with f0 = f(t, y):
-///   W k1 = f0
-///   W k2 = f(t + h, y + h k1) - 2 k1
+/// One step of size h from (t, y), with f0 = f(t, y) and f_t = df/dt there:
+///   W k1 = f0 + gamma h f_t
+///   W k2 = f(t + h, y + h k1) - 2 k1 - gamma h f_t
 ///   y+   = y + 3/2 h k1 + 1/2 h k2          (order 2)
 ///   e    = y+ - (y + h k1) = h/2 (k1 + k2)  (the error of the order-1 solution)
 /// with gamma = 1 + 1/sqrt(2) (L-stable when W holds the exact Jacobian). The order
 /// conditions hold for any matrix in W (a W-method): the Jacobian may be old, or computed
 /// at another step size, without losing the order; only stability and the error constant
-/// depend on it. So the Jacobian is computed rarely (at the start, after a rejected step
-/// with a Jacobian older than the step, and every jacobian_update_interval steps) and W
-/// is refactored only when the Jacobian or the step size changes.
+/// depend on it. So the Jacobian is computed rarely: at the start, every
+/// jacobian_update_interval steps, and after a rejected step when it is older than 20 steps
+/// (or at the second rejection in a row); W is refactored only when the Jacobian changes or
+/// the step moves by more than 10% from the step it was factored for.
+///
+/// f_t comes from a forward difference with the Jacobian; where f reads t at all (a
+/// feed-forward signal, a prescribed motion) it is renewed at every step. Without it the
+/// method loses its accuracy on stiff components forced in time (the Prothero-Robinson
+/// problem); under a zero-order hold it is exactly zero.
+///
+/// The error estimate is not filtered through W^-1 (as some stiff codes do): on a stiff
+/// component forced in time the filter hid errors 5e4 times the tolerance (tests).
 ///
 /// Why it suits closed-loop runs: a control update with a zero-order hold makes f jump,
 /// and a multistep method (CVODE's BDF) must restart there: its first steps are at order
 /// 1 and short, and each restart refactors its Newton matrix. A one-step method has no
-/// history to lose: at a boundary it goes on with the same step size, Jacobian and W.
-/// Where the control period is at most the step the error test allows, every period is
-/// one step: two right-hand sides and two back-substitutions, no Newton iteration.
+/// history to lose: at a boundary it goes on with the same step size, Jacobian and W, and
+/// it never iterates (no Newton). What it gives up is order: at equal tolerance its error
+/// is larger and its steps shorter than BDF's where the solution is smooth (measured on the
+/// reach, the chain and Fig 9: docs/architecture.md).
 ///
 /// Step size: the local error test is CVODE's (weighted RMS norm, weights 1 / (rtol |y| +
 /// atol_i), accepted when <= 1); a rejected step shrinks h by 0.9 / sqrt(err) (at least
@@ -34,10 +44,6 @@
 /// Between steps, outputs come from the cubic Hermite interpolant of (y, f) at both ends
 /// (order 3, above the method's 2), projected onto the constraints when the system has
 /// them; every accepted step is projected (OdeSystem::project).
-///
-/// The method is time-independent in its Jacobian: f's explicit dependence on t inside a
-/// step (a feed-forward signal that varies) costs one order; under a zero-order hold the
-/// inputs are constant between boundaries.
 ///
 /// References:
 /// - Verwer, Spee, Blom, Hundsdorfer (1999), "A second-order Rosenbrock method applied to

@@ -70,6 +70,29 @@ TEST_CASE("output rows and control updates are bounded before anything is alloca
                     Contains("relative_tolerance = 1e-20"));
 }
 
+TEST_CASE("an integration method the product lacks, or one that cannot take the Jacobian asked for, is refused",
+          "[robustness][input][rosenbrock]") {
+  CHECK_THROWS_WITH(scenario(R"(<time end="1"/>)", R"(<output rate="100"/>)", R"(  <integrator method="rk4"/>)"),
+                    Contains("s.xml:5") && Contains("<integrator>") && Contains("method = \"rk4\"") &&
+                        Contains("allowed: bdf, ros2"));
+  CHECK_THROWS_WITH(
+      scenario(R"(<time end="1"/>)", R"(<output rate="100"/>)", R"(  <integrator method="ros2" jacobian="dense"/>)"),
+      Contains("s.xml:5") && Contains("jacobian = \"dense\"") && Contains("method = \"ros2\""));
+  // the same checks for a scenario built in code
+  const Model model = parseModelXml(pendulum(), "p.xml");
+  Scenario s = scenario(R"(<time end="1"/>)", R"(<output rate="100"/>)");
+  s.integrator.method = "euler";
+  CHECK_THROWS_WITH(Simulation(model, s), Contains("method = \"euler\""));
+  s.integrator.method = "ros2";
+  s.integrator.jacobian = "dense";
+  CHECK_THROWS_WITH(Simulation(model, s), Contains("jacobian = \"dense\""));
+  s.integrator.jacobian = "grouped";
+  Simulation simulation(model, s);
+  const Trajectory t = simulation.run();
+  CHECK(t.complete);
+  CHECK(simulation.statistics().newton_iterations == 0);  // it ran ROS2
+}
+
 TEST_CASE("controller rates and gains beyond any physical servo are refused", "[robustness][input][controller]") {
   const Model model = parseModelXml(pendulum(), "p.xml");
   auto controlled = [](const std::string& controller_attributes, const std::string& task_attributes) {

@@ -241,6 +241,8 @@ void CvodeIntegrator::Impl::validateSettings() const {
     bad("max_gamma_change = " + detail::formatNumber(settings.max_gamma_change) + "; must be > 0");
   if (settings.initial_step < 0 || settings.max_step < 0 || settings.min_step < 0)
     bad("initial_step, max_step and min_step must be >= 0 (0 = CVODE's choice)");
+  if (!(settings.restart_step_fraction >= 0 && settings.restart_step_fraction <= 1))
+    bad("restart_step_fraction = " + detail::formatNumber(settings.restart_step_fraction) + "; must be in [0, 1]");
   const bool sparse = settings.linear_solver == LinearSolverKind::SparseKlu;
   if (sparse && !system.hasJacobianPattern())
     bad("linear_solver = SparseKlu needs the system's Jacobian pattern");
@@ -617,9 +619,16 @@ CvodeIntegrator::~CvodeIntegrator() = default;
 void CvodeIntegrator::reinitialize(double t, const ConstVectorRef& y) {
   Impl& impl = *m_impl;
   MYO_DEMAND(y.size() == impl.n, "CvodeIntegrator::reinitialize: state size differs from the system's");
+  // the step CVODE would have taken next, for the restart's first step
+  double next_step = 0;
+  if (impl.initialized && impl.settings.restart_step_fraction > 0) CVodeGetCurrentStep(impl.cvode, &next_step);
   if (impl.initialized) impl.foldCounters();
   impl.state = y;
   impl.check(CVodeReInit(impl.cvode, t, impl.y_vector), "CVodeReInit");
+  // else the settings' first step (0 asks CVODE to estimate it)
+  impl.check(CVodeSetInitStep(impl.cvode, next_step > 0 ? impl.settings.restart_step_fraction * next_step
+                                                         : impl.settings.initial_step),
+             "CVodeSetInitStep");
   impl.offer_saved_jacobian = impl.settings.reuse_jacobian_across_restarts && impl.saved_jacobian_step >= 0;
   impl.t = t;
   impl.initialized = true;

@@ -104,6 +104,16 @@ struct CvodeSettings {
   /// default: after a large input step the old Jacobian costs Newton iterations; the
   /// simulation turns it on for its control updates.
   bool reuse_jacobian_across_restarts = false;
+  /// After a restart, start with this fraction of the step CVODE would have taken next
+  /// (CVodeGetCurrentStep before the restart) instead of CVODE's own estimate, which costs
+  /// about two right-hand sides per restart and starts far below the step the solution
+  /// allows. 0 (default): CVODE's estimate. The restart is at order 1, whose error at a
+  /// given step is larger than the previous order's: measured on the reach (600 restarts),
+  /// 0.25 keeps the hand within 1.2e-6 m of CVODE's estimate's accuracy against a 1e-10 run
+  /// (1.82e-5 against 1.70e-5 m) with 26% fewer right-hand sides; 0.5 and 1 took more
+  /// rejected steps and were 3x less accurate. A first step beyond the next boundary is
+  /// cut to it by the stop time.
+  double restart_step_fraction = 0;
   /// Refactor I - gamma J when gamma = h * (BDF coefficient) changed by more than this
   /// fraction since the last factorisation (CVodeSetDeltaGammaMaxLSetup; CVODE's default
   /// 0.3). Larger: fewer factorisations, more Newton iterations (bench: 1.0 saves ~15%

@@ -402,6 +402,8 @@ struct Simulation::Impl {
     // control updates restart CVODE every few steps (zero-order hold): keep the Jacobian
     c.reuse_jacobian_across_restarts =
         s.reuse_jacobian && scenario.controller.enabled && scenario.controller.rate > 0;
+    // and its step size: a quarter of the step it would have taken (CvodeSettings)
+    if (c.reuse_jacobian_across_restarts) c.restart_step_fraction = 0.25;
     // "grouped": the plant's structured Jacobian with KLU on its sparsity pattern (the
     // dense LU dominates the cost beyond ~100 states); "dense": CVODE's own difference
     // quotient and dense LU, the baseline.

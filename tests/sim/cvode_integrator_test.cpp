@@ -545,4 +545,45 @@ TEST_CASE("Restarts that keep the Jacobian give the same solution with far fewer
 }
 
 }  // namespace
+TEST_CASE("Restarts that start from a fraction of the previous step save right-hand sides at the same accuracy",
+          "[cvode]") {
+  // The plant-shaped system (6 coordinates, 20 two-state muscles, stiff tendons) restarted
+  // every 10 ms for 1 s, as a controlled run is at 100 Hz, against one run at rtol 1e-10
+  // without restarts. CVODE's own first-step estimate costs about two right-hand sides per
+  // restart and starts far below the step the solution allows; a quarter of the step it would
+  // have taken next starts near it. Measured here: 2223 against 2205 right-hand sides (the
+  // saving is small on this smooth system; on the plant's reach and Fig 9 it is 22-26%,
+  // tests/simulation/controller_test.cpp), errors 1.39e-4 and 1.59e-4 against the reference.
+  // The bound on the error: 3x CVODE's own estimate's, the spread of global errors between
+  // two schemes at one tolerance.
+  ArrowSystem system(6, 20);
+  const VectorX y0 = system.calcInitialState();
+  std::vector<double> boundaries;
+  for (int i = 1; i < 100; ++i) boundaries.push_back(i / 100.0);
+  auto run = [&](double rtol, double fraction, const std::vector<double>& restarts, IntegratorStatistics& stats) {
+    CvodeSettings settings;
+    settings.relative_tolerance = rtol;
+    settings.absolute_tolerance = rtol * 1e-2;
+    settings.jacobian = JacobianMethod::Analytic;
+    settings.linear_solver = LinearSolverKind::SparseKlu;
+    settings.restart_step_fraction = fraction;
+    CvodeIntegrator integrator(system, settings);
+    VectorX y_end;
+    integrator.integrate(0.0, y0, 1.0, {1.0}, restarts, [&](double, const VectorX& y) { y_end = y; });
+    stats = integrator.getStatistics();
+    return y_end;
+  };
+  IntegratorStatistics reference_stats, estimated, kept;
+  const VectorX reference = run(1e-10, 0.0, {}, reference_stats);
+  const double error_estimated = (run(1e-6, 0.0, boundaries, estimated) - reference).cwiseAbs().maxCoeff();
+  const double error_kept = (run(1e-6, 0.25, boundaries, kept) - reference).cwiseAbs().maxCoeff();
+  INFO("CVODE's first step: " << estimated.rhs_evaluations << " f, error " << error_estimated
+                              << "; a quarter of the next: " << kept.rhs_evaluations << " f, error " << error_kept);
+  CHECK(kept.rhs_evaluations < estimated.rhs_evaluations);
+  CHECK(error_kept < 3 * error_estimated);
+  CvodeSettings bad;
+  bad.restart_step_fraction = 2;
+  CHECK_THROWS_WITH(CvodeIntegrator(system, bad), Catch::Contains("restart_step_fraction = 2"));
+}
+
 }  // namespace myospace

@@ -222,11 +222,15 @@ TEST_CASE("Restarts that keep their Jacobian reproduce the zero-order-hold reach
   };
   const double scheme = handDifference(a, b), period = handDifference(a, c);
   INFO("kept vs new Jacobians " << scheme << " m; 200 vs 400 Hz " << period << " m; Jacobians " << kept.jacobian_evaluations
-                                << " vs " << fresh.jacobian_evaluations);
+                                << " vs " << fresh.jacobian_evaluations << "; right-hand sides " << kept.rhs_evaluations
+                                << " vs " << fresh.rhs_evaluations);
   CHECK(period > 1e-4);  // the control period matters at all (else the bound means nothing)
   CHECK(scheme < 0.01 * period);
   CHECK(fresh.jacobian_evaluations >= 600);  // one per restart
   CHECK(kept.jacobian_evaluations * 10 < fresh.jacobian_evaluations);
+  // the kept step (a quarter of the next one) saves CVODE's first-step estimate at each
+  // restart: measured 3497 against 4702 right-hand sides outside the Jacobians (74%)
+  CHECK(kept.rhs_evaluations * 5 < fresh.rhs_evaluations * 4);
   CHECK(kept.restarts == fresh.restarts);
 }
 

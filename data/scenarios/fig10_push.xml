@@ -6,7 +6,7 @@
      trunk (0.35 m above the lumbar joint, t = 1.6-1.8 s) moves the centre of mass by ~6 mm; a
      15 N lateral push on the right hand (t = 2.6-2.75 s) moves the hand by ~12 cm. The
      feedback controller returns both to their targets (validation case fig10_push:
-     recovery below 5 mm within 0.6 s of each push's end). -->
+     recovery below 5 mm within 0.8 s of each push's end). -->
 <scenario name="fig10_push" version="1">
   <model file="../models/whole_body.xml"/>
   <time start="0" end="4"/>

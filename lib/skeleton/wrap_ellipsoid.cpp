@@ -41,6 +41,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Dense>
@@ -254,63 +255,95 @@ struct PlaneSeed {
 };
 
 constexpr int kFanInner = kFanSamples - 2;  ///< samples i = 1 .. 298
-constexpr int kLanes = 4;                    ///< Newton solves run side by side
 
-/// One fan sample's Newton solve in progress (closestPointGeneral's iterates).
-struct FanLane {
-  int sample = -1;  ///< index into the fan arrays, -1 when idle
-  int step = 0;     ///< secular evaluations so far
-  double t = 0, ru = 0, rv = 0, rw = 0;  ///< root estimate; a^2 u^2, b^2 v^2, c^2 w^2
+/// Doubles operated on element by element (GCC/Clang vector extension; the compiler
+/// issues SSE2 instructions, or AVX ones in the clone below).  Each element goes through
+/// exactly the IEEE operations of the scalar expression it replaces, in the same order
+/// (no fused multiply-add: neither SSE2 nor AVX has one), so every lane's result is
+/// bitwise that of the scalar code.
+constexpr int kLanes = 4;
+typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
+using LaneMask = decltype(Lanes{} < Lanes{});  ///< per lane all bits set (true) or clear
+constexpr int kFanPadded = (kFanInner + kLanes - 1) / kLanes * kLanes;
+
+/// The fan samples' Newton solves in progress, one entry per sample still iterating.
+struct FanSolves {
+  alignas(32) double t[kFanPadded], ru[kFanPadded], rv[kFanPadded], rw[kFanPadded];
+  alignas(32) double next[kFanPadded];
+  alignas(32) long long converged[kFanPadded];
+  int sample[kFanPadded];
 };
 
+/// One Newton evaluation of every listed solve (the expressions of Secular): whether
+/// |f(t)| < 1e-9, and the next iterate.  Independent across entries, so it streams.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx", "default")))
+#endif
+void fanNewtonSweep(FanSolves& f, int count, double a2s, double b2s, double c2s) {
+  const Lanes a2 = Lanes{} + a2s, b2 = Lanes{} + b2s, c2 = Lanes{} + c2s;
+  const Lanes tolerance = Lanes{} + kNewtonTolerance, two = Lanes{} + 2.0;
+  for (int k = 0; k < count; k += kLanes) {
+    Lanes t, ru, rv, rw;  // (copied in, not returned: a vector return would change the ABI)
+    std::memcpy(&t, f.t + k, sizeof t);
+    std::memcpy(&ru, f.ru + k, sizeof ru);
+    std::memcpy(&rv, f.rv + k, sizeof rv);
+    std::memcpy(&rw, f.rw + k, sizeof rw);
+    const Lanes p = t + a2, q = t + b2, s = t + c2;
+    const Lanes p2 = p * p, q2 = q * q, s2 = s * s;
+    const Lanes value = p2 * q2 * s2 - ru * q2 * s2 - rv * p2 * s2 - rw * p2 * q2;
+    const LaneMask converged = (value < tolerance) & (value > -tolerance);  // |value| < tolerance
+    const Lanes pq = p * q, ps = p * s, qs = q * s;
+    const Lanes slope =
+        two * (pq * s * (qs + ps + pq) - ru * qs * (q + s) - rv * ps * (p + s) - rw * pq * (p + q));
+    const Lanes next = t - value / slope;
+    std::memcpy(f.converged + k, &converged, sizeof converged);
+    std::memcpy(f.next + k, &next, sizeof next);
+  }
+}
+
 /// Closest surface points of the fan samples off the coordinate planes.  Each sample
-/// gets exactly closestPointGeneral's iterates (start, steps, stop after 64); they run
-/// in kLanes lanes, a lane taking the next sample as soon as its own converges, so the
-/// independent divisions overlap and no lane waits for a slow neighbour.
+/// gets exactly closestPointGeneral's iterates (start, Newton steps on the secular
+/// polynomial, stop at |f| < 1e-9 within 64 evaluations, else no output).  The solves
+/// advance together one step per sweep; converged ones leave the list.
 void fanClosestPoints(const Vec3& radii, const std::array<Vec3, kFanInner>& w,
                       const std::array<bool, kFanInner>& general,
                       std::array<Vec3, kFanInner>& out, std::array<bool, kFanInner>& ok) {
   const Vec3 r2 = radii.cwiseProduct(radii);
-  int next = 0;
-  auto load = [&](FanLane& lane) {
-    while (next < kFanInner && !general[next]) ++next;
-    lane.sample = next < kFanInner ? next++ : -1;
-    if (lane.sample < 0) return;
-    const Vec3& x = w[lane.sample];
-    lane.step = 0;
-    lane.t = newtonStart(radii, x);
-    lane.ru = r2[0] * (x[0] * x[0]);
-    lane.rv = r2[1] * (x[1] * x[1]);
-    lane.rw = r2[2] * (x[2] * x[2]);
-  };
-  std::array<FanLane, kLanes> lanes;
-  for (FanLane& lane : lanes) load(lane);
-  for (bool busy = true; busy;) {
-    busy = false;
-    for (FanLane& lane : lanes) {
-      if (lane.sample < 0) continue;
-      busy = true;
-      // the expressions of Secular
-      const double p = lane.t + r2[0], q = lane.t + r2[1], s = lane.t + r2[2];
-      const double p2 = p * p, q2 = q * q, s2 = s * s;
-      const double value = p2 * q2 * s2 - lane.ru * q2 * s2 - lane.rv * p2 * s2 - lane.rw * p2 * q2;
-      if (std::fabs(value) < kNewtonTolerance) {
-        const Vec3& x = w[lane.sample];
-        out[lane.sample] = Vec3(r2[0] * x[0] / p, r2[1] * x[1] / q, r2[2] * x[2] / s);
-        ok[lane.sample] = true;
-        load(lane);
+  FanSolves f;
+  int count = 0;
+  for (int i = 0; i < kFanInner; ++i) {
+    if (!general[i]) continue;
+    const Vec3& x = w[i];
+    f.sample[count] = i;
+    f.t[count] = newtonStart(radii, x);
+    f.ru[count] = r2[0] * (x[0] * x[0]);
+    f.rv[count] = r2[1] * (x[1] * x[1]);
+    f.rw[count] = r2[2] * (x[2] * x[2]);
+    ok[i] = false;
+    ++count;
+  }
+  for (int step = 0; step < kNewtonIterations && count > 0; ++step) {
+    for (int k = count; k < kFanPadded && k % kLanes != 0; ++k)  // spare lanes: a harmless copy
+      f.t[k] = f.t[0], f.ru[k] = f.ru[0], f.rv[k] = f.rv[0], f.rw[k] = f.rw[0];
+    fanNewtonSweep(f, count, r2[0], r2[1], r2[2]);
+    int kept = 0;
+    for (int k = 0; k < count; ++k) {
+      const int i = f.sample[k];
+      if (f.converged[k] != 0) {
+        const Vec3& x = w[i];
+        const double t = f.t[k];
+        out[i] = Vec3(r2[0] * x[0] / (t + r2[0]), r2[1] * x[1] / (t + r2[1]), r2[2] * x[2] / (t + r2[2]));
+        ok[i] = true;
         continue;
       }
-      if (++lane.step == kNewtonIterations) {  // not converged: no output
-        ok[lane.sample] = false;
-        load(lane);
-        continue;
-      }
-      const double pq = p * q, ps = p * s, qs = q * s;
-      const double slope = 2.0 * (pq * s * (qs + ps + pq) - lane.ru * qs * (q + s) -
-                                  lane.rv * ps * (p + s) - lane.rw * pq * (p + q));
-      lane.t -= value / slope;
+      f.sample[kept] = i;
+      f.t[kept] = f.next[k];
+      f.ru[kept] = f.ru[k];
+      f.rv[kept] = f.rv[k];
+      f.rw[kept] = f.rw[k];
+      ++kept;
     }
+    count = kept;
   }
 }
 

@@ -175,13 +175,45 @@ Vec3 helixPoint(const Vec3& t1, double angle, double dz, double f) {
   return Vec3(c * t1.x() - s * t1.y(), s * t1.x() + c * t1.y(), t1.z() + f * dz);
 }
 
+/// OpenSim's tangency test |acos(a_z / |a|) - acos(b_z / |b|)| <= 0.1 degree (the polar
+/// angles from z of a and b, each direction as unitOrZero gives it), decided without the
+/// two arc cosines where that is safe. With h^2 = x^2 + y^2 and n^2 = |v|^2, the polar
+/// angles have sin = h / n and cos = z / n, so sin^2(polar_a - polar_b) =
+/// (h_a^2 b_z^2 + a_z^2 h_b^2 - 2 a_z b_z h_a h_b) / (n_a^2 n_b^2) and cos(...) =
+/// (a_z b_z + h_a h_b) / (n_a n_b), with a single square root (h_a h_b). Where that sine
+/// is farther from sin(0.1 degree) than a margin that bounds the rounding of both ways of
+/// computing the difference (the cancellation in the sum above; the arc cosine of a
+/// rounded a_z / |a| errs by about eps n / h), the answer is that of the arc cosines;
+/// within the margin (and for near-zero or near-vertical vectors) the arc cosines decide
+/// as before, so the result is the same in every case.
+bool polarAnglesWithinTolerance(const Vec3& a, const Vec3& b) {
+  const double ha2 = a.x() * a.x() + a.y() * a.y(), hb2 = b.x() * b.x() + b.y() * b.y();
+  const double na2 = ha2 + a.z() * a.z(), nb2 = hb2 + b.z() * b.z();
+  constexpr double kSmall = 1e-100;  // squared norms far from under- and overflow below
+  if (na2 > kSmall && nb2 > kSmall && na2 < 1.0 / kSmall && nb2 < 1.0 / kSmall && ha2 > 1e-12 * na2 &&
+      hb2 > 1e-12 * nb2) {
+    const double hh = std::sqrt(ha2 * hb2), zz = a.z() * b.z();
+    const double cosine = zz + hh;                               // times n_a n_b
+    if (cosine <= 0.0 || cosine * cosine < 0.25 * (na2 * nb2)) return false;  // more than 60 degrees apart
+    const double scale = 1.0 / (na2 * nb2);
+    const double sine2 = (ha2 * (b.z() * b.z()) + (a.z() * a.z()) * hb2 - 2.0 * zz * hh) * scale;
+    // |error| of sine2: 32 eps (the sum) + 2 sin(tol) x the arc cosines' error in the angle
+    const double angle_error = 1e-14 + 8.0 * kMachineEps * (na2 / ha2 + nb2 / hb2);
+    static const double threshold = std::sin(kTangencyTolerance);
+    const double margin = 1e-13 + 32.0 * kMachineEps + 2.0 * (threshold + angle_error) * angle_error;
+    if (sine2 < threshold * threshold - margin) return true;
+    if (sine2 > threshold * threshold + margin) return false;
+  }
+  const double polar_a = std::acos(unitOrZero(a).z());
+  const double polar_b = std::acos(unitOrZero(b).z());
+  return std::abs(polar_a - polar_b) <= kTangencyTolerance;
+}
+
 /// OpenSim's _adjust_tangent_point: when the straight part p -> t and the helix chord
 /// t -> w leave t at polar angles (from z) more than the tolerance apart, move t along its
 /// generator 1.5 times towards the point of the generator nearest the line p -> w.
 bool refineTangent(const Vec3& p, Vec3& t, const Vec3& w) {
-  const double polar_in = std::acos(unitOrZero(t - p).z());
-  const double polar_out = std::acos(unitOrZero(w - t).z());
-  if (std::abs(polar_in - polar_out) <= kTangencyTolerance) return false;
+  if (polarAnglesWithinTolerance(t - p, w - t)) return false;
   const Vec3 d = unitOrZero(w - p);
   const double sin_sq = d.x() * d.x() + d.y() * d.y();
   if (sin_sq <= kParallelSinSq || std::abs(w.z() - p.z()) < kMachineEps) return false;

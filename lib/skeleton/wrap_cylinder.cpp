@@ -170,8 +170,17 @@ void slideOntoPlane(Vec3& t, const Vec3& own_foot, const Vec3& other_foot,
 
 /// Point at fraction f of OpenSim's helix from t1: t1 turned by sense * f * angle about z
 /// and raised by f * dz.
-Vec3 helixPoint(const Vec3& t1, double angle, double dz, double f) {
-  const double c = std::cos(angle * f), s = std::sin(angle * f);
+/// The turn of helixPoint (cos and sin of angle * f), kept while angle and f stay.
+struct HelixTurn {
+  double c = 1, s = 0;
+  void set(double angle, double f) {
+    c = std::cos(angle * f);
+    s = std::sin(angle * f);
+  }
+};
+
+Vec3 helixPoint(const Vec3& t1, const HelixTurn& turn, double dz, double f) {
+  const double c = turn.c, s = turn.s;
   return Vec3(c * t1.x() - s * t1.y(), s * t1.x() + c * t1.y(), t1.z() + f * dz);
 }
 
@@ -239,18 +248,29 @@ double helixAngle(const Vec3& t1, const Vec3& t2, bool long_wrap) {
 double helixLength(const Vec3& p1, const Vec3& p2, double r, bool long_wrap, bool refine,
                    Vec3& t1, Vec3& t2) {
   const double sense = long_wrap ? -1.0 : 1.0;
+  // The refinement moves t1 and t2 along their generators only (refineTangent changes z
+  // alone), so their x, y and with them the angle stay; the helix samples' turns change
+  // only with the sample count. Both are computed once per value: the same numbers as
+  // recomputing them at every restart, for a third of the cost.
+  const double angle = helixAngle(t1, t2, long_wrap);
+  const double arc = r * angle;
+  int turn_samples = -1;
+  HelixTurn turn_first, turn_last;
   for (int restarts = 0;; ++restarts) {
     const double dz = t2.z() - t1.z();
-    const double angle = helixAngle(t1, t2, long_wrap);
-    const double arc = r * angle;
     const double length = std::sqrt(arc * arc + dz * dz);
     if (!refine || restarts >= kMaxRefinements) return length;
     const int samples = static_cast<int>(length / kSpiralStep);
     if (samples < 2) return length;  // OpenSim refines at its second sample only
     const double f = 1.0 / samples;
-    const bool moved1 = refineTangent(p1, t1, helixPoint(t1, sense * angle, dz, f));
+    if (samples != turn_samples) {
+      turn_first.set(sense * angle, f);
+      turn_last.set(sense * angle, 1.0 - f);
+      turn_samples = samples;
+    }
+    const bool moved1 = refineTangent(p1, t1, helixPoint(t1, turn_first, dz, f));
     // OpenSim turns the already moved t1 with the angle and rise of before the move.
-    const bool moved2 = refineTangent(p2, t2, helixPoint(t1, sense * angle, dz, 1.0 - f));
+    const bool moved2 = refineTangent(p2, t2, helixPoint(t1, turn_last, dz, 1.0 - f));
     if (!moved1 && !moved2) return length;
   }
 }

@@ -218,6 +218,18 @@ MusclePaths::MusclePaths(const Skeleton& skeleton, std::vector<const MusclePath*
     wrap_offset += static_cast<int>(path.wraps.size());
   }
   buildProbes(body_used, column_needed);
+  // per muscle: the probes that provide some column its bodies move with
+  std::vector<int> column_probe(m_nu, -1);
+  for (size_t p = 0; p < m_probe_bodies.size(); ++p)
+    for (int c : m_probe_columns[p]) column_probe[c] = static_cast<int>(p);
+  for (MuscleDef& def : m_muscles) {
+    for (const std::vector<int>& columns : def.body_columns)
+      for (int c : columns) def.probes.push_back(column_probe[c]);
+    std::sort(def.probes.begin(), def.probes.end());
+    def.probes.erase(std::unique(def.probes.begin(), def.probes.end()), def.probes.end());
+  }
+  m_body_stamp.assign(num_bodies, 0);
+  m_probe_stamp.assign(m_probe_bodies.size(), 0);
   allocateWorkspace(offset);
   m_nodes.assign(node_offset, Vec3::Zero());
   m_node_gradients.assign(node_offset, Vec3::Zero());
@@ -427,36 +439,57 @@ void MusclePaths::allocateWorkspace(int num_points) {
   m_jacobian = MatrixX::Zero(numMuscles(), m_nu);
 }
 
-void MusclePaths::updateSpatialColumns() {
+void MusclePaths::updateSpatialColumns(size_t p) {
   // for each u_c: angular velocity w_c of the subtree it moves, and the velocity v_c of
   // that subtree's point at the ground origin (v(O_D) = v_c + w_c x p_GD)
-  for (size_t p = 0; p < m_probe_bodies.size(); ++p) {
-    const int body = m_probe_bodies[p];
-    m_skeleton->calcBodyAngularJacobian(body, m_jacobian_scratch_angular);
-    m_skeleton->calcStationJacobian(body, Vec3::Zero(), m_jacobian_scratch_linear);
-    const Vec3& origin = m_poses[body].p_GB;
-    for (int c : m_probe_columns[p]) {
-      const Vec3 w = m_jacobian_scratch_angular.col(c);
-      const Vec3 v_origin = m_jacobian_scratch_linear.col(c);
-      m_angular_columns.col(c) = w;
-      m_linear_columns.col(c) = v_origin - w.cross(origin);
-    }
+  const int body = m_probe_bodies[p];
+  m_skeleton->calcBodyAngularJacobian(body, m_jacobian_scratch_angular);
+  m_skeleton->calcStationJacobian(body, Vec3::Zero(), m_jacobian_scratch_linear);
+  const Vec3& origin = m_poses[body].p_GB;
+  for (int c : m_probe_columns[p]) {
+    const Vec3 w = m_jacobian_scratch_angular.col(c);
+    const Vec3 v_origin = m_jacobian_scratch_linear.col(c);
+    m_angular_columns.col(c) = w;
+    m_linear_columns.col(c) = v_origin - w.cross(origin);
   }
 }
 
 void MusclePaths::updatePositions() {
   for (int b : m_used_bodies) m_poses[b] = m_skeleton->bodyPose(b);
-  updateSpatialColumns();
+  for (size_t p = 0; p < m_probe_bodies.size(); ++p) updateSpatialColumns(p);
   for (int i = 0; i < numMuscles(); ++i) updateMuscle(i);
 }
 
 void MusclePaths::updatePositions(const std::vector<int>& muscles) {
-  for (int b : m_used_bodies) m_poses[b] = m_skeleton->bodyPose(b);
-  updateSpatialColumns();
+  // only the poses and probes the listed muscles use (each once: a stamp per state marks
+  // what is already fresh); what updateMuscle reads is then exactly what a full update
+  // would have given it
+  if (++m_stamp == 0) {  // wrapped round: no entry may look fresh
+    std::fill(m_body_stamp.begin(), m_body_stamp.end(), 0u);
+    std::fill(m_probe_stamp.begin(), m_probe_stamp.end(), 0u);
+    m_stamp = 1;
+  }
   for (int i : muscles) {
     MYO_DEMAND(i >= 0 && i < numMuscles(), "MusclePaths::updatePositions: muscle index out of range");
-    updateMuscle(i);
+    for (int b : m_muscles[i].bodies) {
+      if (m_body_stamp[b] == m_stamp) continue;
+      m_body_stamp[b] = m_stamp;
+      m_poses[b] = m_skeleton->bodyPose(b);
+    }
   }
+  for (int i : muscles) {
+    for (int p : m_muscles[i].probes) {
+      if (m_probe_stamp[p] == m_stamp) continue;
+      m_probe_stamp[p] = m_stamp;
+      const int body = m_probe_bodies[p];  // its origin is needed too
+      if (m_body_stamp[body] != m_stamp) {
+        m_body_stamp[body] = m_stamp;
+        m_poses[body] = m_skeleton->bodyPose(body);
+      }
+      updateSpatialColumns(static_cast<size_t>(p));
+    }
+  }
+  for (int i : muscles) updateMuscle(i);
 }
 
 void MusclePaths::updateMuscle(int i) {

@@ -139,7 +139,9 @@ class MusclePaths {
   /// updatePositions() for the listed muscles only (indices), at the Skeleton's working q;
   /// the others keep what the last update gave them, which is still exact where the state
   /// changed only in coordinates they do not cross (crosses(): their length and L row depend
-  /// on those alone). For finite differences that move one coordinate at a time.
+  /// on those alone). For finite differences that move one coordinate at a time. Asks the
+  /// Skeleton only for the poses of the listed muscles' bodies and the Jacobians of the
+  /// probes that give their columns; their results are bitwise those of a full update.
   void updatePositions(const std::vector<int>& muscles);
   /// Recomputes l_dot = L u (Eq 2 divided by dt) from the working u; valid after
   /// updatePositions() at the same q (Skeleton::setSpeeds keeps q). Allocates nothing.
@@ -226,6 +228,7 @@ class MusclePaths {
     std::vector<std::vector<int>> body_columns; // per body: crossed u columns it moves with
     std::vector<int> columns;                   // all u columns L may be non-zero in
     std::vector<int> crossed_coordinates;       // model coordinates, ascending
+    std::vector<int> probes;                    // indices into m_probe_bodies giving its columns
     int offset = 0;                             // into the flat per-point workspace
     int node_offset = 0;                        // into the flat per-node workspace
     int wrap_offset = 0;                        // into the flat per-wrap workspace
@@ -236,7 +239,7 @@ class MusclePaths {
   void buildProbes(const std::vector<char>& body_used, const std::vector<char>& column_needed);
   void allocateWorkspace(int num_points);
   bool isOnChain(int ancestor, int body) const;
-  void updateSpatialColumns();
+  void updateSpatialColumns(size_t probe);
   void updateMuscle(int i);
   int collectActivePoints(int i);
   void updateStraightMuscle(int i, int n);
@@ -260,6 +263,9 @@ class MusclePaths {
   std::vector<int> m_probe_bodies;
   std::vector<std::vector<int>> m_probe_columns;
   std::vector<int> m_used_bodies;
+  // updatePositions(muscles): per body and per probe, the update that last refreshed it
+  std::vector<unsigned> m_body_stamp, m_probe_stamp;
+  unsigned m_stamp = 0;
 
   // per-state workspace
   std::vector<BodyPose> m_poses;  // indexed by model body index

@@ -274,6 +274,30 @@ TEST_CASE("wrapped path updates allocate nothing beyond the Skeleton queries the
   CHECK(test::allocationCount() - update_start == skeleton_allocations);
 }
 
+TEST_CASE("a subset update gives exactly a full update's results for its muscles", "[wrap][path]") {
+  // the pulley's two chains (arm; link1-link3) have one probe each, and a subset update
+  // refreshes only the poses and probes its muscles use: every listed muscle's length and
+  // L row must still be bitwise those of a full update of a fresh object at that state
+  Rig rig, fresh;
+  REQUIRE(rig.paths.getJacobianProbeBodies().size() == 2);
+  VectorX q = rig.skeleton.defaultQ();
+  rig.set(q);
+  for (int k = 0; k < q.size(); ++k) q[k] += 0.05 * (k + 1);  // every coordinate moves
+  rig.skeleton.setState(q, VectorX::Zero(rig.skeleton.nu()));
+  fresh.set(q);
+  const int theta = rig.model.findCoordinateIndex("theta"), q3 = rig.model.findCoordinateIndex("q3");
+  for (const int coordinate : {theta, q3}) {
+    const std::vector<int> listed = rig.paths.findMusclesCrossing(coordinate);
+    REQUIRE(!listed.empty());
+    rig.paths.updatePositions(listed);
+    for (int m : listed) {
+      INFO(rig.model.muscles()[m].name);
+      CHECK(rig.paths.getLengths()[m] == fresh.paths.getLengths()[m]);
+      CHECK(rig.paths.getMuscleJacobian().row(m) == fresh.paths.getMuscleJacobian().row(m));
+    }
+  }
+}
+
 // the body a wrap object is fixed on
 std::string wrapObjectBody(const Model& model, const std::string& name) {
   for (const WrapObject& o : model.data().wrap_objects)

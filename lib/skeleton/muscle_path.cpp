@@ -239,6 +239,21 @@ MusclePaths::MusclePaths(const Skeleton& skeleton, std::vector<const MusclePath*
   m_tangent_points.assign(2 * static_cast<size_t>(wrap_offset), Vec3::Zero());
   m_wrap_order.assign(wrap_offset, 0);
   m_wrap_results.assign(wrap_offset, WrapStatus::NoWrap);
+  m_wrap_cache.assign(static_cast<size_t>(wrap_offset) * kWrapCacheEntries, WrapCacheEntry{});
+  m_wrap_cache_next.assign(wrap_offset, 0);
+}
+
+const WrapGeometry& MusclePaths::cachedWrap(int wrap_index, const WrapDef& wrap, const Vec3& p1, const Vec3& p2) {
+  WrapCacheEntry* entries = &m_wrap_cache[static_cast<size_t>(wrap_index) * kWrapCacheEntries];
+  for (int k = 0; k < kWrapCacheEntries; ++k)
+    if (entries[k].p1 == p1 && entries[k].p2 == p2) return entries[k].geometry;  // NaN never equal
+  int& next = m_wrap_cache_next[wrap_index];
+  WrapCacheEntry& entry = entries[next];
+  next = (next + 1) % kWrapCacheEntries;
+  entry.geometry = calcWrap(p1, p2, wrap.surface);
+  entry.p1 = p1;
+  entry.p2 = p2;
+  return entry.geometry;
 }
 
 WrapSurface makeWrapSurface(const WrapObject& object, const PathWrap& wrap) {
@@ -630,7 +645,7 @@ int MusclePaths::applyWraps(int i, int n) {
         if (isTangent(a) && isTangent(b) && def.wraps[wrapOf(a)].object == def.wraps[wrapOf(b)].object) continue;
         const Vec3 p1 = surfacePoint(wrap, nodes[j]);
         const Vec3 p2 = surfacePoint(wrap, nodes[j + 1]);
-        const WrapGeometry g = calcWrap(p1, p2, wrap.surface);
+        const WrapGeometry g = cachedWrap(def.wrap_offset + w, wrap, p1, p2);
         result[slot] = g.status;
         if (g.status == WrapStatus::MandatoryWrap) {
           best = j;

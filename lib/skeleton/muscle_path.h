@@ -78,6 +78,7 @@
 /// Computer 21(5):289-302. doi:10.1007/s00371-005-0284-4. Deviation: the paper does not
 /// define its Catmull-Rom end conditions or quadrature; the choices above are ours.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -288,6 +289,18 @@ class MusclePaths {
   std::vector<Vec3> m_tangent_points;  // per wrap: t1, t2 in ground
   std::vector<int> m_wrap_order;
   std::vector<WrapStatus> m_wrap_results;
+  // per wrap of a muscle (at wrap_offset): the last kWrapCacheEntries segments it wrapped
+  // (end points in the surface frame) and their results; calcWrap is a pure function, so
+  // a segment equal bit for bit to a kept one has exactly the kept result (the wrap loop's
+  // later passes, and states that move none of the path's bodies, repeat segments)
+  static constexpr int kWrapCacheEntries = 4;
+  struct WrapCacheEntry {
+    Vec3 p1 = Vec3::Constant(std::numeric_limits<double>::quiet_NaN()), p2 = p1;  // NaN: empty
+    WrapGeometry geometry;
+  };
+  std::vector<WrapCacheEntry> m_wrap_cache;
+  std::vector<int> m_wrap_cache_next;  // per wrap: the entry to overwrite next
+  const WrapGeometry& cachedWrap(int wrap_index, const WrapDef& wrap, const Vec3& p1, const Vec3& p2);
   VectorX m_lengths, m_speeds;
   MatrixX m_jacobian;
 };

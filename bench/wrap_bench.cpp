@@ -131,17 +131,20 @@ ModelFigures measureModel(const Model& model) {
   const VectorX a = VectorX::Constant(L.num_muscles, 0.5);
   plant.setHeldExcitations(a);
   const VectorX y = plant.makeInitialState(0.0, plant.skeleton().defaultQ(), plant.skeleton().defaultU(), a);
-  // alternate between two nearby states so that no cache of the last state is reused
-  VectorX y2 = y;
-  for (int k = 0; k < L.nq; ++k) y2[k] += 1e-4;
+  // cycle through nine nearby states so that nothing kept from earlier states is reused
+  // (MusclePaths keeps each wrap's last four segments)
+  constexpr int kStates = 9;
+  std::vector<VectorX> states(kStates, y);
+  for (int s = 0; s < kStates; ++s)
+    for (int k = 0; k < L.nq; ++k) states[s][k] += 1e-4 * s;
   VectorX ydot(y.size());
-  int flip = 0;
-  f.rhs_us = bestMicroseconds([&] { plant.calcDerivative(0.0, (++flip & 1) ? y2 : y, ydot); }, 200);
+  int next = 0;
+  f.rhs_us = bestMicroseconds([&] { plant.calcDerivative(0.0, states[++next % kStates], ydot); }, 200);
   Skeleton& skeleton = plant.skeleton();
-  const VectorX q1 = y.head(L.nq), q2 = y2.head(L.nq), u = y.segment(L.nq, L.nu);
+  const VectorX u = y.segment(L.nq, L.nu);
   f.path_us = bestMicroseconds(
       [&] {
-        skeleton.setState((++flip & 1) ? q2 : q1, u);
+        skeleton.setState(states[++next % kStates].head(L.nq), u);
         plant.paths().update();
       },
       200);

@@ -68,6 +68,12 @@
 /// positively. A zero-length straight segment (coincident consecutive points, below
 /// kCoincidentPointDistance) contributes no direction (its e is taken as 0).
 ///
+/// Each wrap of each path keeps the last four segments it wrapped (end points in the
+/// surface frame, compared bit for bit) with their results: the wrap functions are pure, so
+/// a repeated segment gets exactly the result computed for it before (the wrap loop's later
+/// passes repeat segments, and so do states that move none of the path's bodies, such as
+/// finite-difference columns of other coordinates).
+///
 /// A MusclePaths is per-simulation workspace bound to one Skeleton: construction
 /// allocates everything; updatePositions() and updateSpeeds() allocate nothing themselves
 /// (Simbody allocates inside the Skeleton queries updatePositions() makes: realizing

@@ -68,6 +68,12 @@
 /// positively. A zero-length straight segment (coincident consecutive points, below
 /// kCoincidentPointDistance) contributes no direction (its e is taken as 0).
 ///
+/// Each wrap of each path keeps the last four segments it wrapped (end points in the
+/// surface frame, compared bit for bit) with their results: the wrap functions are pure, so
+/// a repeated segment gets exactly the result computed for it before (the wrap loop's later
+/// passes repeat segments, and so do states that move none of the path's bodies, such as
+/// finite-difference columns of other coordinates).
+///
 /// A MusclePaths is per-simulation workspace bound to one Skeleton: construction
 /// allocates everything; updatePositions() and updateSpeeds() allocate nothing themselves
 /// (Simbody allocates inside the Skeleton queries updatePositions() makes: realizing
@@ -78,6 +84,7 @@
 /// Computer 21(5):289-302. doi:10.1007/s00371-005-0284-4. Deviation: the paper does not
 /// define its Catmull-Rom end conditions or quadrature; the choices above are ours.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -139,7 +146,9 @@ class MusclePaths {
   /// updatePositions() for the listed muscles only (indices), at the Skeleton's working q;
   /// the others keep what the last update gave them, which is still exact where the state
   /// changed only in coordinates they do not cross (crosses(): their length and L row depend
-  /// on those alone). For finite differences that move one coordinate at a time.
+  /// on those alone). For finite differences that move one coordinate at a time. Asks the
+  /// Skeleton only for the poses of the listed muscles' bodies and the Jacobians of the
+  /// probes that give their columns; their results are bitwise those of a full update.
   void updatePositions(const std::vector<int>& muscles);
   /// Recomputes l_dot = L u (Eq 2 divided by dt) from the working u; valid after
   /// updatePositions() at the same q (Skeleton::setSpeeds keeps q). Allocates nothing.
@@ -226,6 +235,7 @@ class MusclePaths {
     std::vector<std::vector<int>> body_columns; // per body: crossed u columns it moves with
     std::vector<int> columns;                   // all u columns L may be non-zero in
     std::vector<int> crossed_coordinates;       // model coordinates, ascending
+    std::vector<int> probes;                    // indices into m_probe_bodies giving its columns
     int offset = 0;                             // into the flat per-point workspace
     int node_offset = 0;                        // into the flat per-node workspace
     int wrap_offset = 0;                        // into the flat per-wrap workspace
@@ -236,7 +246,7 @@ class MusclePaths {
   void buildProbes(const std::vector<char>& body_used, const std::vector<char>& column_needed);
   void allocateWorkspace(int num_points);
   bool isOnChain(int ancestor, int body) const;
-  void updateSpatialColumns();
+  void updateSpatialColumns(size_t probe);
   void updateMuscle(int i);
   int collectActivePoints(int i);
   void updateStraightMuscle(int i, int n);
@@ -260,6 +270,9 @@ class MusclePaths {
   std::vector<int> m_probe_bodies;
   std::vector<std::vector<int>> m_probe_columns;
   std::vector<int> m_used_bodies;
+  // updatePositions(muscles): per body and per probe, the update that last refreshed it
+  std::vector<unsigned> m_body_stamp, m_probe_stamp;
+  unsigned m_stamp = 0;
 
   // per-state workspace
   std::vector<BodyPose> m_poses;  // indexed by model body index
@@ -282,6 +295,18 @@ class MusclePaths {
   std::vector<Vec3> m_tangent_points;  // per wrap: t1, t2 in ground
   std::vector<int> m_wrap_order;
   std::vector<WrapStatus> m_wrap_results;
+  // per wrap of a muscle (at wrap_offset): the last kWrapCacheEntries segments it wrapped
+  // (end points in the surface frame) and their results; calcWrap is a pure function, so
+  // a segment equal bit for bit to a kept one has exactly the kept result (the wrap loop's
+  // later passes, and states that move none of the path's bodies, repeat segments)
+  static constexpr int kWrapCacheEntries = 4;
+  struct WrapCacheEntry {
+    Vec3 p1 = Vec3::Constant(std::numeric_limits<double>::quiet_NaN()), p2 = p1;  // NaN: empty
+    WrapGeometry geometry;
+  };
+  std::vector<WrapCacheEntry> m_wrap_cache;
+  std::vector<int> m_wrap_cache_next;  // per wrap: the entry to overwrite next
+  const WrapGeometry& cachedWrap(int wrap_index, const WrapDef& wrap, const Vec3& p1, const Vec3& p2);
   VectorX m_lengths, m_speeds;
   MatrixX m_jacobian;
 };

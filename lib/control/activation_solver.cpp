@@ -79,6 +79,9 @@ ActivationSolver::ActivationSolver(int num_rows, int num_columns, ActivationSolv
   m_phase1_residual.setZero(n);
   m_pinned.assign(r, 0);
   m_previous_bound.assign(r, Bound::Lower);
+  m_phase1_bound.assign(r, Bound::Lower);
+  m_phase1_free.reserve(r);
+  m_phase1_activations.setZero(r);
 }
 
 const ActivationSolverReport& ActivationSolver::solve(const MatrixX& K, const VectorX& target,
@@ -108,7 +111,8 @@ const ActivationSolverReport& ActivationSolver::solve(const MatrixX& K, const Ve
       m_options.warm_start && m_have_warm_start && tryWarmStart(K, target, weights, lower, upper, activations);
   if (!m_report.warm_started) {
     m_report = ActivationSolverReport{};
-    solveBoundedLeastSquares(K, target, lower, upper, activations);
+    m_report.phase1_warm_started = m_options.warm_start && m_have_phase1_start;
+    solveBoundedLeastSquares(K, target, lower, upper, activations, m_report.phase1_warm_started);
     const bool phase1_converged = m_report.converged;
     solveMinimumEffort(K, weights, lower, upper, activations);
     m_report.converged = m_report.converged && phase1_converged;
@@ -122,6 +126,18 @@ const ActivationSolverReport& ActivationSolver::solve(const MatrixX& K, const Ve
   m_have_warm_start = m_report.converged &&
                       m_report.shortfall <= kReachedTolerance * std::max(m_torque_scale, 1e-300);
   if (m_have_warm_start) m_previous_bound = m_bound;
+  // any converged solution is a phase-1 optimum (the same K a = y*): the next phase 1 may
+  // start from its free set (also when t is out of reach, where the full warm start does
+  // not apply)
+  m_have_phase1_start = m_report.converged;
+  if (m_have_phase1_start) {
+    m_phase1_free = m_free;  // capacity r reserved: no allocation
+    for (int j = 0; j < m_r; ++j)
+      m_phase1_bound[j] = m_bound[j] == Bound::Free ? Bound::Free
+                          : activations(j) == upper(j) && lower(j) != upper(j) ? Bound::Upper
+                                                                              : Bound::Lower;
+    m_phase1_activations = activations;
+  }
   for (int j = 0; j < m_r; ++j) {
     if (activations(j) == lower(j))
       ++m_report.num_at_lower;
@@ -182,15 +198,30 @@ void ActivationSolver::solveFreeLeastSquares() {
 
 void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX& target,
                                                 const VectorX& lower, const VectorX& upper,
-                                                VectorX& a) {
-  // start at the lower bounds with nothing free
+                                                VectorX& a, bool warm) {
+  // start at the lower bounds with nothing free, or (warm) from the last phase-1 solution:
+  // its free variables at their values (clamped to the new box) and freed in the same
+  // order as far as their columns stay independent, the others at their bounds. Any
+  // feasible start with independent free columns is a valid BVLS start (Stark & Parker
+  // 1995, Sect. 3); the convergence test below is the same either way.
   m_free.clear();
   m_Q.setIdentity();
   for (int j = 0; j < m_r; ++j) {
     m_bound[j] = lower(j) == upper(j) ? Bound::Fixed : Bound::Lower;
     a(j) = lower(j);
     m_rejected[j] = 0;
+    if (warm && m_bound[j] != Bound::Fixed && m_phase1_bound[j] == Bound::Upper) {
+      m_bound[j] = Bound::Upper;
+      a(j) = upper(j);
+    }
   }
+  if (warm)
+    for (int j : m_phase1_free) {
+      if (m_bound[j] == Bound::Fixed || m_column_norm(j) == 0 || !addColumnToQr(K, j)) continue;
+      m_bound[j] = Bound::Free;
+      m_free.push_back(j);
+      a(j) = std::clamp(m_phase1_activations(j), lower(j), upper(j));
+    }
   const double scale = m_torque_scale;
   const int max_iterations = m_options.max_iterations_factor * (m_r + m_n);
   // b = t - K_B a_B, updated as variables enter and leave the free set and recomputed
@@ -202,6 +233,9 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
   };
   recomputeBoundRhs();
   bool recompute_gradient = true, fresh = true;
+  // a warm start first moves to the least-squares point of its free set (as far as the box
+  // allows), with no entering variable
+  bool pending = warm && !m_free.empty();
 
   while (m_report.phase1_iterations < max_iterations) {
     // negative gradient of |K a - t|^2 / 2 at r = b - K_F a_F
@@ -214,7 +248,7 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
     // the bound variable whose release lowers the residual fastest
     int entering = -1;
     double best = 0;
-    for (int j = 0; j < m_r; ++j) {
+    for (int j = 0; j < m_r && !pending; ++j) {
       if (m_rejected[j] || m_bound[j] == Bound::Free || m_bound[j] == Bound::Fixed) continue;
       if (m_column_norm(j) == 0) continue;
       const double descent = m_bound[j] == Bound::Lower ? m_gradient(j) : -m_gradient(j);
@@ -224,7 +258,7 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
         entering = j;
       }
     }
-    if (entering < 0) {
+    if (entering < 0 && !pending) {
       if (fresh) {
         m_report.converged = true;
         return;
@@ -234,18 +268,22 @@ void ActivationSolver::solveBoundedLeastSquares(const MatrixX& K, const VectorX&
       recompute_gradient = fresh = true;
       continue;
     }
-    if (!addColumnToQr(K, entering)) {
-      m_rejected[entering] = 1;
-      continue;
+    Bound entered_from = Bound::Free;
+    if (!pending) {
+      if (!addColumnToQr(K, entering)) {
+        m_rejected[entering] = 1;
+        continue;
+      }
+      entered_from = m_bound[entering];
+      m_bound[entering] = Bound::Free;
+      m_free.push_back(entering);
+      m_bound_rhs += a(entering) * K.col(entering);
     }
-    const Bound entered_from = m_bound[entering];
-    m_bound[entering] = Bound::Free;
-    m_free.push_back(entering);
-    m_bound_rhs += a(entering) * K.col(entering);
     ++m_report.phase1_iterations;
 
     // least squares on the free set, stepping back to the box where it leaves it
-    bool first = true;
+    bool first = !pending;
+    pending = false;
     while (true) {
       solveFreeLeastSquares();
       const int m = static_cast<int>(m_free.size());

@@ -92,6 +92,8 @@ struct ActivationSolverReport {
   int phase1_iterations = 0;   ///< active-set changes in phase 1.
   int phase2_iterations = 0;   ///< active-set changes in phase 2 (or warm-start iterations).
   bool warm_started = false;   ///< solved from the previous active set (phase 1 skipped).
+  /// Phase 1 ran from the previous solution's free set (the full warm start did not apply).
+  bool phase1_warm_started = false;
   int num_at_lower = 0;        ///< activations at their lower bound at the solution.
   int num_at_upper = 0;        ///< activations at their upper bound at the solution.
 };
@@ -133,7 +135,7 @@ class ActivationSolver {
 
   // phase 1: bounded-variable least squares on K
   void solveBoundedLeastSquares(const MatrixX& K, const VectorX& target, const VectorX& lower,
-                                const VectorX& upper, VectorX& a);
+                                const VectorX& upper, VectorX& a, bool warm);
   bool addColumnToQr(const MatrixX& K, int column);
   void removeColumnFromQr(int position);
   void solveFreeLeastSquares();
@@ -186,6 +188,12 @@ class ActivationSolver {
   bool m_have_warm_start = false;
   bool m_factor_valid = false;    // selectIndependentRows() factored B_F B_F^T already
   std::vector<Bound> m_previous_bound;  // r, the active set of the last reached target
+  // the last converged solution as a phase-1 start: its free variables (in order), the
+  // bounds of the others (Lower or Upper) and its activations
+  bool m_have_phase1_start = false;
+  std::vector<Bound> m_phase1_bound;
+  std::vector<int> m_phase1_free;
+  VectorX m_phase1_activations;
 };
 
 }  // namespace myospace

@@ -162,7 +162,8 @@ const ControlOutput& TaskController::compute(double t) {
   calcPostureTorque(m_options.posture, m_gradient, m_u, m_posture);
   if (m_options.posture.inertial_damping) {  // -K_d A u in place of -K_d u
     m_posture.noalias() += m_options.posture.damping * m_u;
-    m_posture.noalias() -= m_options.posture.damping * (os.getMassMatrix() * m_u);
+    os.multiplyByMassMatrix(m_u, m_Au);
+    m_posture.noalias() -= m_options.posture.damping * m_Au;
   }
   if (m_options.posture_gravity_compensation) m_posture += os.getGravity();
   os.projectPostureTorque(m_posture, m_output.posture_torque);

@@ -135,7 +135,7 @@ class TaskController {
   ControlOutput m_output;
   Profile m_profile;
   double m_gradient_time = -std::numeric_limits<double>::infinity();  // when grad U_p was computed
-  VectorX m_q, m_u, m_gradient, m_posture, m_K_passive, m_target, m_lower, m_upper, m_weights, m_solution;
+  VectorX m_q, m_u, m_Au, m_gradient, m_posture, m_K_passive, m_target, m_lower, m_upper, m_weights, m_solution;
   MatrixX m_K, m_G, m_K_all;
   // with constraints: the solve on null(G) (compute())
   Eigen::ColPivHouseholderQR<MatrixX> m_constraint_qr;

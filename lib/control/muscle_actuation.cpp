@@ -30,9 +30,15 @@ void StiffTendonActuation::calcActivationGains(const Skeleton& skeleton, MatrixX
   MYO_DEMAND(&skeleton == &m_paths->skeleton(), "StiffTendonActuation: a different skeleton");
   // l(q), l_dot and L(q), then K_f and f_P of the stiff tendon (Eq 11-14)
   m_paths->update();
-  for (int i = 0; i < getNumMuscles(); ++i) updateGains(i);
-  calcTorqueActivationGain(m_paths->getMuscleJacobian(), m_force_gains, K);  // Eq 15
-  calcPassiveTorques(m_paths->getMuscleJacobian(), m_passive_forces, passive);  // Eq 17
+  calcActivationGainsFromPaths(*m_paths, K, passive);
+}
+
+void StiffTendonActuation::calcActivationGainsFromPaths(const MusclePaths& paths, MatrixX& K, VectorX& passive) {
+  MYO_DEMAND(paths.numMuscles() == getNumMuscles() && paths.nu() == m_paths->nu(),
+             "StiffTendonActuation: paths of another model");
+  for (int i = 0; i < getNumMuscles(); ++i) updateGains(paths, i);
+  calcTorqueActivationGain(paths.getMuscleJacobian(), m_force_gains, K);  // Eq 15
+  calcPassiveTorques(paths.getMuscleJacobian(), m_passive_forces, passive);  // Eq 17
 }
 
 void StiffTendonActuation::updateActivationGains(const Skeleton& skeleton, const std::vector<int>& muscles, MatrixX& K,
@@ -40,15 +46,15 @@ void StiffTendonActuation::updateActivationGains(const Skeleton& skeleton, const
   MYO_DEMAND(&skeleton == &m_paths->skeleton(), "StiffTendonActuation: a different skeleton");
   m_paths->updatePositions(muscles);
   m_paths->updateSpeeds();
-  for (int i : muscles) updateGains(i);
+  for (int i : muscles) updateGains(*m_paths, i);
   calcTorqueActivationGain(m_paths->getMuscleJacobian(), m_force_gains, K);
   calcPassiveTorques(m_paths->getMuscleJacobian(), m_passive_forces, passive);
 }
 
-void StiffTendonActuation::updateGains(int i) {
+void StiffTendonActuation::updateGains(const MusclePaths& paths, int i) {
   // K_f and f_P do not depend on a (the Thelen f_V is taken at a = 1, stiff_tendon.h)
-  const ContractionInfo info = calcStiffTendonContraction(m_muscles[i], 1.0, m_paths->getLengths()(i),
-                                                          m_paths->getLengtheningSpeeds()(i));
+  const ContractionInfo info = calcStiffTendonContraction(m_muscles[i], 1.0, paths.getLengths()(i),
+                                                          paths.getLengtheningSpeeds()(i));
   m_force_gains(i) = info.force_activation_gain;
   m_passive_forces(i) = info.passive_force_along_tendon;
 }

@@ -71,11 +71,17 @@ class StiffTendonActuation : public MuscleActuation {
   /// call; the same K_Gamma and Gamma_P to roundoff, at a fraction of the cost.
   void updateActivationGains(const Skeleton& skeleton, const std::vector<int>& muscles,
                              MatrixX& torque_activation_gain, VectorX& passive_torques);
+  /// calcActivationGains() on paths already computed at the skeleton's working state by
+  /// another MusclePaths of the same model (e.g. the plant's, evaluated at the same q and
+  /// u): the same K_Gamma and Gamma_P without a path update. This object's own paths are
+  /// left as they were: an updateActivationGains() needs a calcActivationGains() first.
+  void calcActivationGainsFromPaths(const MusclePaths& paths, MatrixX& torque_activation_gain,
+                                    VectorX& passive_torques);
   /// The paths the gains are computed on (for crosses()).
   const MusclePaths& paths() const { return *m_paths; }
 
  private:
-  void updateGains(int i);
+  void updateGains(const MusclePaths& paths, int i);
   std::unique_ptr<MusclePaths> m_paths;
   std::vector<Musculotendon> m_muscles;
   VectorX m_minimum_activations, m_force_gains, m_passive_forces;

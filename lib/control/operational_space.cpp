@@ -10,7 +10,7 @@ namespace myospace {
 
 OperationalSpace::OperationalSpace(const TaskStack& stack, const Skeleton& skeleton,
                                    OperationalSpaceOptions options)
-    : m_stack(stack), m_nu(skeleton.nu()), m_options(options), m_llt(skeleton.nu()) {
+    : m_stack(stack), m_nu(skeleton.nu()), m_options(options) {
   const int nu = m_nu;
   m_A.setZero(nu, nu);
   m_N.setIdentity(nu, nu);
@@ -46,14 +46,33 @@ OperationalSpace::OperationalSpace(const TaskStack& stack, const Skeleton& skele
   }
 }
 
+const MatrixX& OperationalSpace::getMassMatrix() const {
+  MYO_DEMAND(m_skeleton != nullptr, "OperationalSpace::getMassMatrix before update()");
+  if (!m_A_valid) {
+    m_skeleton->calcMassMatrix(m_A);
+    m_A_valid = true;
+  }
+  return m_A;
+}
+
 void OperationalSpace::solveMassMatrix(const VectorX& v, VectorX& x) const {
-  x = v;
-  m_llt.solveInPlace(x);
+  MYO_DEMAND(m_skeleton != nullptr, "OperationalSpace::solveMassMatrix before update()");
+  m_skeleton->multiplyByMassMatrixInverse(v, x);
+}
+
+void OperationalSpace::multiplyByMassMatrix(const VectorX& v, VectorX& x) const {
+  MYO_DEMAND(m_skeleton != nullptr, "OperationalSpace::multiplyByMassMatrix before update()");
+  m_skeleton->multiplyByMassMatrix(v, x);
 }
 
 template <class M>
 void OperationalSpace::applyConstrainedInverseInPlace(M& X) const {
-  m_llt.solveInPlace(X);
+  // A^-1 column by column with Simbody's O(n) operator (no explicit A)
+  for (Eigen::Index j = 0; j < X.cols(); ++j) {
+    m_scratch_nu = X.col(j);
+    m_skeleton->multiplyByMassMatrixInverse(m_scratch_nu, m_scratch_nu2);
+    X.col(j) = m_scratch_nu2;
+  }
   if (m_G.rows() > 0) X -= m_Ainv_Gt * (m_Sinv * (m_G * X)).eval();
 }
 
@@ -73,7 +92,11 @@ void OperationalSpace::updateConstraints(const Skeleton& skeleton) {
   skeleton.calcConstraintAccelerationEquations(m_G, m_c);
   const int m = static_cast<int>(m_G.rows());
   m_Ainv_Gt = m_G.transpose();
-  m_llt.solveInPlace(m_Ainv_Gt);
+  for (int j = 0; j < m; ++j) {
+    m_scratch_nu = m_Ainv_Gt.col(j);
+    skeleton.multiplyByMassMatrixInverse(m_scratch_nu, m_scratch_nu2);
+    m_Ainv_Gt.col(j) = m_scratch_nu2;
+  }
   // S = G A^-1 G^T, scaled to unit diagonal (the equations mix m and rad) for a scale-free
   // truncated inverse
   m_S.noalias() = m_G * m_Ainv_Gt;
@@ -98,11 +121,10 @@ void OperationalSpace::updateConstraints(const Skeleton& skeleton) {
 
 void OperationalSpace::update(const Skeleton& skeleton) {
   MYO_DEMAND(skeleton.nu() == m_nu, "OperationalSpace: skeleton size changed");
-  // A = L L^T once; b, g and their images under A^-1
-  skeleton.calcMassMatrix(m_A);
-  m_llt.compute(m_A);
-  if (m_llt.info() != Eigen::Success)
-    throw SimulationError("operational space: the mass matrix is not positive definite");
+  // b, g and their images under A^-1 (Simbody's O(n) operator: the explicit A, O(n^2) to
+  // form, is made only when asked for)
+  m_skeleton = &skeleton;
+  m_A_valid = false;
   skeleton.calcCoriolis(m_b);
   skeleton.calcGravity(m_g);
   // the skeleton's own passive elements (joint limits, springs, bushings) load it like
@@ -113,6 +135,9 @@ void OperationalSpace::update(const Skeleton& skeleton) {
   // P b and P g (A^-1 b, A^-1 g without constraints)
   applyConstrainedInverse(m_b, m_Ainv_b);
   applyConstrainedInverse(m_g, m_Ainv_g);
+  // a singular A (a massless chain) makes the articulated-body inverse non-finite
+  if (!m_Ainv_b.allFinite() || !m_Ainv_g.allFinite())
+    throw SimulationError("operational space: the mass matrix is not positive definite");
 
   m_N.setIdentity();
   int task_index = 0;
@@ -156,8 +181,12 @@ void OperationalSpace::updateLevel(TaskLevel& level, int k) {
   // Relative to the unprojected J_k A^-1 J_k^T (whose largest eigenvalue bounds the
   // projected one's and is at least its largest diagonal): a level that higher levels
   // leave no room for has a projected matrix of pure roundoff, ~1e-32 of that scale.
-  level.Ainv_Jt = J.transpose();
-  applyConstrainedInverseInPlace(level.Ainv_Jt);
+  if (k == 0) {
+    level.Ainv_Jt = level.Ainv_Jpt;  // J_{0|prec} = J_0
+  } else {
+    level.Ainv_Jt = J.transpose();
+    applyConstrainedInverseInPlace(level.Ainv_Jt);
+  }
   double reference = largest;
   for (int i = 0; i < m; ++i) reference = std::max(reference, J.row(i).dot(level.Ainv_Jt.col(i)));
   const double threshold = m_options.singular_value_threshold * reference;

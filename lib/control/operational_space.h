@@ -38,8 +38,8 @@
 /// Optional damping replaces 1/s by s / (s^2 + damping^2) in the Lambda used for f only
 /// (smooth near singularities; N stays exact). Rank and condition number are reported.
 ///
-/// Everything uses one Cholesky factorisation of A per update (Eigen LLT); no explicit
-/// inverse of A is formed.
+/// Every A^-1 v is Simbody's O(n) articulated-body operator (Skeleton::
+/// multiplyByMassMatrixInverse): neither A nor its inverse is formed in an update.
 ///
 /// Constraints (the paper has none): with the skeleton's constraint equations G u_dot = c
 /// (couplers, welds and loops such as feet welded to the ground, locks; Skeleton::
@@ -121,13 +121,17 @@ class OperationalSpace {
   const TaskStack& getStack() const { return m_stack; }
   int nu() const { return m_nu; }
 
-  const MatrixX& getMassMatrix() const { return m_A; }  ///< A (Eq 1).
+  /// A (Eq 1) at the last update's state, formed (O(n^2)) on the first request after it:
+  /// the skeleton must still be at that state. The update itself never forms A.
+  const MatrixX& getMassMatrix() const;
   const VectorX& getCoriolis() const { return m_b; }    ///< b (Eq 1).
   const VectorX& getGravity() const { return m_g; }     ///< g (Eq 1): gravity and passive-element load.
   /// N^T of all levels together (nu x nu); Eq 27 for one level.
   const MatrixX& getNullspaceProjectorTranspose() const { return m_NT; }
-  /// x = A^-1 v with the stored Cholesky factor.
+  /// x = A^-1 v and x = A v by Simbody's O(n) operators, at the skeleton's working state
+  /// (that of the last update() as long as it is not moved).
   void solveMassMatrix(const VectorX& v, VectorX& x) const;
+  void multiplyByMassMatrix(const VectorX& v, VectorX& x) const;
   /// x = P v, the constraint-consistent inverse (file comment; A^-1 v without constraints).
   void applyConstrainedInverse(const VectorX& v, VectorX& x) const;
   /// Rows of G (constraint equations at the last update; 0 without constraints), G itself
@@ -155,9 +159,11 @@ class OperationalSpace {
   int m_nu;
   OperationalSpaceOptions m_options;
   std::vector<TaskLevel> m_levels;
-  MatrixX m_A, m_N, m_NT;
+  const Skeleton* m_skeleton = nullptr;  // of the last update()
+  mutable MatrixX m_A;                    // formed on request (getMassMatrix)
+  mutable bool m_A_valid = false;
+  MatrixX m_N, m_NT;
   VectorX m_b, m_g, m_Ainv_b, m_Ainv_g, m_passive_load;
-  Eigen::LLT<MatrixX> m_llt;
   // constraints: G, c, A^-1 G^T, S^+, d = A^-1 G^T S^+ c (file comment)
   MatrixX m_G, m_Ainv_Gt, m_Sinv, m_S;
   VectorX m_c, m_constraint_acceleration, m_constraint_scale;

@@ -134,16 +134,41 @@ class IncrementalActuation : public MuscleActuation {
   int getNumMuscles() const override { return m_stiff.getNumMuscles(); }
   const VectorX& getMinimumActivations() const override { return m_stiff.getMinimumActivations(); }
   void calcActivationGains(const Skeleton& skeleton, MatrixX& gain, VectorX& passive) override {
-    m_stiff.calcActivationGains(skeleton, gain, passive);
+    // the plant's paths are at this very state right after its evaluate() (paths are a
+    // function of q and u alone): no second path update
+    if (m_plant_paths_current)
+      m_stiff.calcActivationGainsFromPaths(m_plant.paths(), gain, passive);
+    else
+      m_stiff.calcActivationGains(skeleton, gain, passive);
     const MatrixX& L = m_plant.paths().getMuscleJacobian();
     const MuscleSetOutputs& out = m_plant.muscleOutputs();
     passive.noalias() = -(L.transpose() * out.tendon_force);  // Eq 3 at the plant's state
     passive.noalias() -= gain * out.activation;                 // out.activation: clamp(a, a_min, 1)
   }
+  /// Whether the plant was just evaluated at the controller's state (set by the caller
+  /// around TaskController::compute()).
+  void setPlantPathsCurrent(bool current) { m_plant_paths_current = current; }
 
  private:
   MusculoskeletalPlant& m_plant;
   StiffTendonActuation& m_stiff;
+  bool m_plant_paths_current = false;
+};
+
+// Marks the plant's paths as those of the controller's state for one compute().
+class PlantPathsCurrent {
+ public:
+  explicit PlantPathsCurrent(IncrementalActuation* actuation) : m_actuation(actuation) {
+    if (m_actuation) m_actuation->setPlantPathsCurrent(true);
+  }
+  ~PlantPathsCurrent() {
+    if (m_actuation) m_actuation->setPlantPathsCurrent(false);
+  }
+  PlantPathsCurrent(const PlantPathsCurrent&) = delete;
+  PlantPathsCurrent& operator=(const PlantPathsCurrent&) = delete;
+
+ private:
+  IncrementalActuation* m_actuation;
 };
 
 // The scenario's reserve actuators (<reserve>): the plant's actuators, their gains at the
@@ -365,7 +390,10 @@ void ScenarioController::update(double t, const VectorX& y) {
   if (im.spec.rate == 0) return;  // continuous: inside the right-hand side
   im.plant.evaluate(t, y);  // the muscles' current state, for PlantStateActuation
   im.setState(t, y);
-  const ControlOutput& out = im.controller->compute(t);
+  const ControlOutput& out = [&]() -> const ControlOutput& {
+    const PlantPathsCurrent current(im.realisation.get());
+    return im.controller->compute(t);
+  }();
   if (im.spec.actuation == ControllerSpec::Actuation::Torques) {
     im.plant.setAppliedTorques(out.torque);
     return;
@@ -391,6 +419,7 @@ VectorX ScenarioController::settleActivations(double t, const VectorX& y0) {
   for (int pass = 0; pass < kSettlePasses; ++pass) {
     im.plant.evaluate(t, y);
     im.setState(t, y);
+    const PlantPathsCurrent current(im.realisation.get());
     const VectorX desired = im.controller->compute(t).activations.cwiseMax(0.0).cwiseMin(1.0);
     y = im.plant.makeInitialState(t, y.segment(L.q_begin(), L.nq), y.segment(L.u_begin(), L.nu), desired);
   }

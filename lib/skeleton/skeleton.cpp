@@ -207,6 +207,15 @@ void Skeleton::multiplyByMassMatrixInverse(const VectorX& v, VectorX& x) const {
   impl.copyU(impl.u_scratch, x);
 }
 
+void Skeleton::multiplyByMassMatrix(const VectorX& v, VectorX& x) const {
+  const Impl& impl = *m_impl;
+  MYO_DEMAND(v.size() == impl.num_u, "multiplyByMassMatrix: wrong v size");
+  const SimTK::State& state = impl.realize(SimTK::Stage::Position);
+  for (int i = 0; i < impl.num_u; ++i) impl.mobility_scratch[i] = v[i];
+  impl.matter.multiplyByM(state, impl.mobility_scratch, impl.u_scratch);
+  impl.copyU(impl.u_scratch, x);
+}
+
 void Skeleton::calcAccelerations(const VectorX& tau, const std::vector<PointForce>& forces,
                                  VectorX& udot) const {
   Impl& impl = *m_impl;

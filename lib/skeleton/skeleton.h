@@ -180,6 +180,8 @@ class Skeleton {
   void calcPassiveElementLoad(VectorX& load) const;
   /// x = A^-1 v by Simbody's O(n) operator (no explicit matrix).
   void multiplyByMassMatrixInverse(const VectorX& v, VectorX& x) const;
+  /// x = A v by Simbody's O(n) operator.
+  void multiplyByMassMatrix(const VectorX& v, VectorX& x) const;
   /// Forward dynamics: u_dot under applied generalized forces tau (size nu) and point
   /// forces, with gravity, Coriolis, and constraint forces (couplers, welds, points,
   /// locks). The applied forces are kept in the working Simbody state (a

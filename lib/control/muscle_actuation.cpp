@@ -51,6 +51,22 @@ void StiffTendonActuation::updateActivationGains(const Skeleton& skeleton, const
   calcPassiveTorques(m_paths->getMuscleJacobian(), m_passive_forces, passive);
 }
 
+void StiffTendonActuation::calcMuscleGains(const Skeleton& skeleton, const std::vector<int>& muscles,
+                                           MatrixX& jacobian, VectorX& force_gains, VectorX& passive_forces) {
+  MYO_DEMAND(&skeleton == &m_paths->skeleton(), "StiffTendonActuation: a different skeleton");
+  MYO_DEMAND(jacobian.rows() == getNumMuscles() && jacobian.cols() == m_paths->nu() &&
+                 force_gains.size() == getNumMuscles() && passive_forces.size() == getNumMuscles(),
+             "StiffTendonActuation::calcMuscleGains: wrong sizes");
+  m_paths->updatePositions(muscles);
+  m_paths->updateSpeeds();
+  for (int i : muscles) {
+    updateGains(*m_paths, i);
+    jacobian.row(i) = m_paths->getMuscleJacobian().row(i);
+    force_gains(i) = m_force_gains(i);
+    passive_forces(i) = m_passive_forces(i);
+  }
+}
+
 void StiffTendonActuation::updateGains(const MusclePaths& paths, int i) {
   // K_f and f_P do not depend on a (the Thelen f_V is taken at a = 1, stiff_tendon.h)
   const ContractionInfo info = calcStiffTendonContraction(m_muscles[i], 1.0, paths.getLengths()(i),

@@ -77,6 +77,16 @@ class StiffTendonActuation : public MuscleActuation {
   /// left as they were: an updateActivationGains() needs a calcActivationGains() first.
   void calcActivationGainsFromPaths(const MusclePaths& paths, MatrixX& torque_activation_gain,
                                     VectorX& passive_torques);
+  /// The paths and stiff-tendon gains of the listed muscles alone at the skeleton's working
+  /// state, into their rows of `jacobian` (L, r x nu) and their entries of `force_gains`
+  /// (K_f) and `passive_forces` (f_P, size r); nothing else there changes. For finite
+  /// differences that keep the other muscles' values themselves (makeMuscleEffortGradient):
+  /// unlike updateActivationGains() it needs no restoring evaluation afterwards.
+  void calcMuscleGains(const Skeleton& skeleton, const std::vector<int>& muscles, MatrixX& jacobian,
+                       VectorX& force_gains, VectorX& passive_forces);
+  /// K_f and f_P (size r) of the last calcActivationGains(), or calcMuscleGains() for its muscles.
+  const VectorX& getForceGains() const { return m_force_gains; }
+  const VectorX& getPassiveForces() const { return m_passive_forces; }
   /// The paths the gains are computed on (for crosses()).
   const MusclePaths& paths() const { return *m_paths; }
 

@@ -191,6 +191,11 @@ PostureGradient makeMuscleEffortGradient(Skeleton& skeleton, StiffTendonActuatio
   struct Scratch : EffortScratch {
     using EffortScratch::EffortScratch;
     std::vector<std::vector<int>> crossing;  // per u index: the muscles its coordinates move
+    // L, K_f, f_P, K_Gamma and Gamma_P at the posture (0) and at the perturbed posture
+    MatrixX L0, L, K0;
+    VectorX force_gains0, force_gains, passive_forces0, passive_forces, passive0;
+    VectorX q0, u0, q;
+    MatrixX directions;
   };
   const int nu = skeleton.nu();
   auto scratch = std::make_shared<Scratch>(skeleton, muscles, dof_weights);
@@ -211,26 +216,49 @@ PostureGradient makeMuscleEffortGradient(Skeleton& skeleton, StiffTendonActuatio
     MYO_DEMAND(&s == skel, "makeMuscleEffortGradient: a different skeleton");
     MYO_DEMAND(step > 0, "makeMuscleEffortGradient: step must be > 0");
     Scratch& w = *scratch;
-    const VectorX q0 = skel->q(), u0 = skel->u();
+    w.q0 = skel->q();
+    w.u0 = skel->u();
+    const VectorX &q0 = w.q0, &u0 = w.u0;
     const int n = skel->nu();
-    const MatrixX directions = speedDirections(*skel);
-    // every muscle at the posture, then per dof only the muscles the perturbation moves
+    w.directions = speedDirections(*skel);
+    // every muscle at the posture, kept; then per dof only the muscles the perturbation
+    // moves get new paths and gains (their L rows, K_f, f_P and K_Gamma columns), and are
+    // put back by copying the posture's values. K_Gamma and Gamma_P are then exactly those
+    // of a full evaluation: K_Gamma column by column, Gamma_P as the same sum L^T f_P.
     skel->setState(q0, w.zero_u);
     act->calcActivationGains(*skel, w.K, w.passive);
+    w.L0 = act->paths().getMuscleJacobian();
+    w.force_gains0 = act->getForceGains();
+    w.passive_forces0 = act->getPassiveForces();
+    w.K0 = w.K;
+    w.passive0 = w.passive;
+    w.L = w.L0;
+    w.force_gains = w.force_gains0;
+    w.passive_forces = w.passive_forces0;
     gradient.resize(n);
     for (int i = 0; i < n; ++i) {
       const std::vector<int>& moved = w.crossing[static_cast<size_t>(i)];
       double sides[2];
       for (int side = 0; side < 2; ++side) {
-        skel->setState(q0 + (side == 0 ? step : -step) * directions.col(i), w.zero_u);
-        if (!moved.empty()) act->updateActivationGains(*skel, moved, w.K, w.passive);
+        w.q = q0;
+        w.q.noalias() += (side == 0 ? step : -step) * w.directions.col(i);
+        skel->setState(w.q, w.zero_u);
+        if (!moved.empty()) {
+          act->calcMuscleGains(*skel, moved, w.L, w.force_gains, w.passive_forces);
+          for (int m : moved)  // Eq 15, as calcTorqueActivationGain
+            for (int j = 0; j < n; ++j) w.K(j, m) = -w.L(m, j) * w.force_gains[m];
+          if (measure == MuscleEffortMeasure::JointStrength) calcPassiveTorques(w.L, w.passive_forces, w.passive);
+        }
         sides[side] = w.value(*skel, *act, measure);
       }
       gradient(i) = (sides[0] - sides[1]) / (2 * step);
-      if (!moved.empty()) {  // those muscles back at the posture for the next dof
-        skel->setState(q0, w.zero_u);
-        act->updateActivationGains(*skel, moved, w.K, w.passive);
+      for (int m : moved) {  // those muscles back at the posture for the next dof
+        w.L.row(m) = w.L0.row(m);
+        w.force_gains[m] = w.force_gains0[m];
+        w.passive_forces[m] = w.passive_forces0[m];
+        w.K.col(m) = w.K0.col(m);
       }
+      if (!moved.empty()) w.passive = w.passive0;
     }
     skel->setState(q0, u0);
   };

@@ -382,3 +382,48 @@ TEST_CASE("warm starts along a slowly varying sequence give the cold solutions")
 }
 
 }  // namespace myospace
+
+namespace myospace {
+
+TEST_CASE("phase 1 started from the last solution gives the cold solutions along an out-of-reach sequence") {
+  // a control loop whose torque stays out of reach (muscles saturated): the full warm start
+  // never applies, phase 1 starts from the previous solution's free set instead. The
+  // solution is unique (activation_solver.h), so both meet it to the solver's tolerances:
+  // the same 1e-9 as the reachable sequence above.
+  std::mt19937 rng(144);
+  const int n = 30, r = 144;
+  const Problem base = randomProblem(n, r, rng, 1.0);
+  ActivationSolverOptions cold_options;
+  cold_options.warm_start = false;
+  ActivationSolver warm(n, r), cold(n, r, cold_options);
+  const VectorX a_path = uniformVector(r, 0.05, 0.95, rng), a_drift = uniformVector(r, -0.3, 0.3, rng);
+  int warm_iterations = 0, cold_iterations = 0;
+  for (int step = 0; step < 30; ++step) {
+    Problem p = base;
+    p.K *= 1.0 + 0.01 * std::sin(0.3 * step);
+    p.K.row(step % n) *= 1.0 + 0.02 * std::cos(0.7 * step);
+    // some components far out of reach, the others inside
+    p.target = p.K * (a_path + 0.02 * step * a_drift).cwiseMax(0.02).cwiseMin(0.98);
+    for (int i = 0; i < n; i += 3) p.target(i) *= 20.0 + step;
+    VectorX a_warm, a_cold;
+    const auto& report = warm.solve(p.K, p.target, p.weights, p.lower, p.upper, a_warm);
+    cold.solve(p.K, p.target, p.weights, p.lower, p.upper, a_cold);
+    INFO("step " << step);
+    CHECK(report.converged);
+    CHECK_FALSE(report.warm_started);
+    CHECK(report.phase1_warm_started == (step > 0));
+    CHECK_FALSE(cold.getReport().phase1_warm_started);
+    CHECK(report.shortfall > 1.0);  // out of reach indeed
+    CHECK((a_warm - a_cold).lpNorm<Eigen::Infinity>() <= 1e-9);
+    CHECK(std::abs(report.shortfall - cold.getReport().shortfall) <= 1e-9 * (1 + p.target.norm()));
+    requireKkt(p, a_warm, warm.getMultipliers());
+    if (step > 0) {
+      warm_iterations += report.phase1_iterations;
+      cold_iterations += cold.getReport().phase1_iterations;
+    }
+  }
+  // the point of it: far fewer active-set changes
+  CHECK(2 * warm_iterations < cold_iterations);
+}
+
+}  // namespace myospace

@@ -5,12 +5,14 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 
 #include "control/muscle_actuation.h"
 #include "control/posture.h"
 #include "io/model_xml.h"
 #include "io/scenario_xml.h"
 #include "sim/simulation.h"
+#include "skeleton/muscle_path.h"
 #include "skeleton/skeleton.h"
 #include "support/test_support.h"
 
@@ -291,5 +293,34 @@ TEST_CASE("The incremental muscle-effort gradient equals the generic central dif
       // the working state is restored
       CHECK((skeleton.q() - q).cwiseAbs().maxCoeff() == 0);
     }
+  }
+}
+
+TEST_CASE("Muscle gains from another set of paths at the same state equal those from the own paths", "[controller]") {
+  // the scenario controller takes K_Gamma from the plant's paths, evaluated at the state
+  // the controller's own workspace is at (calcActivationGainsFromPaths); paths are a
+  // function of q and u alone, wrapped ones included: the same numbers, exactly
+  for (const char* file : {"data/models/elbow_wrap.xml", "data/models/planar_arm.xml"}) {
+    const Model model = readModelXml(test::repoPath(file));
+    Skeleton skeleton(model);
+    const std::unique_ptr<Skeleton> other = skeleton.newWorkspace();
+    StiffTendonActuation muscles(skeleton);
+    MusclePaths other_paths(*other);
+    VectorX q = skeleton.defaultQ(), u = VectorX::Zero(skeleton.nu());
+    for (int i = 0; i < q.size(); ++i) q[i] += 0.1 * (i + 1);
+    for (int i = 0; i < u.size(); ++i) u[i] = 0.5 - 0.2 * i;
+    other->setState(skeleton.defaultQ(), u);  // another history first
+    other_paths.update();
+    skeleton.setState(q, u);
+    other->setState(q, u);
+    other_paths.update();
+    MatrixX own_K, other_K;
+    VectorX own_passive, other_passive;
+    muscles.calcActivationGains(skeleton, own_K, own_passive);
+    muscles.calcActivationGainsFromPaths(other_paths, other_K, other_passive);
+    INFO(file);
+    CHECK(own_K.cwiseAbs().maxCoeff() > 0);
+    CHECK((own_K - other_K).cwiseAbs().maxCoeff() == 0);
+    CHECK((own_passive - other_passive).cwiseAbs().maxCoeff() == 0);
   }
 }

@@ -14,16 +14,8 @@ namespace {
 
 // q-space direction of each generalized speed at the working q: d_i = N(q) e_i
 MatrixX speedDirections(Skeleton& skeleton) {
-  const int nu = skeleton.nu();
-  MatrixX directions(skeleton.nq(), nu);
-  VectorX unit = VectorX::Zero(nu), qdot;
-  for (int i = 0; i < nu; ++i) {
-    unit(i) = 1.0;
-    skeleton.setSpeeds(unit);
-    skeleton.calcQDot(qdot);
-    directions.col(i) = qdot;
-    unit(i) = 0.0;
-  }
+  MatrixX directions;
+  skeleton.calcSpeedMatrix(directions);
   return directions;
 }
 

@@ -243,6 +243,20 @@ void Skeleton::calcQDot(VectorX& qdot) const {
   for (int i = 0; i < impl.num_q; ++i) qdot[i] = state_qdot[i];
 }
 
+void Skeleton::calcSpeedMatrix(MatrixX& N) const {
+  const Impl& impl = *m_impl;
+  const SimTK::State& state = impl.realize(SimTK::Stage::Position);
+  N.resize(impl.num_q, impl.num_u);
+  SimTK::Vector qdot(impl.num_q);
+  impl.mobility_scratch.setToZero();
+  for (int j = 0; j < impl.num_u; ++j) {
+    impl.mobility_scratch[j] = 1.0;
+    impl.matter.multiplyByN(state, false, impl.mobility_scratch, qdot);
+    impl.mobility_scratch[j] = 0.0;
+    for (int i = 0; i < impl.num_q; ++i) N(i, j) = qdot[i];
+  }
+}
+
 void Skeleton::calcGeneralizedForces(const std::vector<PointForce>& forces, VectorX& tau) const {
   const Impl& impl = *m_impl;
   const SimTK::State& state = impl.realize(SimTK::Stage::Position);

@@ -191,6 +191,9 @@ class Skeleton {
                          VectorX& udot) const;
   /// q_dot from u at the working state (size nq).
   void calcQDot(VectorX& qdot) const;
+  /// N(q) with q_dot = N(q) u (nq x nu) at the working q, a column per generalized speed by
+  /// Simbody's O(n) operator (Position stage only; the working u is not used or changed).
+  void calcSpeedMatrix(MatrixX& N) const;
   /// Generalized forces (size nu) equivalent to point forces: sum J_i^T F_i.
   void calcGeneralizedForces(const std::vector<PointForce>& forces, VectorX& tau) const;
   /// Kinetic plus gravitational potential energy, J.

@@ -35,7 +35,12 @@
 /// tries the previous solution's active set with a few primal-dual active-set
 /// iterations (Hintermueller, Ito & Kunisch 2002), and keeps the result only if it
 /// carries the complete optimality certificate; otherwise (and always when the previous
-/// target was out of reach) it runs the two phases above from scratch.
+/// target was out of reach) it runs the two phases above, phase 1 started from the last
+/// converged solution's free set (its free variables at their values clamped to the box,
+/// freed as far as their columns stay independent; the others at their bounds), which is
+/// a valid BVLS start with the same convergence test. Measured on the 30-dof, 144-muscle
+/// chain at 1 kHz (torque out of reach, muscles saturated: the full warm start never
+/// applies): ~120 active-set changes per solve -> ~2, the solve 0.26 -> 0.04 s per 2 s.
 ///
 /// Sizes are fixed at construction; solve() allocates nothing (a test proves it).
 ///

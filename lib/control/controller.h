@@ -50,9 +50,9 @@ struct TaskControllerOptions {
   /// grad U_p is recomputed when this much time (s) has passed since it last was, and held
   /// in between (0: at every compute()). Its central differences cost 2 nu evaluations of
   /// U_p (each with the paths of the muscles crossing the perturbed coordinate): on the
-  /// whole-body model (nu = 47, 158 wrapped muscles) 22 ms, as much as the plant's own cost
-  /// per simulated second at a 100 Hz update rate. The posture is the slowest, lowest-priority behaviour; the held gradient is
-  /// still projected by the current N^T.
+  /// whole-body model (nu = 47, 158 wrapped muscles) ~11 ms, 1.1 s per simulated second at
+  /// a 100 Hz update rate. The posture is the slowest, lowest-priority behaviour; the held
+  /// gradient is still projected by the current N^T.
   double posture_gradient_period = 0;
   OperationalSpaceOptions operational_space;
   ActivationSolverOptions activation_solver;

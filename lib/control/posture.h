@@ -124,10 +124,12 @@ using PostureGradient = std::function<void(Skeleton& skeleton, double step, Vect
 /// same central differences along d_i = N(q) e_i, but with each perturbed posture evaluated
 /// incrementally: a perturbation of u_i moves only the coordinate(s) of u_i, so only the
 /// muscles that cross them (MusclePaths::crosses()) get new paths and gains
-/// (StiffTendonActuation::updateActivationGains); g is recomputed whole. The same gradient
-/// to roundoff (test: 1e-12 relative against calcPotentialGradient on a wrapped arm and the
-/// planar arm) at 3 |crossing(i)| instead of 2 r path evaluations per dof: on the whole-body
-/// model, ~20 muscles cross a coordinate, 158 in all.
+/// (StiffTendonActuation::calcMuscleGains), and the posture's values of those muscles are
+/// put back by copying (no restoring evaluation); g is recomputed whole. K_Gamma and
+/// Gamma_P at each perturbed posture are exactly those of a full evaluation, so the
+/// gradient is that of calcPotentialGradient to roundoff (test: 1e-9 of its scale on a
+/// wrapped arm and the planar arm) at 2 |crossing(i)| instead of 2 r path evaluations per
+/// dof: on the whole-body model, ~20 muscles cross a coordinate, 158 in all.
 PostureGradient makeMuscleEffortGradient(Skeleton& skeleton, StiffTendonActuation& muscles,
                                          MuscleEffortMeasure measure, const VectorX& dof_weights = VectorX());
 

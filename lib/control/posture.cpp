@@ -212,7 +212,7 @@ PostureGradient makeMuscleEffortGradient(Skeleton& skeleton, StiffTendonActuatio
     w.u0 = skel->u();
     const VectorX &q0 = w.q0, &u0 = w.u0;
     const int n = skel->nu();
-    w.directions = speedDirections(*skel);
+    skel->calcSpeedMatrix(w.directions);  // no allocation once sized
     // every muscle at the posture, kept; then per dof only the muscles the perturbation
     // moves get new paths and gains (their L rows, K_f, f_P and K_Gamma columns), and are
     // put back by copying the posture's values. K_Gamma and Gamma_P are then exactly those

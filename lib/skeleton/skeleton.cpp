@@ -207,6 +207,15 @@ void Skeleton::multiplyByMassMatrixInverse(const VectorX& v, VectorX& x) const {
   impl.copyU(impl.u_scratch, x);
 }
 
+void Skeleton::multiplyByMassMatrix(const VectorX& v, VectorX& x) const {
+  const Impl& impl = *m_impl;
+  MYO_DEMAND(v.size() == impl.num_u, "multiplyByMassMatrix: wrong v size");
+  const SimTK::State& state = impl.realize(SimTK::Stage::Position);
+  for (int i = 0; i < impl.num_u; ++i) impl.mobility_scratch[i] = v[i];
+  impl.matter.multiplyByM(state, impl.mobility_scratch, impl.u_scratch);
+  impl.copyU(impl.u_scratch, x);
+}
+
 void Skeleton::calcAccelerations(const VectorX& tau, const std::vector<PointForce>& forces,
                                  VectorX& udot) const {
   Impl& impl = *m_impl;
@@ -232,6 +241,20 @@ void Skeleton::calcQDot(VectorX& qdot) const {
   const SimTK::Vector& state_qdot = state.getQDot();
   qdot.resize(impl.num_q);
   for (int i = 0; i < impl.num_q; ++i) qdot[i] = state_qdot[i];
+}
+
+void Skeleton::calcSpeedMatrix(MatrixX& N) const {
+  const Impl& impl = *m_impl;
+  const SimTK::State& state = impl.realize(SimTK::Stage::Position);
+  N.resize(impl.num_q, impl.num_u);
+  SimTK::Vector qdot(impl.num_q);
+  impl.mobility_scratch.setToZero();
+  for (int j = 0; j < impl.num_u; ++j) {
+    impl.mobility_scratch[j] = 1.0;
+    impl.matter.multiplyByN(state, false, impl.mobility_scratch, qdot);
+    impl.mobility_scratch[j] = 0.0;
+    for (int i = 0; i < impl.num_q; ++i) N(i, j) = qdot[i];
+  }
 }
 
 void Skeleton::calcGeneralizedForces(const std::vector<PointForce>& forces, VectorX& tau) const {

@@ -180,6 +180,8 @@ class Skeleton {
   void calcPassiveElementLoad(VectorX& load) const;
   /// x = A^-1 v by Simbody's O(n) operator (no explicit matrix).
   void multiplyByMassMatrixInverse(const VectorX& v, VectorX& x) const;
+  /// x = A v by Simbody's O(n) operator.
+  void multiplyByMassMatrix(const VectorX& v, VectorX& x) const;
   /// Forward dynamics: u_dot under applied generalized forces tau (size nu) and point
   /// forces, with gravity, Coriolis, and constraint forces (couplers, welds, points,
   /// locks). The applied forces are kept in the working Simbody state (a
@@ -189,6 +191,9 @@ class Skeleton {
                          VectorX& udot) const;
   /// q_dot from u at the working state (size nq).
   void calcQDot(VectorX& qdot) const;
+  /// N(q) with q_dot = N(q) u (nq x nu) at the working q, a column per generalized speed by
+  /// Simbody's O(n) operator (Position stage only; the working u is not used or changed).
+  void calcSpeedMatrix(MatrixX& N) const;
   /// Generalized forces (size nu) equivalent to point forces: sum J_i^T F_i.
   void calcGeneralizedForces(const std::vector<PointForce>& forces, VectorX& tau) const;
   /// Kinetic plus gravitational potential energy, J.

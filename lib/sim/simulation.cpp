@@ -21,10 +21,12 @@ std::string RunStatistics::summary() const {
   char line[400];
   std::snprintf(line, sizeof line,
                 "steps %ld, right-hand sides %ld (+%ld in %ld Jacobians), Newton iterations %ld "
-                "(%ld convergence failures), error-test failures %ld, restarts %ld, wall %.3f s "
+                "(%ld convergence failures), error-test failures %ld, %s %ld, wall %.3f s "
                 "for %.3f s simulated (%.2fx real time)",
                 steps, rhs_evaluations, jacobian_rhs_evaluations, jacobian_evaluations, newton_iterations,
-                newton_convergence_failures, error_test_failures, restarts, wall_seconds, simulated_seconds,
+                newton_convergence_failures, error_test_failures,
+                restarts_at_boundaries ? "restarts" : "boundaries (no restart)", restarts, wall_seconds,
+                simulated_seconds,
                 wall_seconds > 0 ? simulated_seconds / wall_seconds : 0.0);
   return line;
 }
@@ -557,6 +559,7 @@ RunOutcome Simulation::run(TrajectorySink& sink, const ProgressCallback& progres
   r.newton_convergence_failures = c.newton_convergence_failures;
   r.error_test_failures = c.error_test_failures;
   r.restarts = c.reinitializations;
+  r.restarts_at_boundaries = s.integrator.method != "ros2";
   // the whole integration: its steps, the output rows and the controller updates between
   r.wall_seconds = wall();
   r.simulated_seconds = last_time - s.start_time;

@@ -39,6 +39,7 @@ struct RunStatistics {
   long newton_convergence_failures = 0;
   long error_test_failures = 0;
   long restarts = 0;                     ///< integration boundaries (restarts), the first included
+  bool restarts_at_boundaries = true;    ///< false for ROS2, which goes on across its boundaries
   double wall_seconds = 0;               ///< wall time of the integration (with outputs and control updates)
   double simulated_seconds = 0;          ///< end - start reached
   /// Where the wall time went, s: right-hand sides (outside Jacobians) in the skeleton

@@ -213,22 +213,9 @@ void CvodeIntegrator::Impl::validateSettings() const {
   const auto bad = [](const std::string& what) {
     throw InputError("<integrator>: " + what);
   };
-  if (n <= 0) bad("system size = " + std::to_string(n) + "; must be > 0");
-  if (!(settings.relative_tolerance > 0))
-    bad("relative_tolerance = " + detail::formatNumber(settings.relative_tolerance) +
-        "; must be > 0");
-  if (settings.absolute_tolerances.size() != 0) {
-    if (settings.absolute_tolerances.size() != n)
-      bad("absolute_tolerances has " + std::to_string(settings.absolute_tolerances.size()) +
-          " entries; the system has " + std::to_string(n) + " states");
-    for (int i = 0; i < n; ++i)
-      if (!(settings.absolute_tolerances[i] >= 0))
-        bad("absolute_tolerances[" + system.getComponentName(i) +
-            "] = " + detail::formatNumber(settings.absolute_tolerances[i]) + "; must be >= 0");
-  } else if (!(settings.absolute_tolerance >= 0)) {
-    bad("absolute_tolerance = " + detail::formatNumber(settings.absolute_tolerance) +
-        "; must be >= 0");
-  }
+  const std::string tolerance_problem = checkSizeAndTolerances(
+      system, settings.relative_tolerance, settings.absolute_tolerance, settings.absolute_tolerances);
+  if (!tolerance_problem.empty()) bad(tolerance_problem);
   if (settings.max_order < 1 || settings.max_order > 5)
     bad("max_order = " + std::to_string(settings.max_order) + "; must be in 1..5 (BDF)");
   if (settings.max_steps <= 0)

@@ -117,4 +117,23 @@ OdeStatus OdeSystem::calcJacobian(double, const ConstVectorRef&, const ConstVect
   return OdeStatus::Unrecoverable;
 }
 
+std::string checkSizeAndTolerances(const OdeSystem& system, double relative_tolerance, double absolute_tolerance,
+                                   const VectorX& absolute_tolerances) {
+  const int n = system.size();
+  if (n <= 0) return "system size = " + std::to_string(n) + "; must be > 0";
+  if (!(relative_tolerance > 0)) return "relative_tolerance = " + detail::formatNumber(relative_tolerance) + "; must be > 0";
+  if (absolute_tolerances.size() != 0) {
+    if (absolute_tolerances.size() != n)
+      return "absolute_tolerances has " + std::to_string(absolute_tolerances.size()) + " entries; the system has " +
+             std::to_string(n) + " states";
+    for (int i = 0; i < n; ++i)
+      if (!(absolute_tolerances[i] >= 0))
+        return "absolute_tolerances[" + system.getComponentName(i) + "] = " + detail::formatNumber(absolute_tolerances[i]) +
+               "; must be >= 0";
+  } else if (!(absolute_tolerance >= 0)) {
+    return "absolute_tolerance = " + detail::formatNumber(absolute_tolerance) + "; must be >= 0";
+  }
+  return std::string();
+}
+
 }  // namespace myospace

@@ -140,4 +140,11 @@ class OdeSystem {
                                  MatrixRef jacobian);
 };
 
+/// The checks both integrators make of their system and tolerances: a size > 0, a relative
+/// tolerance > 0, and either a per-component absolute tolerance (size n, every entry >= 0,
+/// named by the system's component names) or a scalar one >= 0. Returns what is wrong
+/// first ("relative_tolerance = 0; must be > 0"), or an empty string.
+std::string checkSizeAndTolerances(const OdeSystem& system, double relative_tolerance, double absolute_tolerance,
+                                   const VectorX& absolute_tolerances);
+
 }  // namespace myospace

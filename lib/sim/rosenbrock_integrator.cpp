@@ -131,20 +131,9 @@ RosenbrockIntegrator::Impl::~Impl() {
 
 void RosenbrockIntegrator::Impl::validate() const {
   const auto bad = [](const std::string& what) { throw InputError("<integrator method=\"ros2\">: " + what); };
-  if (n <= 0) bad("system size = " + std::to_string(n) + "; must be > 0");
-  if (!(settings.relative_tolerance > 0))
-    bad("relative_tolerance = " + detail::formatNumber(settings.relative_tolerance) + "; must be > 0");
-  if (settings.absolute_tolerances.size() != 0) {
-    if (settings.absolute_tolerances.size() != n)
-      bad("absolute_tolerances has " + std::to_string(settings.absolute_tolerances.size()) +
-          " entries; the system has " + std::to_string(n) + " states");
-    for (int i = 0; i < n; ++i)
-      if (!(settings.absolute_tolerances[i] >= 0))
-        bad("absolute_tolerances[" + system.getComponentName(i) +
-            "] = " + detail::formatNumber(settings.absolute_tolerances[i]) + "; must be >= 0");
-  } else if (!(settings.absolute_tolerance >= 0)) {
-    bad("absolute_tolerance = " + detail::formatNumber(settings.absolute_tolerance) + "; must be >= 0");
-  }
+  const std::string tolerance_problem = checkSizeAndTolerances(
+      system, settings.relative_tolerance, settings.absolute_tolerance, settings.absolute_tolerances);
+  if (!tolerance_problem.empty()) bad(tolerance_problem);
   if (!(settings.max_step > 0) || !std::isfinite(settings.max_step))
     bad("max_step = " + detail::formatNumber(settings.max_step) + "; must be > 0 (the method has no other first step)");
   if (!(settings.min_step >= 0)) bad("min_step = " + detail::formatNumber(settings.min_step) + "; must be >= 0");

@@ -191,6 +191,20 @@ TEST_CASE("The reaching arm settles at the effort minimum of its self-motion man
   CHECK(nominal.final_q[0] - proximal.final_q[0] > 1.0 * degree);
 }
 
+namespace {
+
+// The largest distance between the hands of two runs of the reach at their common rows.
+double handDifference(const Trajectory& x, const Trajectory& y) {
+  const auto x1 = x.column("hand.actual_x"), y1 = x.column("hand.actual_y");
+  const auto x2 = y.column("hand.actual_x"), y2 = y.column("hand.actual_y");
+  REQUIRE(x1.size() == x2.size());
+  double worst = 0;
+  for (size_t i = 0; i < x1.size(); ++i) worst = std::max(worst, std::hypot(x1[i] - x2[i], y1[i] - y2[i]));
+  return worst;
+}
+
+}  // namespace
+
 TEST_CASE("Restarts that keep their Jacobian reproduce the zero-order-hold reach within 1% of the control period's effect",
           "[controller]") {
   // The 3 s reach at 200 Hz restarts CVODE at each of its 600 control updates. Kept
@@ -214,14 +228,6 @@ TEST_CASE("Restarts that keep their Jacobian reproduce the zero-order-hold reach
   };
   RunStatistics kept, fresh, faster;
   const Trajectory a = run(true, 200, kept), b = run(false, 200, fresh), c = run(true, 400, faster);
-  auto handDifference = [](const Trajectory& x, const Trajectory& y) {
-    const auto x1 = x.column("hand.actual_x"), y1 = x.column("hand.actual_y");
-    const auto x2 = y.column("hand.actual_x"), y2 = y.column("hand.actual_y");
-    REQUIRE(x1.size() == x2.size());
-    double worst = 0;
-    for (size_t i = 0; i < x1.size(); ++i) worst = std::max(worst, std::hypot(x1[i] - x2[i], y1[i] - y2[i]));
-    return worst;
-  };
   const double scheme = handDifference(a, b), period = handDifference(a, c);
   INFO("kept vs new Jacobians " << scheme << " m; 200 vs 400 Hz " << period << " m; Jacobians " << kept.jacobian_evaluations
                                 << " vs " << fresh.jacobian_evaluations << "; right-hand sides " << kept.rhs_evaluations
@@ -260,14 +266,6 @@ TEST_CASE("The ROS2 integrator reproduces the zero-order-hold reach within a ten
   };
   RunStatistics bdf, ros2, faster;
   const Trajectory a = run("bdf", 200, bdf), b = run("ros2", 200, ros2), c = run("bdf", 400, faster);
-  auto handDifference = [](const Trajectory& x, const Trajectory& y) {
-    const auto x1 = x.column("hand.actual_x"), y1 = x.column("hand.actual_y");
-    const auto x2 = y.column("hand.actual_x"), y2 = y.column("hand.actual_y");
-    REQUIRE(x1.size() == x2.size());
-    double worst = 0;
-    for (size_t i = 0; i < x1.size(); ++i) worst = std::max(worst, std::hypot(x1[i] - x2[i], y1[i] - y2[i]));
-    return worst;
-  };
   const double scheme = handDifference(a, b), period = handDifference(a, c);
   INFO("ROS2 vs BDF " << scheme << " m; 200 vs 400 Hz " << period << " m; ROS2 steps " << ros2.steps << ", Jacobians "
                       << ros2.jacobian_evaluations << ", Newton iterations " << ros2.newton_iterations);

@@ -327,8 +327,6 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
       s.max_step = child.number("max_step", s.max_step);
       s.jacobian = child.string("jacobian", s.jacobian);
       s.method = child.string("method", s.method);
-      if (s.method != "bdf" && s.method != "ros2")
-        child.fail("method = \"" + s.method + "\" is not an integration method; allowed: bdf, ros2");
       s.reuse_jacobian = child.boolean("reuse_jacobian", s.reuse_jacobian);
       const double max_steps = child.number("max_steps", static_cast<double>(s.max_steps));
       if (max_steps < 1 || max_steps != std::floor(max_steps))
@@ -339,9 +337,8 @@ Scenario parseScenarioXml(const std::string& text, const std::string& file, cons
       if (s.max_step < 0) child.fail("max_step = " + detail::formatNumber(s.max_step) + "; must be >= 0");
       if (s.jacobian != "grouped" && s.jacobian != "dense")
         child.fail("jacobian = \"" + s.jacobian + "\" is not a Jacobian strategy; allowed: grouped, dense");
-      if (s.method == "ros2" && s.jacobian == "dense")
-        child.fail("jacobian = \"dense\" is CVODE's own difference quotient; method = \"ros2\" uses the structured "
-                   "Jacobian (jacobian = \"grouped\")");
+      const std::string method_problem = checkIntegratorMethod(s);
+      if (!method_problem.empty()) child.fail(method_problem);
     } else if (tag == "output") {
       child.allowAttributes({"file", "format", "rate", "coordinates", "muscles", "stations", "actuators"});
       OutputSettings& o = scenario.output;

@@ -5,6 +5,15 @@
 
 namespace myospace {
 
+std::string checkIntegratorMethod(const IntegratorSettings& s) {
+  if (s.method != "bdf" && s.method != "ros2")
+    return "method = \"" + s.method + "\" is not an integration method; allowed: bdf, ros2";
+  if (s.method == "ros2" && s.jacobian == "dense")
+    return "jacobian = \"dense\" is CVODE's own difference quotient; method = \"ros2\" uses the structured "
+           "Jacobian (jacobian = \"grouped\")";
+  return std::string();
+}
+
 double Signal::calcValue(double t) const {
   switch (kind) {
     case Kind::Constant:

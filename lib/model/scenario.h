@@ -83,6 +83,11 @@ struct IntegratorSettings {
   std::string method = "bdf";
 };
 
+/// What is wrong with the integrator's method and Jacobian as a pair (an unknown method;
+/// ROS2 with CVODE's own dense Jacobian), as the message after the element's name, or an
+/// empty string. The scenario reader and Simulation both ask it.
+std::string checkIntegratorMethod(const IntegratorSettings& settings);
+
 /// Output selection. Empty lists mean "all".
 struct OutputSettings {
   std::string file;             ///< resolved path; empty: <scenario>.csv next to the scenario

@@ -292,7 +292,6 @@ void CvodeIntegrator::Impl::setUpCvode() {
   check(CVodeSetMaxErrTestFails(cvode, settings.max_error_test_failures),
         "CVodeSetMaxErrTestFails");
   check(CVodeSetMaxConvFails(cvode, settings.max_convergence_failures), "CVodeSetMaxConvFails");
-  if (settings.initial_step > 0) check(CVodeSetInitStep(cvode, settings.initial_step), "CVodeSetInitStep");
   if (settings.max_step > 0) check(CVodeSetMaxStep(cvode, settings.max_step), "CVodeSetMaxStep");
   if (settings.min_step > 0) check(CVodeSetMinStep(cvode, settings.min_step), "CVodeSetMinStep");
   // "t + h = t" is reported through the failure message, not as repeated warnings

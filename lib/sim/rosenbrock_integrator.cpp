@@ -75,10 +75,9 @@ struct RosenbrockIntegrator::Impl {
   VectorX y_old, f_old;        // the step's start, for interpolation
   VectorX k1, k2, y_stage, f_stage, y_new, error, atol, correction, interpolated;
   VectorX time_derivative;     // df/dt at the step's start
-  bool time_dependent = false;
-  bool time_derivative_current = false; // f read t at the last Jacobian: df/dt is renewed every step
+  bool time_dependent = false; // f read t at the last Jacobian: df/dt is renewed every step
+  bool time_derivative_current = false;  // time_derivative is that of the current (t, y)
   double h = 0;                // the step size the error control asks for
-  bool started = false;
 
   // the Jacobian on the pattern plus the diagonal, compressed by column
   std::vector<int> column_starts, row_indices, diagonal;
@@ -99,6 +98,7 @@ struct RosenbrockIntegrator::Impl {
 #endif
   MatrixX dense_w;
   Eigen::PartialPivLU<MatrixX> dense_lu;
+  VectorX dense_solution;      // the dense path's solve (PartialPivLU has no in-place solve)
 
   // the last failed evaluation, for messages
   int nonfinite_component = -1;
@@ -110,7 +110,7 @@ struct RosenbrockIntegrator::Impl {
 RosenbrockIntegrator::Impl::Impl(OdeSystem& system_in, const RosenbrockSettings& settings_in)
     : system(system_in), settings(settings_in), n(system_in.size()) {
   validate();
-  for (VectorX* v : {&y, &f, &y_old, &f_old, &k1, &k2, &y_stage, &f_stage, &y_new, &error, &correction, &interpolated, &time_derivative})
+  for (VectorX* v : {&y, &f, &y_old, &f_old, &k1, &k2, &y_stage, &f_stage, &y_new, &error, &correction, &interpolated, &time_derivative, &dense_solution})
     *v = VectorX::Zero(n);
   if (settings.absolute_tolerances.size() == n) {
     atol = settings.absolute_tolerances;
@@ -261,7 +261,8 @@ void RosenbrockIntegrator::Impl::solve(VectorX& b) {
     klu_solve(symbolic, numeric, n, 1, b.data(), &common);
 #endif
   } else {
-    b = dense_lu.solve(b);
+    dense_solution.noalias() = dense_lu.solve(b);
+    b.swap(dense_solution);
   }
 }
 

@@ -102,12 +102,8 @@ void checkScenarioRanges(const Scenario& s) {
                                        "; must be in [1e-14, 1] (below 1e-14 is under double rounding)");
   if (!(in.absolute_tolerance > 0))
     fail(s.source, "<integrator>", "absolute_tolerance = " + detail::formatNumber(in.absolute_tolerance) + "; must be > 0");
-  if (in.method != "bdf" && in.method != "ros2")
-    fail(s.source, "<integrator>", "method = \"" + in.method + "\" is not an integration method; allowed: bdf, ros2");
-  if (in.method == "ros2" && in.jacobian == "dense")
-    fail(s.source, "<integrator>",
-         "jacobian = \"dense\" is CVODE's own difference quotient; method = \"ros2\" uses the structured Jacobian "
-         "(jacobian = \"grouped\")");
+  const std::string method_problem = checkIntegratorMethod(in);
+  if (!method_problem.empty()) fail(s.source, "<integrator>", method_problem);
   if (!(s.output.rate > 0) || duration * s.output.rate + 1 > kMaxOutputRows)
     fail(s.source, "<output>", "rate = " + detail::formatNumber(s.output.rate) + " Hz over " + detail::formatNumber(duration) +
                                    " s is " + detail::formatNumber(duration * s.output.rate + 1) +

@@ -193,6 +193,15 @@ TEST_CASE("The reaching arm settles at the effort minimum of its self-motion man
 
 namespace {
 
+// A complete run of `s` on `model`, with its counters.
+Trajectory runComplete(const Model& model, const Scenario& s, RunStatistics& stats) {
+  Simulation simulation(model, s);
+  Trajectory t = simulation.run();
+  REQUIRE(t.complete);
+  stats = simulation.statistics();
+  return t;
+}
+
 // The largest distance between the hands of two runs of the reach at their common rows.
 double handDifference(const Trajectory& x, const Trajectory& y) {
   const auto x1 = x.column("hand.actual_x"), y1 = x.column("hand.actual_y");
@@ -220,11 +229,7 @@ TEST_CASE("Restarts that keep their Jacobian reproduce the zero-order-hold reach
     Scenario s = base;
     s.integrator.reuse_jacobian = reuse;
     s.controller.rate = rate;
-    Simulation simulation(model, s);
-    Trajectory t = simulation.run();
-    REQUIRE(t.complete);
-    stats = simulation.statistics();
-    return t;
+    return runComplete(model, s, stats);
   };
   RunStatistics kept, fresh, faster;
   const Trajectory a = run(true, 200, kept), b = run(false, 200, fresh), c = run(true, 400, faster);
@@ -258,11 +263,7 @@ TEST_CASE("The ROS2 integrator reproduces the zero-order-hold reach within a ten
     // ROS2 at a tenth of the tolerance: order 2 needs it for BDF's accuracy at 1e-5
     if (s.integrator.method == "ros2") s.integrator.relative_tolerance = s.integrator.absolute_tolerance = 1e-6;
     s.controller.rate = rate;
-    Simulation simulation(model, s);
-    Trajectory t = simulation.run();
-    REQUIRE(t.complete);
-    stats = simulation.statistics();
-    return t;
+    return runComplete(model, s, stats);
   };
   RunStatistics bdf, ros2, faster;
   const Trajectory a = run("bdf", 200, bdf), b = run("ros2", 200, ros2), c = run("bdf", 400, faster);
